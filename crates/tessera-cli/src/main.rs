@@ -1,0 +1,2 @@
+//! The `tessera` command-line tool (being written).
+fn main() {}

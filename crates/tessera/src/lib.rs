@@ -1,0 +1,38 @@
+//! # tessera — exact computational geometry for point sets, polygons and triangulations
+//!
+//! ## Conventions
+//!
+//! * 2D points are plain `[f64; 2]`, 3D points `[f64; 3]`; the y axis points up.
+//! * Results refer to points by `u32` index into the caller's slice, in input order.
+//! * Counter-clockwise (CCW) is the positive orientation: polygons, hulls and triangles are
+//!   reported counter-clockwise; 3D hull faces counter-clockwise seen from outside.
+//! * **Every combinatorial decision is exact.** All geometric tests go through
+//!   [`predicates`] (orient2d, incircle, orient3d, insphere and a few derived signs), which are
+//!   exact for every finite `f64` input. Constructed values (lengths, areas, circumcentres) are
+//!   ordinary floating point and say so in their docs.
+//! * Bad input (NaN, infinities, too few points) is an [`Error`], never a panic. Exact duplicate
+//!   points are allowed; each algorithm documents which copy it reports.
+//!
+//! ```
+//! # fn main() -> Result<(), tessera::Error> {
+//! use tessera::hull::{convex_hull, Algorithm};
+//! let points = [[0.0, 0.0], [2.0, 0.0], [1.0, 1.0], [2.0, 2.0], [0.0, 2.0]];
+//! // Counter-clockwise, starting at the lowest point; the interior point 2 is not on the hull.
+//! assert_eq!(convex_hull(&points, Algorithm::Auto)?, vec![0, 1, 3, 4]);
+//! # Ok(())
+//! # }
+//! ```
+#![deny(rustdoc::broken_intra_doc_links)]
+#![warn(missing_docs)]
+
+mod error;
+pub mod hull;
+pub mod hull3d;
+pub mod input;
+pub mod point;
+pub mod predicates;
+#[cfg(feature = "testing")]
+pub mod testing;
+
+pub use error::Error;
+pub use point::{Point2, Point3};

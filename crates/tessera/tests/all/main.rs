@@ -1,0 +1,5 @@
+//! The library's one integration-test binary (link once, run everything).
+
+mod hull;
+mod hull3d;
+mod predicates;
