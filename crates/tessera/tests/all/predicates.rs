@@ -660,3 +660,348 @@ fn oracle_full_1m_each() {
     line_distance_all(FULL, 109);
     plane_distance_all(FULL, 110);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Shewchuk's hard cases (mourner/robust-predicates fixtures; see shared/data/README.md).
+
+/// Reads `robust-predicates/<name>.txt`: `index coords… sign` per line. `None` (with a note)
+/// when the shared data is missing.
+fn fixture(name: &str) -> Option<Vec<(usize, Vec<f64>, Ordering)>> {
+    let path = format!(
+        "{}/../../../shared/data/robust-predicates/{name}.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        println!("skipping: {path} is missing");
+        return None;
+    };
+    let cases = text
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|line| {
+            let fields: Vec<&str> = line.split_whitespace().collect();
+            let index = fields[0].parse().expect("fixture index");
+            let coords: Vec<f64> = fields[1..fields.len() - 1]
+                .iter()
+                .map(|f| f.parse().expect("fixture coordinate"))
+                .collect();
+            let sign = match fields[fields.len() - 1] {
+                "1" => Ordering::Greater,
+                "-1" => Ordering::Less,
+                "0" => Ordering::Equal,
+                s => panic!("{name}: bad sign {s} in line {line}"),
+            };
+            (index, coords, sign)
+        })
+        .collect::<Vec<_>>();
+    assert_eq!(cases.len(), 1000, "{name}: expected 1000 cases");
+    Some(cases)
+}
+
+fn check_fixture(name: &str, arity: usize, f: impl Fn(&[f64]) -> Ordering) {
+    let Some(cases) = fixture(name) else { return };
+    let mut wrong = Vec::new();
+    for (index, coords, sign) in &cases {
+        assert_eq!(coords.len(), arity, "{name} line {index}");
+        if f(coords) != *sign {
+            wrong.push(*index);
+        }
+    }
+    assert!(wrong.is_empty(), "{name}: wrong sign on lines {wrong:?}");
+}
+
+#[test]
+fn fixtures_orient2d() {
+    check_fixture("orient2d", 6, |c| {
+        o2(pr::orient2d([c[0], c[1]], [c[2], c[3]], [c[4], c[5]]))
+    });
+}
+
+#[test]
+fn fixtures_incircle() {
+    check_fixture("incircle", 8, |c| {
+        oc(pr::incircle([c[0], c[1]], [c[2], c[3]], [c[4], c[5]], [c[6], c[7]]))
+    });
+}
+
+#[test]
+fn fixtures_orient3d() {
+    let p = |c: &[f64], i: usize| [c[3 * i], c[3 * i + 1], c[3 * i + 2]];
+    check_fixture("orient3d", 12, |c| {
+        op(pr::orient3d(p(c, 0), p(c, 1), p(c, 2), p(c, 3)))
+    });
+}
+
+#[test]
+fn fixtures_insphere() {
+    let p = |c: &[f64], i: usize| [c[3 * i], c[3 * i + 1], c[3 * i + 2]];
+    check_fixture("insphere", 15, |c| {
+        os(pr::insphere(p(c, 0), p(c, 1), p(c, 2), p(c, 3), p(c, 4)))
+    });
+}
+
+#[test]
+fn fixtures_agree_with_oracle_and_reference() {
+    // The fixtures' signs are themselves checked against the independent oracle, and the
+    // big-number reference answers them too.
+    let p3 = |c: &[f64], i: usize| [c[3 * i], c[3 * i + 1], c[3 * i + 2]];
+    for (name, arity) in [("orient2d", 6), ("incircle", 8), ("orient3d", 12), ("insphere", 15)] {
+        let Some(cases) = fixture(name) else { return };
+        for (index, c, sign) in &cases {
+            assert_eq!(c.len(), arity);
+            let (o, r) = match name {
+                "orient2d" => {
+                    let (a, b, d) = ([c[0], c[1]], [c[2], c[3]], [c[4], c[5]]);
+                    (oracle::orient2d(a, b, d), o2(exact::orient2d(a, b, d)))
+                }
+                "incircle" => {
+                    let (a, b, d, e) = ([c[0], c[1]], [c[2], c[3]], [c[4], c[5]], [c[6], c[7]]);
+                    (oracle::incircle(a, b, d, e), oc(exact::incircle(a, b, d, e)))
+                }
+                "orient3d" => {
+                    let q = [p3(c, 0), p3(c, 1), p3(c, 2), p3(c, 3)];
+                    (
+                        oracle::orient3d(q[0], q[1], q[2], q[3]),
+                        op(exact::orient3d(q[0], q[1], q[2], q[3])),
+                    )
+                }
+                _ => {
+                    let q = [p3(c, 0), p3(c, 1), p3(c, 2), p3(c, 3), p3(c, 4)];
+                    (
+                        oracle::insphere(q[0], q[1], q[2], q[3], q[4]),
+                        os(exact::insphere(q[0], q[1], q[2], q[3], q[4])),
+                    )
+                }
+            };
+            assert_eq!(o, *sign, "{name} line {index}: oracle");
+            assert_eq!(r, *sign, "{name} line {index}: exact::");
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Symmetries: swapping two arguments flips the sign; power-of-two scaling keeps it.
+
+fn rev(o: Ordering) -> Ordering {
+    o.reverse()
+}
+
+/// 2^k · x when that is exact both ways (no overflow, no lost subnormal bits).
+fn scaled_exactly<const D: usize, const N: usize>(pts: &[[f64; D]; N], k: i32) -> Option<[[f64; D]; N]> {
+    let s = 2f64.powi(k);
+    let out = pts.map(|p| p.map(|x| x * s));
+    let back = out.map(|p| p.map(|x| x / s));
+    (finite(&out) && back == *pts).then_some(out)
+}
+
+#[test]
+fn antisymmetry_and_scaling() {
+    let mut g = Gen::new(77);
+    for _ in 0..20_000 {
+        let [a, b, c] = case_orient2d(&mut g);
+        if finite(&[a, b, c]) {
+            let o = o2(pr::orient2d(a, b, c));
+            assert_eq!(o2(pr::orient2d(b, c, a)), o);
+            assert_eq!(o2(pr::orient2d(b, a, c)), rev(o));
+            assert_eq!(o2(pr::orient2d(a, c, b)), rev(o));
+            for k in [-700, -60, 60, 700] {
+                if let Some([a, b, c]) = scaled_exactly(&[a, b, c], k) {
+                    assert_eq!(o2(pr::orient2d(a, b, c)), o, "2^{k}");
+                }
+            }
+        }
+        let [a, b, c, d] = case_incircle(&mut g);
+        if finite(&[a, b, c, d]) {
+            let o = oc(pr::incircle(a, b, c, d));
+            assert_eq!(oc(pr::incircle(b, c, a, d)), o);
+            assert_eq!(oc(pr::incircle(b, a, c, d)), rev(o));
+            assert_eq!(oc(pr::incircle(d, b, c, a)), rev(o));
+            assert_eq!(oc(pr::incircle(a, b, d, c)), rev(o));
+            for k in [-300, 300] {
+                if let Some([a, b, c, d]) = scaled_exactly(&[a, b, c, d], k) {
+                    assert_eq!(oc(pr::incircle(a, b, c, d)), o, "2^{k}");
+                }
+            }
+        }
+        let [a, b, c, d] = case_orient3d(&mut g);
+        if finite(&[a, b, c, d]) {
+            let o = op(pr::orient3d(a, b, c, d));
+            assert_eq!(op(pr::orient3d(b, c, a, d)), o);
+            assert_eq!(op(pr::orient3d(b, a, c, d)), rev(o));
+            assert_eq!(op(pr::orient3d(a, b, d, c)), rev(o));
+            assert_eq!(op(pr::orient3d(d, b, c, a)), rev(o));
+            for k in [-400, 400] {
+                if let Some([a, b, c, d]) = scaled_exactly(&[a, b, c, d], k) {
+                    assert_eq!(op(pr::orient3d(a, b, c, d)), o, "2^{k}");
+                }
+            }
+        }
+        let [a, b, c, d, e] = case_insphere(&mut g);
+        if finite(&[a, b, c, d, e]) {
+            let o = os(pr::insphere(a, b, c, d, e));
+            assert_eq!(os(pr::insphere(b, c, a, d, e)), o);
+            assert_eq!(os(pr::insphere(b, a, c, d, e)), rev(o));
+            assert_eq!(os(pr::insphere(a, b, c, e, d)), rev(o));
+            assert_eq!(os(pr::insphere(e, b, c, d, a)), rev(o));
+            for k in [-200, 200] {
+                if let Some([a, b, c, d, e]) = scaled_exactly(&[a, b, c, d, e], k) {
+                    assert_eq!(os(pr::insphere(a, b, c, d, e)), o, "2^{k}");
+                }
+            }
+        }
+        let [a, b, c, d] = case_pair2(&mut g, 0);
+        if finite(&[a, b, c, d]) {
+            let o = o2(pr::cross_sign(a, b, c, d));
+            assert_eq!(o2(pr::cross_sign(c, d, a, b)), rev(o));
+            assert_eq!(o2(pr::cross_sign(b, a, c, d)), rev(o));
+            let l = pr::cmp_line_distance(a, b, c, d);
+            assert_eq!(pr::cmp_line_distance(a, b, d, c), rev(l));
+            assert_eq!(pr::cmp_line_distance(b, a, c, d), rev(l));
+            // det(a, b, c) vs det(a, b, d), each decided by orient2d: consistent when they differ.
+            let (oc_, od) = (o2(pr::orient2d(a, b, c)), o2(pr::orient2d(a, b, d)));
+            if oc_ != od {
+                assert_eq!(l, oc_.cmp(&od));
+            }
+        }
+        let [a, b, c, d] = case_pair2(&mut g, 1);
+        if finite(&[a, b, c, d]) {
+            let o = pr::dot_sign(a, b, c, d);
+            assert_eq!(pr::dot_sign(c, d, a, b), o);
+            assert_eq!(pr::dot_sign(b, a, c, d), rev(o));
+        }
+        let [a, b, c, d] = case_pair2(&mut g, 2);
+        if finite(&[a, b, c, d]) {
+            let o = pr::cmp_dist2(a, b, c, d);
+            assert_eq!(pr::cmp_dist2(b, a, d, c), o);
+            assert_eq!(pr::cmp_dist2(c, d, a, b), rev(o));
+        }
+        let [a, b, c, d] = case_dist3(&mut g);
+        if finite(&[a, b, c, d]) {
+            let o = pr::cmp_dist3(a, b, c, d);
+            assert_eq!(pr::cmp_dist3(b, a, d, c), o);
+            assert_eq!(pr::cmp_dist3(c, d, a, b), rev(o));
+        }
+        let [a, b, c, p, q] = case_plane_distance(&mut g);
+        if finite(&[a, b, c, p, q]) {
+            let o = pr::cmp_plane_distance(a, b, c, p, q);
+            assert_eq!(pr::cmp_plane_distance(a, b, c, q, p), rev(o));
+            assert_eq!(pr::cmp_plane_distance(b, a, c, p, q), rev(o));
+            assert_eq!(pr::cmp_plane_distance(b, c, a, p, q), o);
+            let (op_, oq) = (op(pr::orient3d(a, b, c, p)), op(pr::orient3d(a, b, c, q)));
+            if op_ != oq {
+                assert_eq!(o, op_.cmp(&oq));
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Where plain adaptive predicates (the `robust` crate) give the wrong sign, and we do not.
+
+#[test]
+fn underflow_defeats_plain_adaptive_orient2d() {
+    // Both products are about 1e-320, subnormal: they round to the same value and robust's
+    // error bound underflows to zero, so it reports "collinear". The exact determinant is
+    // x·(x + ulp) − x·x = x·ulp(x) > 0.
+    let x = 1e-160;
+    let (a, b, c) = ([0.0, 0.0], [x, x], [x, ulp_up(x)]);
+    let plain = robust::orient2d(rc(a), rc(b), rc(c));
+    assert_eq!(plain, 0.0, "robust is expected to miss this sign");
+    assert_eq!(oracle::orient2d(a, b, c), Ordering::Greater);
+    assert_eq!(pr::orient2d(a, b, c), Orientation::Ccw);
+}
+
+#[test]
+fn overflow_defeats_plain_adaptive_orient2d() {
+    // The products overflow to infinity; robust returns inf − inf = NaN, which has no sign.
+    let x = 1e300;
+    let (a, b, c) = ([x, x], [x, ulp_up(x)], [0.0, 0.0]);
+    let plain = robust::orient2d(rc(a), rc(b), rc(c));
+    assert!(plain.is_nan(), "robust is expected to overflow here, got {plain}");
+    assert_eq!(oracle::orient2d(a, b, c), Ordering::Greater);
+    assert_eq!(pr::orient2d(a, b, c), Orientation::Ccw);
+}
+
+#[test]
+fn underflow_defeats_plain_adaptive_incircle() {
+    // A tiny unit-circle configuration at 1e-90: degree-4 terms are far below the subnormals.
+    // d sits one ulp outside the circle through a, b, c.
+    let s = 1e-90;
+    let (a, b, c) = ([s, 0.0], [0.0, s], [-s, 0.0]);
+    let d = [0.0, -ulp_up(s)];
+    let plain = robust::incircle(rc(a), rc(b), rc(c), rc(d));
+    assert_eq!(oracle::incircle(a, b, c, d), Ordering::Less);
+    assert_ne!(plain.partial_cmp(&0.0), Some(Ordering::Less), "robust: {plain}");
+    assert_eq!(pr::incircle(a, b, c, d), CircleSide::Outside);
+}
+
+#[test]
+fn mixed_magnitudes_defeat_plain_adaptive_orient3d() {
+    // A plane through points near 1e200 and a query point 1e-200 off it.
+    let h = 1e200;
+    let (a, b, c) = ([h, 0.0, 0.0], [0.0, h, 0.0], [0.0, 0.0, 0.0]);
+    let d = [0.0, 0.0, 1e-200];
+    let plain = robust::orient3d(rc3(a), rc3(b), rc3(c), rc3(d));
+    assert_eq!(oracle::orient3d(a, b, c, d), Ordering::Less);
+    assert_ne!(plain.partial_cmp(&0.0), Some(Ordering::Less), "robust: {plain}");
+    assert_eq!(pr::orient3d(a, b, c, d), PlaneSide::Above);
+}
+
+fn ulp_up(x: f64) -> f64 {
+    gen::ulps(x, 1)
+}
+
+#[test]
+fn extreme_values_never_panic() {
+    // Subnormals, f64::MAX, signed zeros, and non-finite inputs (unspecified answer, no panic).
+    let vals = [
+        0.0,
+        -0.0,
+        5e-324,
+        -5e-324,
+        f64::MIN_POSITIVE,
+        f64::MAX,
+        -f64::MAX,
+        1.0,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+    let mut g = Gen::new(5);
+    for _ in 0..3000 {
+        let mut v = || g.pick(&vals);
+        let p2: [P2; 4] = std::array::from_fn(|_| [v(), v()]);
+        let p3: [P3; 5] = std::array::from_fn(|_| [v(), v(), v()]);
+        let r2 = pr::orient2d(p2[0], p2[1], p2[2]);
+        let r3 = pr::incircle(p2[0], p2[1], p2[2], p2[3]);
+        let r4 = pr::orient3d(p3[0], p3[1], p3[2], p3[3]);
+        let r5 = pr::insphere(p3[0], p3[1], p3[2], p3[3], p3[4]);
+        let d = [
+            pr::cross_sign(p2[0], p2[1], p2[2], p2[3]) as i32,
+            pr::dot_sign(p2[0], p2[1], p2[2], p2[3]) as i32,
+            pr::cmp_dist2(p2[0], p2[1], p2[2], p2[3]) as i32,
+            pr::cmp_dist3(p3[0], p3[1], p3[2], p3[3]) as i32,
+            pr::cmp_line_distance(p2[0], p2[1], p2[2], p2[3]) as i32,
+            pr::cmp_plane_distance(p3[0], p3[1], p3[2], p3[3], p3[4]) as i32,
+        ];
+        if finite(&p2) && finite(&p3) {
+            assert_eq!(o2(r2), oracle::orient2d(p2[0], p2[1], p2[2]));
+            assert_eq!(oc(r3), oracle::incircle(p2[0], p2[1], p2[2], p2[3]));
+            assert_eq!(op(r4), oracle::orient3d(p3[0], p3[1], p3[2], p3[3]));
+            assert_eq!(os(r5), oracle::insphere(p3[0], p3[1], p3[2], p3[3], p3[4]));
+            let want = [
+                oracle::cross(p2[0], p2[1], p2[2], p2[3]),
+                oracle::dot(p2[0], p2[1], p2[2], p2[3]),
+                oracle::dist(p2[0], p2[1], p2[2], p2[3]),
+                oracle::dist(p3[0], p3[1], p3[2], p3[3]),
+                oracle::line_distance(p2[0], p2[1], p2[2], p2[3]),
+                oracle::plane_distance(p3[0], p3[1], p3[2], p3[3], p3[4]),
+            ];
+            let got = d.map(|x| x.cmp(&0));
+            let want_signs = want.map(|o| (o as i32).cmp(&0));
+            // Orientation casts to 0/1/2, so compare the derived Ordering results only.
+            assert_eq!(&got[1..4], &want_signs[1..4]);
+            assert_eq!(&got[4..], &want_signs[4..]);
+            assert_eq!(o2(pr::cross_sign(p2[0], p2[1], p2[2], p2[3])), want[0]);
+        }
+    }
+}
