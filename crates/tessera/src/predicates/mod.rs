@@ -120,11 +120,17 @@ const ISP_A: f64 = (16.0 + 224.0 * EPS) * EPS;
 /// than a difference of products; see `cmp_dist2`).
 const DIST2_A: f64 = (6.0 + 64.0 * EPS) * EPS;
 const DIST3_A: f64 = (8.0 + 96.0 * EPS) * EPS;
-/// 2⁻¹⁰⁶⁸ = 64 · 2⁻¹⁰⁷⁴, 128 times the largest absolute error (2⁻¹⁰⁷⁵) of one product that
-/// underflows. The filters add a multiple of it to the relative bound (see the module docs).
-const TINY: f64 = f64::MIN_POSITIVE / (1u64 << 46) as f64;
-/// 2⁻¹⁰⁶⁴, the same for insphere, whose underflow error terms carry larger constant factors.
-const TINY5: f64 = f64::MIN_POSITIVE / (1u64 << 42) as f64;
+/// Absolute terms for products that underflow. One underflowing product errs by at most
+/// 2⁻¹⁰⁷⁵ in absolute value, and that error is later multiplied by at most the cofactor
+/// magnitude noted at each filter; the terms below exceed those sums by a wide margin while
+/// staying normal numbers (subnormal operands cost a hundred cycles on common CPUs).
+/// `ABS` covers circuits of a few products (orient2d and the derived 2D signs).
+const ABS: f64 = f64::MIN_POSITIVE * 4.0; // 2⁻¹⁰²⁰
+/// 2⁻⁹⁰⁰ and 2⁻¹²⁰: `(cofactor + 2⁻¹²⁰) · 2⁻⁹⁰⁰ ≥ cofactor · 2⁻⁹⁰⁰ + 2⁻¹⁰²⁰`, never subnormal.
+const ABS_SCALE: f64 = 1.0
+    / (TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100);
+const TWO_100: f64 = (1u128 << 100) as f64;
+const ABS_FLOOR: f64 = 1.0 / (1u128 << 120) as f64;
 
 /// The exact orientation of `a, b, c`: the sign of `(b − a) × (c − a)`.
 ///
@@ -148,7 +154,7 @@ pub fn orient2d(a: Point2, b: Point2, c: Point2) -> Orientation {
     let l = acx * bcy;
     let r = acy * bcx;
     let det = l - r;
-    let bound = CCW_A * (l.abs() + r.abs()) + TINY;
+    let bound = CCW_A * (l.abs() + r.abs()) + ABS;
     if det > bound {
         Orientation::Ccw
     } else if det < -bound {
@@ -210,7 +216,7 @@ pub fn incircle(a: Point2, b: Point2, c: Point2, d: Point2) -> CircleSide {
         + (adxbdy.abs() + bdxady.abs()) * clift;
     // An underflowed product is later multiplied by at most a lift (or a 2x2 minor, which is
     // bounded by a sum of lifts), hence the absolute term proportional to the lift sum.
-    let bound = ICC_A * permanent + (alift + blift + clift + 1.0) * TINY;
+    let bound = ICC_A * permanent + (alift + blift + clift + ABS_FLOOR) * ABS_SCALE;
     if det > bound {
         CircleSide::Inside
     } else if det < -bound {
@@ -271,7 +277,7 @@ pub fn orient3d(a: Point3, b: Point3, c: Point3, d: Point3) -> PlaneSide {
         + (cdxady.abs() + adxcdy.abs()) * bz
         + (adxbdy.abs() + bdxady.abs()) * cz;
     // An underflowed 2x2 product is later multiplied by one |z| difference.
-    let bound = O3D_A * permanent + (az + bz + cz + 1.0) * TINY;
+    let bound = O3D_A * permanent + (az + bz + cz + ABS_FLOOR) * ABS_SCALE;
     if det > bound {
         PlaneSide::Below
     } else if det < -bound {
@@ -367,7 +373,7 @@ pub fn insphere(a: Point3, b: Point3, c: Point3, d: Point3, e: Point3) -> Sphere
         + ((p_bc + p_cb) * az + (p_ca + p_ac) * bz + (p_ab + p_ba) * cz) * dlift;
     // Underflowed products are later multiplied by at most (sum |z|) * (sum of lifts).
     let lifts = alift + blift + clift + dlift;
-    let bound = ISP_A * permanent + ((az + bz + cz + dz + 1.0) * lifts + 1.0) * TINY5;
+    let bound = ISP_A * permanent + ((az + bz + cz + dz + 1.0) * lifts + ABS_FLOOR) * ABS_SCALE;
     if det > bound {
         SphereSide::Inside
     } else if det < -bound {
@@ -413,7 +419,7 @@ pub fn cross_sign(a: Point2, b: Point2, c: Point2, d: Point2) -> Orientation {
     let r = uy * vx;
     let det = l - r;
     // Same circuit as orient2d's filter (two rounded differences per product), same bound.
-    let bound = CCW_A * (l.abs() + r.abs()) + TINY;
+    let bound = CCW_A * (l.abs() + r.abs()) + ABS;
     if det > bound {
         Orientation::Ccw
     } else if det < -bound {
@@ -444,7 +450,7 @@ pub fn dot_sign(a: Point2, b: Point2, c: Point2, d: Point2) -> Ordering {
     let l = ux * vx;
     let r = uy * vy;
     let det = l + r;
-    let bound = CCW_A * (l.abs() + r.abs()) + TINY;
+    let bound = CCW_A * (l.abs() + r.abs()) + ABS;
     if det > bound {
         Ordering::Greater
     } else if det < -bound {
@@ -475,7 +481,7 @@ pub fn cmp_dist2(a: Point2, b: Point2, c: Point2, d: Point2) -> Ordering {
     let det = l - r;
     // Each side has relative error below 4u (difference, square, sum), the final difference
     // adds u: below 5u of the permanent l + r, and DIST2_A leaves room for second-order terms.
-    let bound = DIST2_A * (l + r) + TINY;
+    let bound = DIST2_A * (l + r) + ABS;
     if det > bound {
         Ordering::Greater
     } else if det < -bound {
@@ -507,7 +513,7 @@ pub fn cmp_dist3(a: Point3, b: Point3, c: Point3, d: Point3) -> Ordering {
     let l = x1 * x1 + y1 * y1 + z1 * z1;
     let r = x2 * x2 + y2 * y2 + z2 * z2;
     let det = l - r;
-    let bound = DIST3_A * (l + r) + TINY;
+    let bound = DIST3_A * (l + r) + ABS;
     if det > bound {
         Ordering::Greater
     } else if det < -bound {
@@ -583,7 +589,7 @@ pub fn cmp_plane_distance(a: Point3, b: Point3, c: Point3, p: Point3, q: Point3)
     let permanent = (uxvy.abs() + vxuy.abs()) * wza
         + (vxwy.abs() + wxvy.abs()) * uza
         + (wxuy.abs() + uxwy.abs()) * vza;
-    let bound = O3D_A * permanent + (uza + vza + wza + 1.0) * TINY;
+    let bound = O3D_A * permanent + (uza + vza + wza + ABS_FLOOR) * ABS_SCALE;
     if det > bound {
         Ordering::Greater
     } else if det < -bound {

@@ -1005,3 +1005,186 @@ fn extreme_values_never_panic() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// A hand-run speed table (no timing assertions):
+// `cargo test --release -p tessera --test all predicates_speed -- --ignored --nocapture`
+
+fn time_per_call<T, R>(inputs: &[T], mut f: impl FnMut(&T) -> R) -> f64 {
+    time_calls(inputs, 2_000_000, &mut f)
+}
+
+fn time_calls<T, R>(inputs: &[T], calls: usize, mut f: impl FnMut(&T) -> R) -> f64 {
+    let rounds = (calls / inputs.len()).max(1);
+    // One warm-up pass, then the measured passes.
+    for x in inputs {
+        std::hint::black_box(f(std::hint::black_box(x)));
+    }
+    let start = std::time::Instant::now();
+    for _ in 0..rounds {
+        for x in inputs {
+            std::hint::black_box(f(std::hint::black_box(x)));
+        }
+    }
+    start.elapsed().as_secs_f64() * 1e9 / (rounds * inputs.len()) as f64
+}
+
+#[test]
+#[ignore]
+fn predicates_speed() {
+    let mut g = Gen::new(99);
+    let n = 4096;
+    let r2: Vec<[P2; 4]> = (0..n).map(|_| std::array::from_fn(|_| g.point())).collect();
+    let r3: Vec<[P3; 5]> = (0..n).map(|_| std::array::from_fn(|_| g.point())).collect();
+    // Exactly degenerate integer configurations: the filter always fails.
+    let d2: Vec<[P2; 4]> = (0..n)
+        .map(|_| {
+            let (a, u) = (g.int_point::<2>(50), g.int_point::<2>(20));
+            [a, comb(a, &[(g.int(9), u)]), comb(a, &[(g.int(9), u)]), g.int_point(50)]
+        })
+        .collect();
+    let d3: Vec<[P3; 5]> = (0..n)
+        .map(|_| {
+            let (a, u, v) = (g.int_point::<3>(50), g.int_point::<3>(20), g.int_point::<3>(20));
+            let mut t = || [(g.int(9), u), (g.int(9), v)];
+            [a, comb(a, &t()), comb(a, &t()), comb(a, &t()), g.int_point(50)]
+        })
+        .collect();
+    let c2: Vec<[P2; 4]> = (0..n)
+        .map(|_| {
+            let q = circle65();
+            let o = g.int_point::<2>(10);
+            std::array::from_fn(|_| {
+                let p = g.pick(&q);
+                [p[0] + o[0], p[1] + o[1]]
+            })
+        })
+        .collect();
+    let s3: Vec<[P3; 5]> = (0..n)
+        .map(|_| {
+            let q = sphere9();
+            std::array::from_fn(|_| g.pick(&q))
+        })
+        .collect();
+    // Mixed magnitudes (1e-300 with 1e300): the big-number stage.
+    let m2: Vec<[P2; 4]> = (0..256)
+        .map(|_| [[1e-300, 2e-300], [1e300, 1e300], [2e300, 2e300], [3e-300, 1e-300]])
+        .collect();
+
+    println!("ns per call            tessera   robust   plain-f64");
+    let row = |name: &str, ours: f64, theirs: f64, plain: f64| {
+        println!("{name:<22} {ours:>7.2} {theirs:>8.2} {plain:>10.2}");
+    };
+    row(
+        "orient2d random",
+        time_per_call(&r2, |p| pr::orient2d(p[0], p[1], p[2])),
+        time_per_call(&r2, |p| robust::orient2d(rc(p[0]), rc(p[1]), rc(p[2]))),
+        time_per_call(&r2, |p| {
+            (p[0][0] - p[2][0]) * (p[1][1] - p[2][1]) - (p[0][1] - p[2][1]) * (p[1][0] - p[2][0])
+        }),
+    );
+    row(
+        "orient2d collinear",
+        time_per_call(&d2, |p| pr::orient2d(p[0], p[1], p[2])),
+        time_per_call(&d2, |p| robust::orient2d(rc(p[0]), rc(p[1]), rc(p[2]))),
+        f64::NAN,
+    );
+    row(
+        "incircle random",
+        time_per_call(&r2, |p| pr::incircle(p[0], p[1], p[2], p[3])),
+        time_per_call(&r2, |p| {
+            robust::incircle(rc(p[0]), rc(p[1]), rc(p[2]), rc(p[3]))
+        }),
+        f64::NAN,
+    );
+    row(
+        "incircle cocircular",
+        time_per_call(&c2, |p| pr::incircle(p[0], p[1], p[2], p[3])),
+        time_per_call(&c2, |p| {
+            robust::incircle(rc(p[0]), rc(p[1]), rc(p[2]), rc(p[3]))
+        }),
+        f64::NAN,
+    );
+    row(
+        "orient3d random",
+        time_per_call(&r3, |p| pr::orient3d(p[0], p[1], p[2], p[3])),
+        time_per_call(&r3, |p| {
+            robust::orient3d(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[3]))
+        }),
+        f64::NAN,
+    );
+    row(
+        "orient3d coplanar",
+        time_per_call(&d3, |p| pr::orient3d(p[0], p[1], p[2], p[3])),
+        time_per_call(&d3, |p| {
+            robust::orient3d(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[3]))
+        }),
+        f64::NAN,
+    );
+    row(
+        "insphere random",
+        time_per_call(&r3, |p| pr::insphere(p[0], p[1], p[2], p[3], p[4])),
+        time_per_call(&r3, |p| {
+            robust::insphere(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[3]), rc3(p[4]))
+        }),
+        f64::NAN,
+    );
+    row(
+        "insphere cospherical",
+        time_per_call(&s3, |p| pr::insphere(p[0], p[1], p[2], p[3], p[4])),
+        time_per_call(&s3, |p| {
+            robust::insphere(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[3]), rc3(p[4]))
+        }),
+        f64::NAN,
+    );
+    row(
+        "cross_sign random",
+        time_per_call(&r2, |p| pr::cross_sign(p[0], p[1], p[2], p[3])),
+        f64::NAN,
+        f64::NAN,
+    );
+    row(
+        "cross_sign parallel",
+        time_per_call(&d2, |p| pr::cross_sign(p[0], p[1], p[1], p[2])),
+        f64::NAN,
+        f64::NAN,
+    );
+    row(
+        "cmp_dist2 random",
+        time_per_call(&r2, |p| pr::cmp_dist2(p[0], p[1], p[2], p[3])),
+        f64::NAN,
+        f64::NAN,
+    );
+    row(
+        "cmp_line_dist random",
+        time_per_call(&r2, |p| pr::cmp_line_distance(p[0], p[1], p[2], p[3])),
+        f64::NAN,
+        f64::NAN,
+    );
+    row(
+        "cmp_plane_dist random",
+        time_per_call(&r3, |p| pr::cmp_plane_distance(p[0], p[1], p[2], p[3], p[4])),
+        f64::NAN,
+        f64::NAN,
+    );
+    row(
+        "cmp_plane_dist equal",
+        time_per_call(&d3, |p| pr::cmp_plane_distance(p[0], p[1], p[2], p[3], p[3])),
+        f64::NAN,
+        f64::NAN,
+    );
+    row(
+        "orient2d 1e-300/1e300",
+        time_calls(&m2, 100_000, |p| pr::orient2d(p[0], p[1], p[2])),
+        time_calls(&m2, 100_000, |p| robust::orient2d(rc(p[0]), rc(p[1]), rc(p[2]))),
+        f64::NAN,
+    );
+    row(
+        "incircle 1e-300/1e300",
+        time_calls(&m2, 5000, |p| pr::incircle(p[0], p[1], p[2], p[3])),
+        time_calls(&m2, 5000, |p| {
+            robust::incircle(rc(p[0]), rc(p[1]), rc(p[2]), rc(p[3]))
+        }),
+        f64::NAN,
+    );
+}
