@@ -127,8 +127,8 @@ const DIST3_A: f64 = (8.0 + 96.0 * EPS) * EPS;
 /// `ABS` covers circuits of a few products (orient2d and the derived 2D signs).
 const ABS: f64 = f64::MIN_POSITIVE * 4.0; // 2⁻¹⁰²⁰
 /// 2⁻⁹⁰⁰ and 2⁻¹²⁰: `(cofactor + 2⁻¹²⁰) · 2⁻⁹⁰⁰ ≥ cofactor · 2⁻⁹⁰⁰ + 2⁻¹⁰²⁰`, never subnormal.
-const ABS_SCALE: f64 = 1.0
-    / (TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100);
+const ABS_SCALE: f64 =
+    1.0 / (TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100 * TWO_100);
 const TWO_100: f64 = (1u128 << 100) as f64;
 const ABS_FLOOR: f64 = 1.0 / (1u128 << 120) as f64;
 

@@ -133,7 +133,10 @@ fn case_orient3d(g: &mut Gen) -> [P3; 4] {
     match g.family() {
         0 => {
             let (a, b, c) = (g.point(), g.point(), g.point());
-            let d = comb(a, &[(2.0 * g.unit(), sub(b, a)), (2.0 * g.unit(), sub(c, a))]);
+            let d = comb(
+                a,
+                &[(2.0 * g.unit(), sub(b, a)), (2.0 * g.unit(), sub(c, a))],
+            );
             let mut p = [a, b, c, d];
             g.finish(&mut p);
             p
@@ -323,7 +326,11 @@ fn case_dist3(g: &mut Gen) -> [P3; 4] {
         }
         1 => {
             // Permuting and negating coordinates keeps the length exactly.
-            let (a, c, u) = (g.int_point::<3>(50), g.int_point::<3>(50), g.int_point::<3>(20));
+            let (a, c, u) = (
+                g.int_point::<3>(50),
+                g.int_point::<3>(50),
+                g.int_point::<3>(20),
+            );
             let mut v = u;
             v.rotate_left(g.rng.below(3) as usize);
             v[0] = -v[0];
@@ -333,7 +340,11 @@ fn case_dist3(g: &mut Gen) -> [P3; 4] {
         }
         2 => std::array::from_fn(|_| g.mixed_point()),
         3 => {
-            let (a, b, c) = (g.mixed_point::<3>(), g.mixed_point::<3>(), g.mixed_point::<3>());
+            let (a, b, c) = (
+                g.mixed_point::<3>(),
+                g.mixed_point::<3>(),
+                g.mixed_point::<3>(),
+            );
             let mut v = sub(b, a);
             v.rotate_left(1);
             let mut p = [a, b, c, comb(c, &[(1.0, v)])];
@@ -357,7 +368,10 @@ fn case_plane_distance(g: &mut Gen) -> [P3; 5] {
     match g.family() {
         0 => {
             let (a, b, c, p) = (g.point(), g.point(), g.point(), g.point());
-            let q = comb(p, &[(2.0 * g.unit(), sub(b, a)), (2.0 * g.unit(), sub(c, a))]);
+            let q = comb(
+                p,
+                &[(2.0 * g.unit(), sub(b, a)), (2.0 * g.unit(), sub(c, a))],
+            );
             let mut x = [a, b, c, p, q];
             g.finish(&mut x);
             x
@@ -399,7 +413,13 @@ fn case_plane_distance(g: &mut Gen) -> [P3; 5] {
             std::array::from_fn(|_| t.apply(g.point()))
         }
         _ => {
-            let mut x = [g.point(), g.point(), g.mixed_point(), g.point(), g.int_point(3)];
+            let mut x = [
+                g.point(),
+                g.point(),
+                g.mixed_point(),
+                g.point(),
+                g.int_point(3),
+            ];
             g.duplicate(&mut x);
             x
         }
@@ -415,9 +435,7 @@ fn finite<const D: usize>(pts: &[[f64; D]]) -> bool {
 
 /// Runs `n` cases; returns how many were [negative, zero, positive].
 fn run<const D: usize, const N: usize>(
-    name: &str,
-    n: usize,
-    seed: u64,
+    (name, n, seed): (&str, usize, u64),
     case: impl Fn(&mut Gen) -> [[f64; D]; N],
     fast: impl Fn(&[[f64; D]; N]) -> Ordering,
     reference: impl Fn(&[[f64; D]; N]) -> Ordering,
@@ -444,12 +462,16 @@ fn run<const D: usize, const N: usize>(
         }
         done += 1;
     }
-    println!(
-        "{name}: {n} cases, signs [-, 0, +] = {counts:?}; baseline wrong on {baseline_wrong}"
-    );
+    println!("{name}: {n} cases, signs [-, 0, +] = {counts:?}; baseline wrong on {baseline_wrong}");
     // The generators must really produce the hard cases: degenerate answers and both signs.
-    assert!(counts[1] * 20 >= n, "{name}: too few degenerate cases {counts:?}");
-    assert!(counts[0] * 10 >= n && counts[2] * 10 >= n, "{name}: {counts:?}");
+    assert!(
+        counts[1] * 20 >= n,
+        "{name}: too few degenerate cases {counts:?}"
+    );
+    assert!(
+        counts[0] * 10 >= n && counts[2] * 10 >= n,
+        "{name}: {counts:?}"
+    );
     counts
 }
 
@@ -471,9 +493,7 @@ fn naive_dist<const D: usize>(a: [f64; D], b: [f64; D]) -> f64 {
 
 fn orient2d_all(n: usize, seed: u64) {
     run(
-        "orient2d",
-        n,
-        seed,
+        ("orient2d", n, seed),
         case_orient2d,
         |p| o2(pr::orient2d(p[0], p[1], p[2])),
         |p| o2(exact::orient2d(p[0], p[1], p[2])),
@@ -484,9 +504,7 @@ fn orient2d_all(n: usize, seed: u64) {
 
 fn incircle_all(n: usize, seed: u64) {
     run(
-        "incircle",
-        n,
-        seed,
+        ("incircle", n, seed),
         case_incircle,
         |p| oc(pr::incircle(p[0], p[1], p[2], p[3])),
         |p| oc(exact::incircle(p[0], p[1], p[2], p[3])),
@@ -497,9 +515,7 @@ fn incircle_all(n: usize, seed: u64) {
 
 fn orient3d_all(n: usize, seed: u64) {
     run(
-        "orient3d",
-        n,
-        seed,
+        ("orient3d", n, seed),
         case_orient3d,
         |p| op(pr::orient3d(p[0], p[1], p[2], p[3])),
         |p| op(exact::orient3d(p[0], p[1], p[2], p[3])),
@@ -510,9 +526,7 @@ fn orient3d_all(n: usize, seed: u64) {
 
 fn insphere_all(n: usize, seed: u64) {
     run(
-        "insphere",
-        n,
-        seed,
+        ("insphere", n, seed),
         case_insphere,
         |p| os(pr::insphere(p[0], p[1], p[2], p[3], p[4])),
         |p| os(exact::insphere(p[0], p[1], p[2], p[3], p[4])),
@@ -523,9 +537,7 @@ fn insphere_all(n: usize, seed: u64) {
 
 fn cross_all(n: usize, seed: u64) {
     run(
-        "cross_sign",
-        n,
-        seed,
+        ("cross_sign", n, seed),
         |g| case_pair2(g, 0),
         |p| o2(pr::cross_sign(p[0], p[1], p[2], p[3])),
         |p| o2(exact::cross_sign(p[0], p[1], p[2], p[3])),
@@ -536,9 +548,7 @@ fn cross_all(n: usize, seed: u64) {
 
 fn dot_all(n: usize, seed: u64) {
     run(
-        "dot_sign",
-        n,
-        seed,
+        ("dot_sign", n, seed),
         |g| case_pair2(g, 1),
         |p| pr::dot_sign(p[0], p[1], p[2], p[3]),
         |p| exact::dot_sign(p[0], p[1], p[2], p[3]),
@@ -549,9 +559,7 @@ fn dot_all(n: usize, seed: u64) {
 
 fn dist2_all(n: usize, seed: u64) {
     run(
-        "cmp_dist2",
-        n,
-        seed,
+        ("cmp_dist2", n, seed),
         |g| case_pair2(g, 2),
         |p| pr::cmp_dist2(p[0], p[1], p[2], p[3]),
         |p| exact::cmp_dist2(p[0], p[1], p[2], p[3]),
@@ -562,9 +570,7 @@ fn dist2_all(n: usize, seed: u64) {
 
 fn dist3_all(n: usize, seed: u64) {
     run(
-        "cmp_dist3",
-        n,
-        seed,
+        ("cmp_dist3", n, seed),
         case_dist3,
         |p| pr::cmp_dist3(p[0], p[1], p[2], p[3]),
         |p| exact::cmp_dist3(p[0], p[1], p[2], p[3]),
@@ -576,27 +582,29 @@ fn dist3_all(n: usize, seed: u64) {
 fn line_distance_all(n: usize, seed: u64) {
     // p, q with q − p nearly parallel to b − a: reuse the parallel-pair generator (c, d = p, q).
     run(
-        "cmp_line_distance",
-        n,
-        seed,
+        ("cmp_line_distance", n, seed),
         |g| case_pair2(g, 0),
         |p| pr::cmp_line_distance(p[0], p[1], p[2], p[3]),
         |p| exact::cmp_line_distance(p[0], p[1], p[2], p[3]),
         |p| oracle::line_distance(p[0], p[1], p[2], p[3]),
-        |p| robust::orient2d(rc(p[0]), rc(p[1]), rc(p[2])) - robust::orient2d(rc(p[0]), rc(p[1]), rc(p[3])),
+        |p| {
+            robust::orient2d(rc(p[0]), rc(p[1]), rc(p[2]))
+                - robust::orient2d(rc(p[0]), rc(p[1]), rc(p[3]))
+        },
     );
 }
 
 fn plane_distance_all(n: usize, seed: u64) {
     run(
-        "cmp_plane_distance",
-        n,
-        seed,
+        ("cmp_plane_distance", n, seed),
         case_plane_distance,
         |p| pr::cmp_plane_distance(p[0], p[1], p[2], p[3], p[4]),
         |p| exact::cmp_plane_distance(p[0], p[1], p[2], p[3], p[4]),
         |p| oracle::plane_distance(p[0], p[1], p[2], p[3], p[4]),
-        |p| robust::orient3d(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[3])) - robust::orient3d(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[4])),
+        |p| {
+            robust::orient3d(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[3]))
+                - robust::orient3d(rc3(p[0]), rc3(p[1]), rc3(p[2]), rc3(p[4]))
+        },
     );
 }
 
@@ -720,7 +728,12 @@ fn fixtures_orient2d() {
 #[test]
 fn fixtures_incircle() {
     check_fixture("incircle", 8, |c| {
-        oc(pr::incircle([c[0], c[1]], [c[2], c[3]], [c[4], c[5]], [c[6], c[7]]))
+        oc(pr::incircle(
+            [c[0], c[1]],
+            [c[2], c[3]],
+            [c[4], c[5]],
+            [c[6], c[7]],
+        ))
     });
 }
 
@@ -745,7 +758,12 @@ fn fixtures_agree_with_oracle_and_reference() {
     // The fixtures' signs are themselves checked against the independent oracle, and the
     // big-number reference answers them too.
     let p3 = |c: &[f64], i: usize| [c[3 * i], c[3 * i + 1], c[3 * i + 2]];
-    for (name, arity) in [("orient2d", 6), ("incircle", 8), ("orient3d", 12), ("insphere", 15)] {
+    for (name, arity) in [
+        ("orient2d", 6),
+        ("incircle", 8),
+        ("orient3d", 12),
+        ("insphere", 15),
+    ] {
         let Some(cases) = fixture(name) else { return };
         for (index, c, sign) in &cases {
             assert_eq!(c.len(), arity);
@@ -756,7 +774,10 @@ fn fixtures_agree_with_oracle_and_reference() {
                 }
                 "incircle" => {
                     let (a, b, d, e) = ([c[0], c[1]], [c[2], c[3]], [c[4], c[5]], [c[6], c[7]]);
-                    (oracle::incircle(a, b, d, e), oc(exact::incircle(a, b, d, e)))
+                    (
+                        oracle::incircle(a, b, d, e),
+                        oc(exact::incircle(a, b, d, e)),
+                    )
                 }
                 "orient3d" => {
                     let q = [p3(c, 0), p3(c, 1), p3(c, 2), p3(c, 3)];
@@ -787,7 +808,10 @@ fn rev(o: Ordering) -> Ordering {
 }
 
 /// 2^k · x when that is exact both ways (no overflow, no lost subnormal bits).
-fn scaled_exactly<const D: usize, const N: usize>(pts: &[[f64; D]; N], k: i32) -> Option<[[f64; D]; N]> {
+fn scaled_exactly<const D: usize, const N: usize>(
+    pts: &[[f64; D]; N],
+    k: i32,
+) -> Option<[[f64; D]; N]> {
     let s = 2f64.powi(k);
     let out = pts.map(|p| p.map(|x| x * s));
     let back = out.map(|p| p.map(|x| x / s));
@@ -917,7 +941,10 @@ fn overflow_defeats_plain_adaptive_orient2d() {
     let x = 1e300;
     let (a, b, c) = ([x, x], [x, ulp_up(x)], [0.0, 0.0]);
     let plain = robust::orient2d(rc(a), rc(b), rc(c));
-    assert!(plain.is_nan(), "robust is expected to overflow here, got {plain}");
+    assert!(
+        plain.is_nan(),
+        "robust is expected to overflow here, got {plain}"
+    );
     assert_eq!(oracle::orient2d(a, b, c), Ordering::Greater);
     assert_eq!(pr::orient2d(a, b, c), Orientation::Ccw);
 }
@@ -931,7 +958,11 @@ fn underflow_defeats_plain_adaptive_incircle() {
     let d = [0.0, -ulp_up(s)];
     let plain = robust::incircle(rc(a), rc(b), rc(c), rc(d));
     assert_eq!(oracle::incircle(a, b, c, d), Ordering::Less);
-    assert_ne!(plain.partial_cmp(&0.0), Some(Ordering::Less), "robust: {plain}");
+    assert_ne!(
+        plain.partial_cmp(&0.0),
+        Some(Ordering::Less),
+        "robust: {plain}"
+    );
     assert_eq!(pr::incircle(a, b, c, d), CircleSide::Outside);
 }
 
@@ -943,7 +974,11 @@ fn mixed_magnitudes_defeat_plain_adaptive_orient3d() {
     let d = [0.0, 0.0, 1e-200];
     let plain = robust::orient3d(rc3(a), rc3(b), rc3(c), rc3(d));
     assert_eq!(oracle::orient3d(a, b, c, d), Ordering::Less);
-    assert_ne!(plain.partial_cmp(&0.0), Some(Ordering::Less), "robust: {plain}");
+    assert_ne!(
+        plain.partial_cmp(&0.0),
+        Some(Ordering::Less),
+        "robust: {plain}"
+    );
     assert_eq!(pr::orient3d(a, b, c, d), PlaneSide::Above);
 }
 
@@ -1040,14 +1075,29 @@ fn predicates_speed() {
     let d2: Vec<[P2; 4]> = (0..n)
         .map(|_| {
             let (a, u) = (g.int_point::<2>(50), g.int_point::<2>(20));
-            [a, comb(a, &[(g.int(9), u)]), comb(a, &[(g.int(9), u)]), g.int_point(50)]
+            [
+                a,
+                comb(a, &[(g.int(9), u)]),
+                comb(a, &[(g.int(9), u)]),
+                g.int_point(50),
+            ]
         })
         .collect();
     let d3: Vec<[P3; 5]> = (0..n)
         .map(|_| {
-            let (a, u, v) = (g.int_point::<3>(50), g.int_point::<3>(20), g.int_point::<3>(20));
+            let (a, u, v) = (
+                g.int_point::<3>(50),
+                g.int_point::<3>(20),
+                g.int_point::<3>(20),
+            );
             let mut t = || [(g.int(9), u), (g.int(9), v)];
-            [a, comb(a, &t()), comb(a, &t()), comb(a, &t()), g.int_point(50)]
+            [
+                a,
+                comb(a, &t()),
+                comb(a, &t()),
+                comb(a, &t()),
+                g.int_point(50),
+            ]
         })
         .collect();
     let c2: Vec<[P2; 4]> = (0..n)
@@ -1068,7 +1118,14 @@ fn predicates_speed() {
         .collect();
     // Mixed magnitudes (1e-300 with 1e300): the big-number stage.
     let m2: Vec<[P2; 4]> = (0..256)
-        .map(|_| [[1e-300, 2e-300], [1e300, 1e300], [2e300, 2e300], [3e-300, 1e-300]])
+        .map(|_| {
+            [
+                [1e-300, 2e-300],
+                [1e300, 1e300],
+                [2e300, 2e300],
+                [3e-300, 1e-300],
+            ]
+        })
         .collect();
 
     println!("ns per call            tessera   robust   plain-f64");
@@ -1163,20 +1220,26 @@ fn predicates_speed() {
     );
     row(
         "cmp_plane_dist random",
-        time_per_call(&r3, |p| pr::cmp_plane_distance(p[0], p[1], p[2], p[3], p[4])),
+        time_per_call(&r3, |p| {
+            pr::cmp_plane_distance(p[0], p[1], p[2], p[3], p[4])
+        }),
         f64::NAN,
         f64::NAN,
     );
     row(
         "cmp_plane_dist equal",
-        time_per_call(&d3, |p| pr::cmp_plane_distance(p[0], p[1], p[2], p[3], p[3])),
+        time_per_call(&d3, |p| {
+            pr::cmp_plane_distance(p[0], p[1], p[2], p[3], p[3])
+        }),
         f64::NAN,
         f64::NAN,
     );
     row(
         "orient2d 1e-300/1e300",
         time_calls(&m2, 100_000, |p| pr::orient2d(p[0], p[1], p[2])),
-        time_calls(&m2, 100_000, |p| robust::orient2d(rc(p[0]), rc(p[1]), rc(p[2]))),
+        time_calls(&m2, 100_000, |p| {
+            robust::orient2d(rc(p[0]), rc(p[1]), rc(p[2]))
+        }),
         f64::NAN,
     );
     row(

@@ -11,11 +11,7 @@ pub const FAMILIES: u64 = 6;
 /// `x` moved by `k` representable doubles (staying finite).
 pub fn ulps(x: f64, k: i64) -> f64 {
     let bits = x.to_bits() as i64;
-    let ordered = if bits < 0 {
-        -(bits & i64::MAX)
-    } else {
-        bits
-    };
+    let ordered = if bits < 0 { -(bits & i64::MAX) } else { bits };
     let moved = ordered.saturating_add(k);
     let out = if moved < 0 {
         f64::from_bits(((-moved) as u64) | (1 << 63))
@@ -58,7 +54,9 @@ impl Transform {
 
 impl Gen {
     pub fn new(seed: u64) -> Self {
-        Gen { rng: Rng::new(seed) }
+        Gen {
+            rng: Rng::new(seed),
+        }
     }
 
     pub fn family(&mut self) -> u64 {

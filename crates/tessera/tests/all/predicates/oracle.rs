@@ -173,13 +173,7 @@ pub fn line_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2], q: [f64; 2]) -> Orde
 }
 
 /// orient3d-det(a, b, c, p) − orient3d-det(a, b, c, q), evaluated as two determinants.
-pub fn plane_distance(
-    a: [f64; 3],
-    b: [f64; 3],
-    c: [f64; 3],
-    p: [f64; 3],
-    q: [f64; 3],
-) -> Ordering {
+pub fn plane_distance(a: [f64; 3], b: [f64; 3], c: [f64; 3], p: [f64; 3], q: [f64; 3]) -> Ordering {
     let flat: Vec<f64> = [a, b, c, p, q].iter().flatten().copied().collect();
     let v = ints(&flat);
     let o3 = |d: usize| {
