@@ -22,7 +22,7 @@ struct Exp<const N: usize> {
     n: usize,
 }
 
-#[inline]
+#[inline(always)]
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let x = a + b;
     let bv = x - a;
@@ -30,7 +30,7 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (x, (a - av) + (b - bv))
 }
 
-#[inline]
+#[inline(always)]
 fn two_diff(a: f64, b: f64) -> (f64, f64) {
     let x = a - b;
     let bv = a - x;
@@ -38,7 +38,7 @@ fn two_diff(a: f64, b: f64) -> (f64, f64) {
     (x, (a - av) + (bv - b))
 }
 
-#[inline]
+#[inline(always)]
 fn split(a: f64) -> (f64, f64) {
     let c = SPLITTER * a;
     let big = c - a;
@@ -47,7 +47,7 @@ fn split(a: f64) -> (f64, f64) {
 }
 
 /// `a · b = x + y` exactly, with `b` already split.
-#[inline]
+#[inline(always)]
 fn two_product_presplit(a: f64, b: f64, bhi: f64, blo: f64) -> (f64, f64) {
     let x = a * b;
     let (ahi, alo) = split(a);
@@ -58,7 +58,7 @@ fn two_product_presplit(a: f64, b: f64, bhi: f64, blo: f64) -> (f64, f64) {
 }
 
 /// Pushes `v` unless it is zero (zero elimination).
-#[inline]
+#[inline(always)]
 fn push(out: &mut [f64], n: &mut usize, v: f64) {
     if v != 0.0 {
         out[*n] = v;
@@ -67,6 +67,7 @@ fn push(out: &mut [f64], n: &mut usize, v: f64) {
 }
 
 /// `e + f` into `out` (capacity at least `e.len() + f.len()`); returns the length.
+#[inline]
 fn sum_into(e: &[f64], f: &[f64], out: &mut [f64]) -> usize {
     // Merge by magnitude, then sweep with exact two-sums (Shewchuk's fast_expansion_sum with
     // Two_Sum in place of Fast_Two_Sum, which gives the same results and needs no ordering).
@@ -177,28 +178,95 @@ impl<const N: usize> Exp<N> {
     }
 }
 
+impl Exp<1> {
+    fn of(x: f64) -> Self {
+        Exp { c: [x], n: 1 }
+    }
+}
+
+type E1 = Exp<1>;
 type E2 = Exp<2>;
 
-fn cross_exact(ux: E2, uy: E2, vx: E2, vy: E2) -> Ordering {
-    let l: Exp<8> = ux.mul(&vy);
-    let r: Exp<8> = uy.mul(&vx);
-    l.sub::<8, 16>(&r).sign()
+/// `a − b` as a 2-component expansion, and whether it was exact in one double.
+fn diff_exp(a: f64, b: f64) -> (E2, bool) {
+    let e = E2::diff(a, b);
+    (e, e.n == 1)
+}
+
+// The polynomials below are written once as macros and instantiated twice: with one-component
+// differences when every coordinate difference is exact in a double (grids, integer data, the
+// common degenerate case) and with two-component differences otherwise. The capacities are
+// the literal bounds of each intermediate: a product of expansions of n and m components has
+// at most 2nm, a sum at most n + m.
+
+/// `x0·y1 − x1·y0` (`sub`) or `x0·y0 + x1·y1` (`add`) of expansions.
+macro_rules! two_by_two {
+    ($x0:expr, $y0:expr, $x1:expr, $y1:expr, $op:ident, $prod:literal, $sum:literal) => {{
+        let l: Exp<$prod> = $x0.mul(&$y0);
+        let r: Exp<$prod> = $x1.mul(&$y1);
+        let s: Exp<$sum> = l.$op(&r);
+        s
+    }};
+}
+
+/// |p|² for a vector of expansions of capacity `$c` (`$sq` = 2c², `$acc` ≥ 3·$sq).
+macro_rules! norm {
+    ($v:expr, $sq:literal, $acc:literal, $grow:literal) => {{
+        let mut acc: Exp<$acc> = Exp {
+            c: [0.0; $acc],
+            n: 1,
+        };
+        for x in $v.iter() {
+            let sq: Exp<$sq> = x.mul(x);
+            let next: Exp<$grow> = acc.add(&sq);
+            // A sum of at most three squares has at most 3·$sq ≤ $acc components.
+            acc.n = next.n;
+            acc.c[..next.n].copy_from_slice(next.comps());
+        }
+        acc
+    }};
+}
+
+/// det[u; v; w] for rows of expansions: w_z (u × v)_z + u_z (v × w)_z + v_z (w × u)_z.
+macro_rules! det3 {
+    ($u:expr, $v:expr, $w:expr, $prod:literal, $minor:literal, $term:literal, $two:literal, $three:literal) => {{
+        let (u, v, w) = (&$u, &$v, &$w);
+        let m_uv = two_by_two!(u[0], v[1], u[1], v[0], sub, $prod, $minor);
+        let m_vw = two_by_two!(v[0], w[1], v[1], w[0], sub, $prod, $minor);
+        let m_wu = two_by_two!(w[0], u[1], w[1], u[0], sub, $prod, $minor);
+        let t1: Exp<$term> = w[2].mul(&m_uv);
+        let t2: Exp<$term> = u[2].mul(&m_vw);
+        let t3: Exp<$term> = v[2].mul(&m_wu);
+        let t12: Exp<$two> = t1.add(&t2);
+        let all: Exp<$three> = t12.add(&t3);
+        all.sign()
+    }};
+}
+
+/// The differences `x[k] − y[k]`; `Ok` with one-double differences when all are exact.
+fn diffs<const K: usize>(pairs: [(f64, f64); K]) -> Result<[E1; K], [E2; K]> {
+    let full: [(E2, bool); K] = pairs.map(|(a, b)| diff_exp(a, b));
+    if full.iter().all(|d| d.1) {
+        Ok(full.map(|d| E1::of(d.0.c[0])))
+    } else {
+        Err(full.map(|d| d.0))
+    }
 }
 
 /// Exact sign of `(b − a) × (d − c)` beyond the filter.
-#[cold]
 #[inline(never)]
 pub(super) fn cross_slow(a: Point2, b: Point2, c: Point2, d: Point2) -> Ordering {
     match Window::find(&[a, b, c, d], 2) {
         Window::AllZero => Ordering::Equal,
         Window::Shift(s) => {
             let [a, b, c, d] = [a, b, c, d].map(|p| window::scale2(p, s));
-            cross_exact(
-                E2::diff(b[0], a[0]),
-                E2::diff(b[1], a[1]),
-                E2::diff(d[0], c[0]),
-                E2::diff(d[1], c[1]),
-            )
+            if let Some(o) = pair_checked(a, b, c, d, true) {
+                return o;
+            }
+            match diffs([(b[0], a[0]), (b[1], a[1]), (d[0], c[0]), (d[1], c[1])]) {
+                Ok([ux, uy, vx, vy]) => two_by_two!(ux, vy, uy, vx, sub, 2, 4).sign(),
+                Err([ux, uy, vx, vy]) => two_by_two!(ux, vy, uy, vx, sub, 8, 16).sign(),
+            }
         }
         Window::Outside => match exact::cross_sign(a, b, c, d) {
             super::Orientation::Ccw => Ordering::Greater,
@@ -209,64 +277,75 @@ pub(super) fn cross_slow(a: Point2, b: Point2, c: Point2, d: Point2) -> Ordering
 }
 
 /// Exact sign of `(b − a) · (d − c)` beyond the filter.
-#[cold]
 #[inline(never)]
 pub(super) fn dot_slow(a: Point2, b: Point2, c: Point2, d: Point2) -> Ordering {
     match Window::find(&[a, b, c, d], 2) {
         Window::AllZero => Ordering::Equal,
         Window::Shift(s) => {
             let [a, b, c, d] = [a, b, c, d].map(|p| window::scale2(p, s));
-            let l: Exp<8> = E2::diff(b[0], a[0]).mul(&E2::diff(d[0], c[0]));
-            let r: Exp<8> = E2::diff(b[1], a[1]).mul(&E2::diff(d[1], c[1]));
-            l.add::<8, 16>(&r).sign()
+            if let Some(o) = pair_checked(a, b, c, d, false) {
+                return o;
+            }
+            match diffs([(b[0], a[0]), (b[1], a[1]), (d[0], c[0]), (d[1], c[1])]) {
+                Ok([ux, uy, vx, vy]) => two_by_two!(ux, vx, uy, vy, add, 2, 4).sign(),
+                Err([ux, uy, vx, vy]) => two_by_two!(ux, vx, uy, vy, add, 8, 16).sign(),
+            }
         }
         Window::Outside => exact::dot_sign(a, b, c, d),
     }
 }
 
-fn norm2<const D: usize>(a: [f64; D], b: [f64; D]) -> Exp<24> {
-    let mut acc = Exp { c: [0.0; 24], n: 1 };
-    for k in 0..D {
-        let x = E2::diff(a[k], b[k]);
-        let sq: Exp<8> = x.mul(&x);
-        let next: Exp<32> = acc.add(&sq);
-        // A sum of D ≤ 3 squares of 2-component differences has at most 8·D components.
-        acc.n = next.n;
-        acc.c[..next.n].copy_from_slice(next.comps());
+/// |a − b|² − |c − d|² for points of dimension D ≤ 3 (inside the window).
+fn dist_diff<const D: usize>(a: [f64; D], b: [f64; D], c: [f64; D], d: [f64; D]) -> Ordering {
+    if let Some(o) = dist_checked(a, b, c, d) {
+        return o;
     }
-    acc
+    let l: [(f64, f64); D] = std::array::from_fn(|k| (a[k], b[k]));
+    let r: [(f64, f64); D] = std::array::from_fn(|k| (c[k], d[k]));
+    match (diffs(l), diffs(r)) {
+        (Ok(l), Ok(r)) => {
+            let (nl, nr) = (norm!(l, 2, 6, 8), norm!(r, 2, 6, 8));
+            nl.sub::<6, 12>(&nr).sign()
+        }
+        (l, r) => {
+            let widen = |x: Result<[E1; D], [E2; D]>| match x {
+                Ok(v) => v.map(|e| E2::diff(e.c[0], 0.0)),
+                Err(v) => v,
+            };
+            let (l, r) = (widen(l), widen(r));
+            let (nl, nr) = (norm!(l, 8, 24, 32), norm!(r, 8, 24, 32));
+            nl.sub::<24, 48>(&nr).sign()
+        }
+    }
 }
 
 /// Exact comparison of `|a − b|²` and `|c − d|²` beyond the filter.
-#[cold]
 #[inline(never)]
 pub(super) fn dist2_slow(a: Point2, b: Point2, c: Point2, d: Point2) -> Ordering {
     match Window::find(&[a, b, c, d], 2) {
         Window::AllZero => Ordering::Equal,
         Window::Shift(s) => {
             let [a, b, c, d] = [a, b, c, d].map(|p| window::scale2(p, s));
-            norm2(a, b).sub::<24, 48>(&norm2(c, d)).sign()
+            dist_diff(a, b, c, d)
         }
         Window::Outside => exact::cmp_dist2(a, b, c, d),
     }
 }
 
 /// Exact comparison of `|a − b|²` and `|c − d|²` (3D) beyond the filter.
-#[cold]
 #[inline(never)]
 pub(super) fn dist3_slow(a: Point3, b: Point3, c: Point3, d: Point3) -> Ordering {
     match Window::find(&[a, b, c, d], 2) {
         Window::AllZero => Ordering::Equal,
         Window::Shift(s) => {
             let [a, b, c, d] = [a, b, c, d].map(|p| window::scale3(p, s));
-            norm2(a, b).sub::<24, 48>(&norm2(c, d)).sign()
+            dist_diff(a, b, c, d)
         }
         Window::Outside => exact::cmp_dist3(a, b, c, d),
     }
 }
 
 /// Exact sign of `det[b − a; c − a; q − p]` beyond the filter.
-#[cold]
 #[inline(never)]
 pub(super) fn plane_distance_slow(
     a: Point3,
@@ -279,21 +358,194 @@ pub(super) fn plane_distance_slow(
         Window::AllZero => Ordering::Equal,
         Window::Shift(s) => {
             let [a, b, c, p, q] = [a, b, c, p, q].map(|x| window::scale3(x, s));
-            let u: [E2; 3] = std::array::from_fn(|k| E2::diff(b[k], a[k]));
-            let v: [E2; 3] = std::array::from_fn(|k| E2::diff(c[k], a[k]));
-            let w: [E2; 3] = std::array::from_fn(|k| E2::diff(q[k], p[k]));
-            // det[u; v; w] = w_z (u × v)_z + u_z (v × w)_z + v_z (w × u)_z.
-            let minor = |x: &[E2; 3], y: &[E2; 3]| -> Exp<16> {
-                let l: Exp<8> = x[0].mul(&y[1]);
-                let r: Exp<8> = x[1].mul(&y[0]);
-                l.sub(&r)
-            };
-            let t1: Exp<64> = w[2].mul(&minor(&u, &v));
-            let t2: Exp<64> = u[2].mul(&minor(&v, &w));
-            let t3: Exp<64> = v[2].mul(&minor(&w, &u));
-            let t12: Exp<128> = t1.add(&t2);
-            t12.add::<64, 192>(&t3).sign()
+            if let Some(o) = plane_distance_checked(a, b, c, p, q) {
+                return o;
+            }
+            let pairs = [
+                (b[0], a[0]),
+                (b[1], a[1]),
+                (b[2], a[2]),
+                (c[0], a[0]),
+                (c[1], a[1]),
+                (c[2], a[2]),
+                (q[0], p[0]),
+                (q[1], p[1]),
+                (q[2], p[2]),
+            ];
+            match diffs(pairs) {
+                Ok(x) => {
+                    let (u, v, w) = ([x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]);
+                    det3!(u, v, w, 2, 4, 8, 16, 24)
+                }
+                Err(x) => {
+                    let (u, v, w) = ([x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]);
+                    det3!(u, v, w, 8, 16, 64, 128, 192)
+                }
+            }
         }
         Window::Outside => exact::cmp_plane_distance(a, b, c, p, q),
     }
+}
+
+/// Evaluation in plain `f64` that checks every operation for exactness with error-free
+/// transformations. On data whose values have few significant bits (integer grids, exactly
+/// degenerate constructions) every operation is exact, the final value is the exact
+/// determinant, and its sign costs a few dozen flops and no data-dependent branches.
+/// Only valid inside the window (no overflow in Dekker's split, no underflow).
+pub(super) struct Checked {
+    exact: bool,
+}
+
+impl Checked {
+    pub(super) fn new() -> Self {
+        Checked { exact: true }
+    }
+
+    #[inline(always)]
+    pub(super) fn sub(&mut self, a: f64, b: f64) -> f64 {
+        let (x, y) = two_diff(a, b);
+        self.exact &= y == 0.0;
+        x
+    }
+
+    #[inline(always)]
+    pub(super) fn add(&mut self, a: f64, b: f64) -> f64 {
+        let (x, y) = two_sum(a, b);
+        self.exact &= y == 0.0;
+        x
+    }
+
+    #[inline(always)]
+    pub(super) fn mul(&mut self, a: f64, b: f64) -> f64 {
+        let (bhi, blo) = split(b);
+        let (x, y) = two_product_presplit(a, b, bhi, blo);
+        self.exact &= y == 0.0;
+        x
+    }
+
+    /// The exact sign of `v` if every operation so far was exact.
+    #[inline(always)]
+    pub(super) fn sign(&self, v: f64) -> Option<Ordering> {
+        if self.exact {
+            v.partial_cmp(&0.0)
+        } else {
+            None
+        }
+    }
+}
+
+/// The classic predicates for inputs already inside the window, when every operation of the
+/// plain evaluation happens to be exact (see [`Checked`]); `None` otherwise.
+pub(super) fn orient2d_checked(a: Point2, b: Point2, c: Point2) -> Option<Ordering> {
+    let mut k = Checked::new();
+    let (acx, acy) = (k.sub(a[0], c[0]), k.sub(a[1], c[1]));
+    let (bcx, bcy) = (k.sub(b[0], c[0]), k.sub(b[1], c[1]));
+    let (l, r) = (k.mul(acx, bcy), k.mul(acy, bcx));
+    let det = k.sub(l, r);
+    k.sign(det)
+}
+
+/// See [`orient2d_checked`]; rows `[p − d, |p − d|²]`.
+pub(super) fn incircle_checked(a: Point2, b: Point2, c: Point2, d: Point2) -> Option<Ordering> {
+    let mut k = Checked::new();
+    let [ax, ay, bx, by, cx, cy] = [
+        (a[0], d[0]),
+        (a[1], d[1]),
+        (b[0], d[0]),
+        (b[1], d[1]),
+        (c[0], d[0]),
+        (c[1], d[1]),
+    ]
+    .map(|(p, q)| k.sub(p, q));
+    let mut lift = |x: f64, y: f64| {
+        let (xx, yy) = (k.mul(x, x), k.mul(y, y));
+        k.add(xx, yy)
+    };
+    let (la, lb, lc) = (lift(ax, ay), lift(bx, by), lift(cx, cy));
+    let mut minor = |x0: f64, y1: f64, x1: f64, y0: f64| {
+        let (p, q) = (k.mul(x0, y1), k.mul(x1, y0));
+        k.sub(p, q)
+    };
+    let (mbc, mca, mab) = (
+        minor(bx, cy, cx, by),
+        minor(cx, ay, ax, cy),
+        minor(ax, by, bx, ay),
+    );
+    let (t1, t2, t3) = (k.mul(la, mbc), k.mul(lb, mca), k.mul(lc, mab));
+    let t12 = k.add(t1, t2);
+    let det = k.add(t12, t3);
+    k.sign(det)
+}
+
+/// `det[u; v; w]` in checked arithmetic.
+fn det3_checked(k: &mut Checked, u: [f64; 3], v: [f64; 3], w: [f64; 3]) -> f64 {
+    let mut minor = |x: [f64; 3], y: [f64; 3]| {
+        let (p, q) = (k.mul(x[0], y[1]), k.mul(x[1], y[0]));
+        k.sub(p, q)
+    };
+    let (m_uv, m_vw, m_wu) = (minor(u, v), minor(v, w), minor(w, u));
+    let (t1, t2, t3) = (k.mul(w[2], m_uv), k.mul(u[2], m_vw), k.mul(v[2], m_wu));
+    let t12 = k.add(t1, t2);
+    k.add(t12, t3)
+}
+
+/// See [`orient2d_checked`]; `det[a − d; b − d; c − d]`.
+pub(super) fn orient3d_checked(a: Point3, b: Point3, c: Point3, d: Point3) -> Option<Ordering> {
+    let mut k = Checked::new();
+    let mut row = |p: Point3| [k.sub(p[0], d[0]), k.sub(p[1], d[1]), k.sub(p[2], d[2])];
+    let (u, v, w) = (row(a), row(b), row(c));
+    let det = det3_checked(&mut k, u, v, w);
+    k.sign(det)
+}
+
+/// `det[b − a; c − a; q − p]` (see `cmp_plane_distance`) in checked arithmetic.
+fn plane_distance_checked(
+    a: Point3,
+    b: Point3,
+    c: Point3,
+    p: Point3,
+    q: Point3,
+) -> Option<Ordering> {
+    let mut k = Checked::new();
+    let mut row = |x: Point3, y: Point3| [k.sub(x[0], y[0]), k.sub(x[1], y[1]), k.sub(x[2], y[2])];
+    let (u, v, w) = (row(b, a), row(c, a), row(q, p));
+    let det = det3_checked(&mut k, u, v, w);
+    k.sign(det)
+}
+
+/// `(b − a) × (d − c)` (`cross`) or `(b − a) · (d − c)` in checked arithmetic.
+fn pair_checked(a: Point2, b: Point2, c: Point2, d: Point2, cross: bool) -> Option<Ordering> {
+    let mut k = Checked::new();
+    let (ux, uy) = (k.sub(b[0], a[0]), k.sub(b[1], a[1]));
+    let (vx, vy) = (k.sub(d[0], c[0]), k.sub(d[1], c[1]));
+    let det = if cross {
+        let (l, r) = (k.mul(ux, vy), k.mul(uy, vx));
+        k.sub(l, r)
+    } else {
+        let (l, r) = (k.mul(ux, vx), k.mul(uy, vy));
+        k.add(l, r)
+    };
+    k.sign(det)
+}
+
+/// `|a − b|² − |c − d|²` in checked arithmetic.
+fn dist_checked<const D: usize>(
+    a: [f64; D],
+    b: [f64; D],
+    c: [f64; D],
+    d: [f64; D],
+) -> Option<Ordering> {
+    let mut k = Checked::new();
+    let mut norm = |p: [f64; D], q: [f64; D]| {
+        let mut acc = 0.0;
+        for i in 0..D {
+            let t = k.sub(p[i], q[i]);
+            let sq = k.mul(t, t);
+            acc = k.add(acc, sq);
+        }
+        acc
+    };
+    let (l, r) = (norm(a, b), norm(c, d));
+    let det = k.sub(l, r);
+    k.sign(det)
 }

@@ -164,15 +164,15 @@ pub fn orient2d(a: Point2, b: Point2, c: Point2) -> Orientation {
     }
 }
 
-#[cold]
 #[inline(never)]
 fn orient2d_slow(a: Point2, b: Point2, c: Point2) -> Orientation {
     match Window::find(&[a, b, c], 2) {
         Window::AllZero => Orientation::Collinear,
         Window::Shift(s) => {
             let [a, b, c] = [a, b, c].map(|p| window::scale2(p, s));
-            let v = robust::orient2d(coord(a), coord(b), coord(c));
-            to_orientation(sign(v))
+            let o = expansion::orient2d_checked(a, b, c)
+                .unwrap_or_else(|| sign(robust::orient2d(coord(a), coord(b), coord(c))));
+            to_orientation(o)
         }
         Window::Outside => exact::orient2d(a, b, c),
     }
@@ -226,15 +226,15 @@ pub fn incircle(a: Point2, b: Point2, c: Point2, d: Point2) -> CircleSide {
     }
 }
 
-#[cold]
 #[inline(never)]
 fn incircle_slow(a: Point2, b: Point2, c: Point2, d: Point2) -> CircleSide {
     match Window::find(&[a, b, c, d], 4) {
         Window::AllZero => CircleSide::On,
         Window::Shift(s) => {
             let [a, b, c, d] = [a, b, c, d].map(|p| window::scale2(p, s));
-            let v = robust::incircle(coord(a), coord(b), coord(c), coord(d));
-            to_circle(sign(v))
+            let o = expansion::incircle_checked(a, b, c, d)
+                .unwrap_or_else(|| sign(robust::incircle(coord(a), coord(b), coord(c), coord(d))));
+            to_circle(o)
         }
         Window::Outside => exact::incircle(a, b, c, d),
     }
@@ -287,15 +287,16 @@ pub fn orient3d(a: Point3, b: Point3, c: Point3, d: Point3) -> PlaneSide {
     }
 }
 
-#[cold]
 #[inline(never)]
 fn orient3d_slow(a: Point3, b: Point3, c: Point3, d: Point3) -> PlaneSide {
     match Window::find(&[a, b, c, d], 3) {
         Window::AllZero => PlaneSide::On,
         Window::Shift(s) => {
             let [a, b, c, d] = [a, b, c, d].map(|p| window::scale3(p, s));
-            let v = robust::orient3d(coord3(a), coord3(b), coord3(c), coord3(d));
-            to_plane(sign(v))
+            let o = expansion::orient3d_checked(a, b, c, d).unwrap_or_else(|| {
+                sign(robust::orient3d(coord3(a), coord3(b), coord3(c), coord3(d)))
+            });
+            to_plane(o)
         }
         Window::Outside => exact::orient3d(a, b, c, d),
     }
@@ -383,7 +384,6 @@ pub fn insphere(a: Point3, b: Point3, c: Point3, d: Point3, e: Point3) -> Sphere
     }
 }
 
-#[cold]
 #[inline(never)]
 fn insphere_slow(a: Point3, b: Point3, c: Point3, d: Point3, e: Point3) -> SphereSide {
     match Window::find(&[a, b, c, d, e], 5) {

@@ -3,7 +3,7 @@
 //!
 //! Expansion arithmetic (two-sum, Dekker's two-product) is exact as long as no operation
 //! overflows and no non-zero result is subnormal. Let every coordinate of a call be an integer
-//! multiple of 2^q (2^q its lowest set bit) and smaller than 2^(t+1) in magnitude. Differences
+//! multiple of 2^q (2^q the smallest ulp among them) and smaller than 2^(t+1) in magnitude. Differences
 //! are multiples of 2^q below 2^(t+2); every exact intermediate of polynomial degree j, and every
 //! rounded value or splitting half derived from such intermediates, is a multiple of 2^(jq), so
 //! it is either zero or at least 2^(jq); and its magnitude is below a small constant times
@@ -31,33 +31,32 @@ const HIGH_LIMIT: i32 = 940;
 
 impl Window {
     /// Classifies the coordinates of `points` for a predicate of polynomial degree `degree`.
+    #[inline]
     pub(crate) fn find<const D: usize>(points: &[[f64; D]], degree: i32) -> Window {
-        let mut top = i32::MIN;
-        let mut low = i32::MAX;
+        // Biased exponent fields only (branch-free max/min): the largest bounds every
+        // magnitude, the smallest non-zero one bounds every ulp from below. A subnormal counts
+        // as exponent field 1, whose ulp 2^-1074 is the subnormal grid.
+        let mut top_field = 0u64;
+        let mut low_field = u64::MAX;
         for p in points {
             for &x in p {
-                let bits = x.to_bits();
-                let biased = ((bits >> 52) & 0x7ff) as i32;
-                let frac = bits & ((1u64 << 52) - 1);
-                if biased == 0x7ff {
-                    // NaN or infinity: no window helps; the big-number stage reads them as 0.
-                    return Window::Outside;
-                }
-                let (m, base) = if biased == 0 {
-                    if frac == 0 {
-                        continue;
-                    }
-                    (frac, -1074)
-                } else {
-                    (frac | (1u64 << 52), biased - 1075)
-                };
-                top = top.max(base + 63 - m.leading_zeros() as i32);
-                low = low.min(base + m.trailing_zeros() as i32);
+                let bits = x.to_bits() & !(1u64 << 63);
+                let field = bits >> 52;
+                top_field = top_field.max(field);
+                let candidate = if bits == 0 { u64::MAX } else { field.max(1) };
+                low_field = low_field.min(candidate);
             }
         }
-        if top == i32::MIN {
+        if top_field == 0x7ff {
+            // NaN or infinity: no window helps; the big-number stage reads them as 0.
+            return Window::Outside;
+        }
+        if low_field == u64::MAX {
             return Window::AllZero;
         }
+        // |x| < 2^(top + 1) for every coordinate, and every coordinate is a multiple of 2^low.
+        let top = top_field as i32 - 1023;
+        let low = low_field as i32 - 1075;
         // k·(q + s) ≥ LOW_LIMIT and k·(t + 2 + s) ≤ HIGH_LIMIT.
         let s_min = -(-LOW_LIMIT / degree) - low;
         let s_max = HIGH_LIMIT / degree - (top + 2);

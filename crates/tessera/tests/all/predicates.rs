@@ -1050,18 +1050,23 @@ fn time_per_call<T, R>(inputs: &[T], mut f: impl FnMut(&T) -> R) -> f64 {
 }
 
 fn time_calls<T, R>(inputs: &[T], calls: usize, mut f: impl FnMut(&T) -> R) -> f64 {
-    let rounds = (calls / inputs.len()).max(1);
-    // One warm-up pass, then the measured passes.
+    // The machine is shared: report the fastest of ten batches, not the mean.
+    let rounds = (calls / 10 / inputs.len()).max(1);
     for x in inputs {
         std::hint::black_box(f(std::hint::black_box(x)));
     }
-    let start = std::time::Instant::now();
-    for _ in 0..rounds {
-        for x in inputs {
-            std::hint::black_box(f(std::hint::black_box(x)));
+    let mut best = f64::INFINITY;
+    for _ in 0..10 {
+        let start = std::time::Instant::now();
+        for _ in 0..rounds {
+            for x in inputs {
+                std::hint::black_box(f(std::hint::black_box(x)));
+            }
         }
+        let ns = start.elapsed().as_secs_f64() * 1e9 / (rounds * inputs.len()) as f64;
+        best = best.min(ns);
     }
-    start.elapsed().as_secs_f64() * 1e9 / (rounds * inputs.len()) as f64
+    best
 }
 
 #[test]
