@@ -1,9 +1,69 @@
-//! 2D convex hulls: every classic algorithm, all returning the same answer.
+//! 2D convex hulls: every classic algorithm, all returning exactly the same answer, plus
+//! hull-based [`measures`].
 //!
-//! PRELIMINARY API SKELETON (issue 2): the algorithms are being written one file each.
+//! ## The normal form every algorithm returns
+//!
+//! * Indices into the input, counter-clockwise, starting at the lowest point (smallest y,
+//!   then smallest x).
+//! * Only strict vertices: no point in the interior of a hull edge, unless
+//!   [`HullOptions::keep_collinear`]; then those points appear in order along their edge.
+//! * Exact duplicates (`-0.0 == 0.0`) are reported once, by their smallest index.
+//! * All points collinear: the two extreme points, lowest first; with `keep_collinear`, all
+//!   distinct points of the segment in order from the lowest one outwards.
+//! * One distinct point: that point (smallest index). Empty input: [`Error::TooFewPoints`].
+//!
+//! Every decision is an exact predicate ([`crate::predicates`]), so the answers agree on
+//! every input: grids, duplicates, collinear and cocircular sets, 1e-300 or 1e300 scales.
+//!
+//! ## The algorithms, one file each
+//!
+//! | [`Algorithm`] | function | time |
+//! |---|---|---|
+//! | `GiftWrap` | [`gift_wrap::hull`] | O(nh) |
+//! | `Graham` | [`graham::hull`] | O(n log n) |
+//! | `Monotone` | [`monotone::hull`] | O(n log n) |
+//! | `DivideConquer` | [`divide_conquer::hull`] | O(n log n) |
+//! | `Quickhull` | [`quickhull::hull`] | O(n log n) expected |
+//! | `Chan` | [`chan::hull`] | O(n log h) |
+//! | `AklToussaint` | [`akl_toussaint::hull`] | O(n) filter + survivors |
+//! | `Melkman` | [`melkman::hull`], [`melkman::polyline_hull`] | O(n) on a simple polyline |
+//! | `Auto` | [`convex_hull`] | one pass + survivors for large inputs |
+//!
+//! `Auto` sorts small inputs (monotone chain); for 2^15 points or more it takes the hull of a
+//! strided sample as an Akl–Toussaint inner polygon, discards everything strictly inside it
+//! in a single pass, and runs monotone chain on the survivors.
+//!
+//! ## Sorting by hull
+//!
+//! The classic reduction showing that a hull costs Ω(n log n) comparisons: lift each number x
+//! to the parabola (x, x²). Every lifted point is a hull vertex, and for positive numbers the
+//! lowest one is the smallest, so the counter-clockwise hull order is the sorted order:
+//!
+//! ```
+//! # fn main() -> Result<(), tessera::Error> {
+//! use tessera::hull::{convex_hull, Algorithm};
+//! let xs = [5.0, 1.0, 4.0, 2.0, 3.0];
+//! let lifted: Vec<[f64; 2]> = xs.iter().map(|&x| [x, x * x]).collect();
+//! let order = convex_hull(&lifted, Algorithm::Graham)?;
+//! let sorted: Vec<f64> = order.iter().map(|&i| xs[i as usize]).collect();
+//! assert_eq!(sorted, [1.0, 2.0, 3.0, 4.0, 5.0]);
+//! # Ok(())
+//! # }
+//! ```
 
-use crate::predicates::{orient2d, Orientation};
-use crate::{input, Error, Point2};
+use crate::{Error, Point2};
+
+pub mod akl_toussaint;
+pub mod chan;
+pub(crate) mod common;
+pub mod divide_conquer;
+pub mod gift_wrap;
+pub mod graham;
+pub mod measures;
+pub mod melkman;
+pub mod monotone;
+pub mod quickhull;
+pub(crate) mod tmp_predicates;
 
 /// Which 2D convex hull algorithm to run. Every algorithm returns exactly the same hull.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -81,59 +141,16 @@ pub fn convex_hull(points: &[Point2], algorithm: Algorithm) -> Result<Vec<u32>, 
 /// # }
 /// ```
 pub fn convex_hull_with(points: &[Point2], options: HullOptions) -> Result<Vec<u32>, Error> {
-    input::check_points(points)?;
-    if points.is_empty() {
-        return Err(Error::TooFewPoints {
-            needed: 1,
-            found: 0,
-        });
+    let kc = options.keep_collinear;
+    match options.algorithm {
+        Algorithm::GiftWrap => gift_wrap::hull(points, kc),
+        Algorithm::Graham => graham::hull(points, kc),
+        Algorithm::Monotone => monotone::hull(points, kc),
+        Algorithm::DivideConquer => divide_conquer::hull(points, kc),
+        Algorithm::Quickhull => quickhull::hull(points, kc),
+        Algorithm::Chan => chan::hull(points, kc),
+        Algorithm::AklToussaint => akl_toussaint::hull(points, kc),
+        Algorithm::Melkman => melkman::hull(points, kc),
+        Algorithm::Auto => akl_toussaint::auto(points, kc),
     }
-    Ok(monotone(points, options.keep_collinear))
-}
-
-fn monotone(points: &[Point2], keep_collinear: bool) -> Vec<u32> {
-    let mut idx: Vec<u32> = (0..points.len() as u32).collect();
-    // Sort by (y, x, index) so that the chain starts at the lowest point.
-    idx.sort_unstable_by(|&i, &j| {
-        let (p, q) = (points[i as usize], points[j as usize]);
-        p[1].total_cmp(&q[1])
-            .then(p[0].total_cmp(&q[0]))
-            .then(i.cmp(&j))
-    });
-    idx.dedup_by(|a, b| points[*a as usize] == points[*b as usize]);
-    if idx.len() < 3 {
-        return idx;
-    }
-    let turn_ok =
-        |o: Orientation| o == Orientation::Ccw || (keep_collinear && o == Orientation::Collinear);
-    let mut lower: Vec<u32> = Vec::new();
-    for &i in &idx {
-        while lower.len() >= 2
-            && !turn_ok(orient2d(
-                points[lower[lower.len() - 2] as usize],
-                points[lower[lower.len() - 1] as usize],
-                points[i as usize],
-            ))
-        {
-            lower.pop();
-        }
-        lower.push(i);
-    }
-    let mut upper: Vec<u32> = Vec::new();
-    for &i in idx.iter().rev() {
-        while upper.len() >= 2
-            && !turn_ok(orient2d(
-                points[upper[upper.len() - 2] as usize],
-                points[upper[upper.len() - 1] as usize],
-                points[i as usize],
-            ))
-        {
-            upper.pop();
-        }
-        upper.push(i);
-    }
-    lower.pop();
-    upper.pop();
-    lower.extend(upper);
-    lower
 }

@@ -1,0 +1,208 @@
+//! Chan's output-sensitive algorithm: hull groups of m points, then gift-wrap over the group
+//! hulls with O(log m) tangent queries, squaring m until the wrap closes within m steps.
+
+use super::common::{self, same};
+use super::tmp_predicates::{cmp_dist2, cross_sign};
+use crate::predicates::{orient2d, Orientation};
+use crate::{Error, Point2};
+use std::cmp::Ordering;
+
+/// The convex hull by Chan's algorithm, in the normal form of
+/// [`convex_hull`](super::convex_hull).
+///
+/// For m = 4, 16, 256, 65536, … (m = 2^(2^t)) the points are cut into groups of m, each group
+/// hulled by monotone chain, and a gift wrap of at most m steps is run from the lowest point,
+/// each step asking every group hull for its tangent vertex by binary search. The tangent
+/// search is exact: it first finds one edge visible from the query point and one that is not
+/// (through the fan of the group hull at its first vertex), then bisects between them for the
+/// last visible edge. Collinear boundary points (`keep_collinear`) come from the shared
+/// O(n log h) boundary pass.
+///
+/// O(n log h) time for h hull vertices. Predicates: `orient2d`, `cross_sign`, `cmp_dist2`.
+///
+/// # Errors
+/// [`Error::TooFewPoints`] when empty, [`Error::NonFinite`], [`Error::TooManyPoints`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// let pts = [[0.0, 0.0], [4.0, 0.0], [2.0, 1.0], [4.0, 4.0], [0.0, 4.0], [2.0, 4.0]];
+/// assert_eq!(tessera::hull::chan::hull(&pts, false)?, vec![0, 1, 3, 4]);
+/// # Ok(())
+/// # }
+/// ```
+pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> {
+    common::check(points)?;
+    let n = points.len();
+    let start = common::lowest(points);
+    let mut t = 1u32;
+    loop {
+        let m = if t >= 6 { n } else { (1usize << (1u32 << t)).min(n) };
+        if let Some(h) = attempt(points, start, m) {
+            return Ok(common::finish(points, h, keep_collinear));
+        }
+        t += 1;
+    }
+}
+
+/// One round with groups of `m`: the hull from `start`, or `None` if it has more than `m`
+/// vertices. Always succeeds when `m >= n`.
+fn attempt(points: &[Point2], start: u32, m: usize) -> Option<Vec<u32>> {
+    let n = points.len();
+    let pt = |i: u32| points[i as usize];
+    let mut verts: Vec<u32> = Vec::with_capacity(n / 4 + 16);
+    let mut offs: Vec<usize> = vec![0];
+    let mut buf: Vec<u32> = Vec::with_capacity(m);
+    for s in (0..n).step_by(m) {
+        buf.clear();
+        buf.extend(s as u32..(s + m).min(n) as u32);
+        common::sort_dedup_xy(points, &mut buf);
+        verts.extend(common::monotone_chain(points, &buf, false));
+        offs.push(verts.len());
+    }
+    let mut hull = vec![start];
+    let mut cur = start;
+    for _ in 0..m {
+        let p = pt(cur);
+        let mut best: Option<u32> = None;
+        for g in offs.windows(2) {
+            let Some(q) = tangent(points, &verts[g[0]..g[1]], p) else {
+                continue;
+            };
+            best = Some(match best {
+                None => q,
+                Some(b) => {
+                    let replace = match orient2d(p, pt(b), pt(q)) {
+                        Orientation::Cw => true,
+                        Orientation::Ccw => false,
+                        Orientation::Collinear => match cmp_dist2(p, pt(q), p, pt(b)) {
+                            Ordering::Greater => true,
+                            Ordering::Less => false,
+                            Ordering::Equal => q < b,
+                        },
+                    };
+                    if replace {
+                        q
+                    } else {
+                        b
+                    }
+                }
+            });
+        }
+        match best {
+            Some(next) if !same(pt(next), pt(start)) => {
+                hull.push(next);
+                cur = next;
+            }
+            _ => return Some(hull),
+        }
+    }
+    None
+}
+
+/// The vertex `q` of the strictly convex CCW polygon `g` with every vertex left of or on
+/// `p → q`, the farthest from `p` among those on that line. `p` is a strict vertex of the
+/// whole hull, so it is outside `g` or equal to one of its vertices (then the answer is the
+/// next vertex). `None` when `g` is the single point `p`.
+fn tangent(points: &[Point2], g: &[u32], p: Point2) -> Option<u32> {
+    let k = g.len();
+    let c = |i: usize| points[g[i % k] as usize];
+    match k {
+        0 => return None,
+        1 => return if same(c(0), p) { None } else { Some(g[0]) },
+        2 => {
+            if same(c(0), p) {
+                return Some(g[1]);
+            }
+            if same(c(1), p) {
+                return Some(g[0]);
+            }
+            return Some(match orient2d(p, c(0), c(1)) {
+                Orientation::Ccw => g[0],
+                Orientation::Cw => g[1],
+                Orientation::Collinear => match cmp_dist2(p, c(0), p, c(1)) {
+                    Ordering::Less => g[1],
+                    _ => g[0],
+                },
+            });
+        }
+        _ => {}
+    }
+    let visible = |e: usize| orient2d(c(e), c(e + 1), p) == Orientation::Cw;
+    // The head t of the last visible edge, moved past a following edge collinear with p.
+    let adjust = |t: usize| {
+        if orient2d(c(t), c(t + 1), p) == Orientation::Collinear {
+            g[(t + 1) % k]
+        } else {
+            g[t % k]
+        }
+    };
+    let c0 = c(0);
+    if same(c0, p) {
+        return Some(g[1]);
+    }
+    let a = orient2d(c0, c(1), p);
+    let b = orient2d(c0, c(k - 1), p);
+    // (v, f): an edge visible from p and one that is not.
+    let (v, f) = match (a, b) {
+        (Orientation::Cw, Orientation::Ccw) => {
+            // p sees both edges at c0. The ray from p through c0 leaves the polygon through a
+            // far edge, which p cannot see: find it in the fan at c0 (direction c0 − p).
+            let (mut lo, mut hi) = (1, k - 1);
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                if cross_sign(c0, c(mid), p, c0) == Orientation::Cw {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            (0, lo)
+        }
+        // e0 visible, the edge into c0 not: e0 starts the visible arc.
+        (Orientation::Cw, _) => (0, k - 1),
+        // The edge into c0 ends the visible arc.
+        (_, Orientation::Ccw) => return Some(adjust(0)),
+        _ => {
+            if a == Orientation::Collinear {
+                // On the line of e0 beyond c1 (p is never inside an edge).
+                if same(c(1), p) {
+                    return Some(g[2 % k]);
+                }
+                (1, 0)
+            } else if b == Orientation::Collinear {
+                if same(c(k - 1), p) {
+                    return Some(g[0]);
+                }
+                (k - 2, k - 1)
+            } else {
+                // Strictly inside the cone at c0: the fan triangle holding p has its far edge
+                // visible; e0 is not.
+                let (mut lo, mut hi) = (1, k - 1);
+                while hi - lo > 1 {
+                    let mid = (lo + hi) / 2;
+                    if orient2d(c0, c(mid), p) == Orientation::Cw {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                if same(c(lo), p) {
+                    return Some(g[(lo + 1) % k]);
+                }
+                (lo, 0)
+            }
+        }
+    };
+    // From v forward to f the edges are visible, then not: bisect for the last visible one.
+    let span = (f + k - v) % k;
+    let (mut lo, mut hi) = (0, span);
+    while hi - lo > 1 {
+        let mid = (lo + hi) / 2;
+        if visible(v + mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(adjust(v + lo + 1))
+}

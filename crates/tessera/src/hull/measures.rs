@@ -1,0 +1,394 @@
+//! Measures of a point set through its convex hull: farthest pair (diameter) and width by
+//! rotating calipers, the minimum-area enclosing rectangle, the closest pair by divide and
+//! conquer, area and perimeter of a polygon, and exact O(log n) point location in a convex
+//! polygon.
+//!
+//! Combinatorial choices (which pair, which caliper position) are exact predicates; the
+//! returned lengths, areas and rectangle corners are floating-point constructions.
+
+use super::common::{self, cmp_xy, locate_by, Loc};
+use super::tmp_predicates::{cmp_dist2, cmp_line_distance, dot_sign};
+use super::{convex_hull, Algorithm};
+use crate::point::dist2;
+use crate::{Error, Point2};
+use std::cmp::Ordering;
+
+fn need_two(points: &[Point2]) -> Result<(), Error> {
+    common::check(points)?;
+    if points.len() < 2 {
+        return Err(Error::TooFewPoints {
+            needed: 2,
+            found: points.len(),
+        });
+    }
+    Ok(())
+}
+
+/// The farthest pair of points `(i, j, distance)` with `i < j`, by rotating calipers over the
+/// hull's antipodal pairs.
+///
+/// The pair is chosen exactly (`cmp_dist2`); the distance is a rounded construction. When
+/// several pairs are equally far, one of them. All points equal: indices 0 and 1, distance 0.
+///
+/// O(n) after the hull (O(n) expected for `Auto` on large inputs, O(n log n) worst case).
+///
+/// # Errors
+/// [`Error::TooFewPoints`] for fewer than two points, [`Error::NonFinite`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::measures::farthest_pair;
+/// let pts = [[0.0, 0.0], [1.0, 3.0], [3.0, 0.0], [1.0, 1.0]];
+/// assert_eq!(farthest_pair(&pts)?, (1, 2, 13f64.sqrt()));
+/// # Ok(())
+/// # }
+/// ```
+pub fn farthest_pair(points: &[Point2]) -> Result<(u32, u32, f64), Error> {
+    need_two(points)?;
+    let h = convex_hull(points, Algorithm::Auto)?;
+    let pt = |i: u32| points[i as usize];
+    let k = h.len();
+    if k == 1 {
+        return Ok((0, 1, 0.0));
+    }
+    let c = |i: usize| pt(h[i % k]);
+    let mut best = (h[0], h[1]);
+    let consider = |a: u32, b: u32, best: &mut (u32, u32)| {
+        if cmp_dist2(pt(a), pt(b), pt(best.0), pt(best.1)) == Ordering::Greater {
+            *best = (a, b);
+        }
+    };
+    if k > 2 {
+        let mut j = 1;
+        for i in 0..k {
+            // The vertex farthest from edge (i, i+1); the total advance is below 2k.
+            let mut steps = 0;
+            while steps < 2 * k && cmp_line_distance(c(i), c(i + 1), c(j + 1), c(j)) == Ordering::Greater {
+                j += 1;
+                steps += 1;
+            }
+            consider(h[i % k], h[j % k], &mut best);
+            consider(h[(i + 1) % k], h[j % k], &mut best);
+            if cmp_line_distance(c(i), c(i + 1), c(j + 1), c(j)) == Ordering::Equal {
+                // An edge parallel to this one: its far end is antipodal too.
+                consider(h[i % k], h[(j + 1) % k], &mut best);
+                consider(h[(i + 1) % k], h[(j + 1) % k], &mut best);
+            }
+        }
+    }
+    let (a, b) = (best.0.min(best.1), best.0.max(best.1));
+    Ok((a, b, dist2(pt(a), pt(b))))
+}
+
+/// Unit vector along `b − a` and the rounded length; safe from overflow of the squared length.
+fn unit(a: Point2, b: Point2) -> ([f64; 2], f64) {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len = dx.hypot(dy);
+    ([dx / len, dy / len], len)
+}
+
+/// The width: the smallest distance between two parallel lines enclosing all points, the
+/// minimum over hull edges of the distance to the farthest vertex (rotating calipers).
+///
+/// A rounded construction; the caliper positions are exact. Collinear or equal points: 0.
+/// O(h) after the hull.
+///
+/// # Errors
+/// [`Error::TooFewPoints`] when empty, [`Error::NonFinite`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// let pts = [[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0], [2.0, 0.5]];
+/// assert_eq!(tessera::hull::measures::width(&pts)?, 1.0);
+/// # Ok(())
+/// # }
+/// ```
+pub fn width(points: &[Point2]) -> Result<f64, Error> {
+    let h = convex_hull(points, Algorithm::Auto)?;
+    let k = h.len();
+    if k <= 2 {
+        return Ok(0.0);
+    }
+    let c = |i: usize| points[h[i % k] as usize];
+    let mut best = f64::INFINITY;
+    let mut j = 1;
+    for i in 0..k {
+        let mut steps = 0;
+        while steps < 2 * k && cmp_line_distance(c(i), c(i + 1), c(j + 1), c(j)) == Ordering::Greater {
+            j += 1;
+            steps += 1;
+        }
+        let (u, _) = unit(c(i), c(i + 1));
+        let p = c(j);
+        let d = u[0] * (p[1] - c(i)[1]) - u[1] * (p[0] - c(i)[0]);
+        best = best.min(d);
+    }
+    Ok(best)
+}
+
+/// A rectangle given by its corners, counter-clockwise, and its area (constructions).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rect {
+    /// The four corners, counter-clockwise.
+    pub corners: [Point2; 4],
+    /// The area.
+    pub area: f64,
+}
+
+/// The minimum-area rectangle enclosing all points, by rotating calipers (one side of an
+/// optimal rectangle contains a hull edge).
+///
+/// Caliper positions are exact (`dot_sign`, `cmp_line_distance`); corners and area are
+/// rounded constructions, and the minimum is taken over the rounded areas. Collinear points
+/// give the degenerate rectangle `[a, b, b, a]` of area 0, a single point `[p; 4]`.
+/// O(h) after the hull.
+///
+/// # Errors
+/// [`Error::TooFewPoints`] when empty, [`Error::NonFinite`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// // A diamond: the best rectangle is the tilted square, area 2, not the 2 × 2 box.
+/// let pts = [[1.0, 0.0], [2.0, 1.0], [1.0, 2.0], [0.0, 1.0]];
+/// let r = tessera::hull::measures::min_area_rect(&pts)?;
+/// assert!((r.area - 2.0).abs() < 1e-12);
+/// # Ok(())
+/// # }
+/// ```
+pub fn min_area_rect(points: &[Point2]) -> Result<Rect, Error> {
+    let h = convex_hull(points, Algorithm::Auto)?;
+    let k = h.len();
+    let c = |i: usize| points[h[i % k] as usize];
+    if k == 1 {
+        return Ok(Rect { corners: [c(0); 4], area: 0.0 });
+    }
+    if k == 2 {
+        return Ok(Rect { corners: [c(0), c(1), c(1), c(0)], area: 0.0 });
+    }
+    let (mut r, mut t, mut l) = (1usize, 1usize, 1usize);
+    let mut best: Option<Rect> = None;
+    for i in 0..k {
+        let (a, b) = (c(i), c(i + 1));
+        let mut steps = 0;
+        while steps < 2 * k && dot_sign(a, b, c(r), c(r + 1)) == Ordering::Greater {
+            r += 1;
+            steps += 1;
+        }
+        if i == 0 {
+            t = r;
+        }
+        steps = 0;
+        while steps < 2 * k && cmp_line_distance(a, b, c(t + 1), c(t)) == Ordering::Greater {
+            t += 1;
+            steps += 1;
+        }
+        if i == 0 {
+            l = t;
+        }
+        steps = 0;
+        while steps < 2 * k && dot_sign(a, b, c(l), c(l + 1)) == Ordering::Less {
+            l += 1;
+            steps += 1;
+        }
+        let (u, _) = unit(a, b);
+        let nrm = [-u[1], u[0]];
+        let along = |p: Point2| u[0] * (p[0] - a[0]) + u[1] * (p[1] - a[1]);
+        let (hi, lo) = (along(c(r)), along(c(l)).min(0.0));
+        let pt = c(t);
+        let height = nrm[0] * (pt[0] - a[0]) + nrm[1] * (pt[1] - a[1]);
+        let area = (hi - lo) * height;
+        if best.is_none_or_worse(area) {
+            let at = |s: f64, v: f64| [a[0] + u[0] * s + nrm[0] * v, a[1] + u[1] * s + nrm[1] * v];
+            best = Some(Rect {
+                corners: [at(lo, 0.0), at(hi, 0.0), at(hi, height), at(lo, height)],
+                area,
+            });
+        }
+    }
+    Ok(best.unwrap_or(Rect { corners: [c(0); 4], area: 0.0 }))
+}
+
+trait BestRect {
+    fn is_none_or_worse(&self, area: f64) -> bool;
+}
+
+impl BestRect for Option<Rect> {
+    fn is_none_or_worse(&self, area: f64) -> bool {
+        self.map_or(true, |r| area < r.area)
+    }
+}
+
+/// The closest pair of points `(i, j, distance)` with `i < j`, by divide and conquer.
+///
+/// The pair is chosen exactly: the strip tests `(x − x_mid)² < d²` and `(Δy)² < d²` are
+/// themselves exact `cmp_dist2` comparisons, so no candidate is lost to rounding. Exact
+/// duplicates give distance 0 (the two smallest indices of a duplicated point that comes
+/// first in `(x, y)` order). The distance is a rounded construction.
+///
+/// O(n log n) time, O(n) space.
+///
+/// # Errors
+/// [`Error::TooFewPoints`] for fewer than two points, [`Error::NonFinite`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::measures::closest_pair;
+/// let pts = [[0.0, 0.0], [5.0, 5.0], [3.0, 4.0], [9.0, 0.0], [3.5, 4.0]];
+/// assert_eq!(closest_pair(&pts)?, (2, 4, 0.5));
+/// # Ok(())
+/// # }
+/// ```
+pub fn closest_pair(points: &[Point2]) -> Result<(u32, u32, f64), Error> {
+    need_two(points)?;
+    let pt = |i: u32| points[i as usize];
+    let mut idx: Vec<u32> = (0..points.len() as u32).collect();
+    idx.sort_unstable_by(|&i, &j| cmp_xy(pt(i), pt(j)).then(i.cmp(&j)));
+    if let Some(w) = idx.windows(2).find(|w| common::same(pt(w[0]), pt(w[1]))) {
+        return Ok((w[0], w[1], 0.0));
+    }
+    let mut aux = vec![0u32; idx.len()];
+    let (a, b) = closest_rec(points, &mut idx, &mut aux);
+    let (a, b) = (a.min(b), a.max(b));
+    Ok((a, b, dist2(pt(a), pt(b))))
+}
+
+/// Closest pair of `block` (sorted by x on entry, by y on exit).
+fn closest_rec(points: &[Point2], block: &mut [u32], aux: &mut [u32]) -> (u32, u32) {
+    let pt = |i: u32| points[i as usize];
+    let n = block.len();
+    let closer = |p: (u32, u32), q: (u32, u32)| {
+        cmp_dist2(pt(p.0), pt(p.1), pt(q.0), pt(q.1)) == Ordering::Less
+    };
+    let by_y = |i: &u32, j: &u32| pt(*i)[1].total_cmp(&pt(*j)[1]);
+    if n <= 3 {
+        let mut best = (block[0], block[1]);
+        for s in 0..n {
+            for t in s + 1..n {
+                if closer((block[s], block[t]), best) {
+                    best = (block[s], block[t]);
+                }
+            }
+        }
+        block.sort_unstable_by(by_y);
+        return best;
+    }
+    let mid = n / 2;
+    let xmid = pt(block[mid])[0];
+    let (left, right) = block.split_at_mut(mid);
+    let bl = closest_rec(points, left, &mut aux[..mid]);
+    let br = closest_rec(points, right, &mut aux[mid..]);
+    let mut best = if closer(br, bl) { br } else { bl };
+    // Merge the halves by y.
+    let (mut i, mut j, mut k) = (0, mid, 0);
+    while i < mid || j < n {
+        let take_left = j == n || (i < mid && pt(block[i])[1] <= pt(block[j])[1]);
+        aux[k] = if take_left { block[i] } else { block[j] };
+        if take_left {
+            i += 1;
+        } else {
+            j += 1;
+        }
+        k += 1;
+    }
+    block.copy_from_slice(&aux[..n]);
+    // The strip: points whose squared horizontal distance to the split is below the best.
+    let mut strip = Vec::new();
+    for &p in block.iter() {
+        let q = pt(p);
+        let (ba, bb) = (pt(best.0), pt(best.1));
+        if cmp_dist2([q[0], 0.0], [xmid, 0.0], ba, bb) == Ordering::Less {
+            strip.push(p);
+        }
+    }
+    for s in 0..strip.len() {
+        for t in s + 1..strip.len() {
+            let (p, q) = (pt(strip[s]), pt(strip[t]));
+            if cmp_dist2([0.0, p[1]], [0.0, q[1]], pt(best.0), pt(best.1)) != Ordering::Less {
+                break;
+            }
+            if closer((strip[s], strip[t]), best) {
+                best = (strip[s], strip[t]);
+            }
+        }
+    }
+    best
+}
+
+/// The signed area of the polygon `points[polygon[0]], points[polygon[1]], …` by the shoelace
+/// formula: positive when counter-clockwise. A rounded construction; O(n). Indices out of
+/// range are skipped.
+///
+/// ```
+/// let pts = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]];
+/// assert_eq!(tessera::hull::measures::area(&pts, &[0, 1, 2, 3]), 2.0);
+/// assert_eq!(tessera::hull::measures::area(&pts, &[3, 2, 1, 0]), -2.0);
+/// ```
+pub fn area(points: &[Point2], polygon: &[u32]) -> f64 {
+    let vs: Vec<Point2> = polygon.iter().filter_map(|&i| points.get(i as usize).copied()).collect();
+    let n = vs.len();
+    if n < 3 {
+        return 0.0;
+    }
+    // Relative to the first vertex: smaller products, less cancellation.
+    let o = vs[0];
+    let mut s = 0.0;
+    for k in 1..n - 1 {
+        let (p, q) = (vs[k], vs[k + 1]);
+        s += (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
+    }
+    0.5 * s
+}
+
+/// The perimeter of the closed polygon `points[polygon[0]], …` (a rounded construction; O(n)).
+/// Indices out of range are skipped.
+///
+/// ```
+/// let pts = [[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]];
+/// assert_eq!(tessera::hull::measures::perimeter(&pts, &[0, 1, 2]), 12.0);
+/// ```
+pub fn perimeter(points: &[Point2], polygon: &[u32]) -> f64 {
+    let vs: Vec<Point2> = polygon.iter().filter_map(|&i| points.get(i as usize).copied()).collect();
+    let n = vs.len();
+    if n < 2 {
+        return 0.0;
+    }
+    (0..n).map(|k| dist2(vs[k], vs[(k + 1) % n])).sum()
+}
+
+/// Where a point lies relative to a convex polygon.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Containment {
+    /// Strictly inside.
+    Inside,
+    /// On an edge or a vertex.
+    Boundary,
+    /// Strictly outside.
+    Outside,
+}
+
+/// Exact location of `q` in the convex polygon `hull` (indices into `points`, strictly convex
+/// and counter-clockwise, as [`convex_hull`] returns without `keep_collinear`; a hull of one
+/// or two points is a point or a segment).
+///
+/// O(log h): a binary search over the fan of triangles at the first vertex, all tests exact
+/// `orient2d`. An index out of range makes the answer `Outside` when the search touches it.
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::{convex_hull, Algorithm, measures::{locate_in_convex, Containment}};
+/// let pts = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+/// let h = convex_hull(&pts, Algorithm::Auto)?;
+/// assert_eq!(locate_in_convex(&pts, &h, [1.0, 1.0]), Containment::Inside);
+/// assert_eq!(locate_in_convex(&pts, &h, [4.0, 2.0]), Containment::Boundary);
+/// assert_eq!(locate_in_convex(&pts, &h, [5.0, 2.0]), Containment::Outside);
+/// # Ok(())
+/// # }
+/// ```
+pub fn locate_in_convex(points: &[Point2], hull: &[u32], q: Point2) -> Containment {
+    let c = |k: usize| points.get(hull[k] as usize).copied();
+    match locate_by(hull.len(), c, q) {
+        Some(Loc::Inside) => Containment::Inside,
+        Some(Loc::Vertex(_)) | Some(Loc::Edge(_)) => Containment::Boundary,
+        Some(Loc::Outside) | None => Containment::Outside,
+    }
+}
