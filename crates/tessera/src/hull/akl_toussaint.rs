@@ -86,11 +86,18 @@ fn octagon(points: &[Point2]) -> Vec<u32> {
     }
     let mut poly: Vec<u32> = Vec::with_capacity(8);
     for &b in &best {
-        if poly.last().map_or(true, |&l| !common::same(points[l as usize], points[b as usize])) {
+        if poly.last().map_or(true, |&l| {
+            !common::same(points[l as usize], points[b as usize])
+        }) {
             poly.push(b);
         }
     }
-    while poly.len() > 1 && common::same(points[poly[0] as usize], points[poly[poly.len() - 1] as usize]) {
+    while poly.len() > 1
+        && common::same(
+            points[poly[0] as usize],
+            points[poly[poly.len() - 1] as usize],
+        )
+    {
         poly.pop();
     }
     poly
@@ -112,7 +119,8 @@ fn filtered_hull(points: &[Point2], poly: &[u32], keep_collinear: bool) -> Vec<u
             if convex && pp.len() > 8 {
                 locate(points, poly, q) == Loc::Inside
             } else {
-                (0..pp.len()).all(|k| orient2d(pp[k], pp[(k + 1) % pp.len()], q) == Orientation::Ccw)
+                (0..pp.len())
+                    .all(|k| orient2d(pp[k], pp[(k + 1) % pp.len()], q) == Orientation::Ccw)
             }
         };
         let rect = inscribed_rect(&pp);

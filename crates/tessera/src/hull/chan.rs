@@ -36,7 +36,11 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     let start = common::lowest(points);
     let mut t = 1u32;
     loop {
-        let m = if t >= 6 { n } else { (1usize << (1u32 << t)).min(n) };
+        let m = if t >= 6 {
+            n
+        } else {
+            (1usize << (1u32 << t)).min(n)
+        };
         if let Some(h) = attempt(points, start, m) {
             return Ok(common::finish(points, h, keep_collinear));
         }

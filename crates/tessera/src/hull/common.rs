@@ -61,9 +61,7 @@ pub(crate) fn check(points: &[Point2]) -> Result<(), Error> {
 /// Sorts indices by `(x, y, index)` and drops later copies of equal points, so each distinct
 /// point is represented by its smallest index.
 pub(crate) fn sort_dedup_xy(points: &[Point2], idx: &mut Vec<u32>) {
-    idx.sort_unstable_by(|&i, &j| {
-        cmp_xy(points[i as usize], points[j as usize]).then(i.cmp(&j))
-    });
+    idx.sort_unstable_by(|&i, &j| cmp_xy(points[i as usize], points[j as usize]).then(i.cmp(&j)));
     idx.dedup_by(|a, b| same(points[*a as usize], points[*b as usize]));
 }
 
@@ -92,10 +90,17 @@ pub(crate) fn monotone_chain(points: &[Point2], sorted: &[u32], keep_collinear: 
     let pt = |i: u32| points[i as usize];
     // Pops while the last turn is not strictly convex (or, keeping collinear points, while it
     // is a right turn).
-    let bad = |o: Orientation| o == Orientation::Cw || (!keep_collinear && o == Orientation::Collinear);
+    let bad =
+        |o: Orientation| o == Orientation::Cw || (!keep_collinear && o == Orientation::Collinear);
     let mut hull: Vec<u32> = Vec::with_capacity(64);
     for &i in sorted {
-        while hull.len() >= 2 && bad(orient2d(pt(hull[hull.len() - 2]), pt(hull[hull.len() - 1]), pt(i))) {
+        while hull.len() >= 2
+            && bad(orient2d(
+                pt(hull[hull.len() - 2]),
+                pt(hull[hull.len() - 1]),
+                pt(i),
+            ))
+        {
             hull.pop();
         }
         hull.push(i);
@@ -104,7 +109,9 @@ pub(crate) fn monotone_chain(points: &[Point2], sorted: &[u32], keep_collinear: 
     if keep_collinear && lower_len == m {
         // Every point is on the lower chain: either the set is collinear or the upper chain is
         // the single edge back. Collinear iff the last point is collinear with the first two.
-        let collinear = sorted.windows(3).all(|w| orient2d(pt(w[0]), pt(w[1]), pt(w[2])) == Orientation::Collinear);
+        let collinear = sorted
+            .windows(3)
+            .all(|w| orient2d(pt(w[0]), pt(w[1]), pt(w[2])) == Orientation::Collinear);
         if collinear {
             if cmp_yx(pt(sorted[m - 1]), pt(sorted[0])) == Ordering::Less {
                 hull.reverse();
@@ -113,7 +120,13 @@ pub(crate) fn monotone_chain(points: &[Point2], sorted: &[u32], keep_collinear: 
         }
     }
     for &i in sorted.iter().rev().skip(1) {
-        while hull.len() > lower_len && bad(orient2d(pt(hull[hull.len() - 2]), pt(hull[hull.len() - 1]), pt(i))) {
+        while hull.len() > lower_len
+            && bad(orient2d(
+                pt(hull[hull.len() - 2]),
+                pt(hull[hull.len() - 1]),
+                pt(i),
+            ))
+        {
             hull.pop();
         }
         hull.push(i);
@@ -145,18 +158,26 @@ pub(crate) fn locate(points: &[Point2], hull: &[u32], q: Point2) -> Loc {
 pub(crate) fn locate_by(h: usize, c: impl Fn(usize) -> Option<Point2>, q: Point2) -> Option<Loc> {
     match h {
         0 => return Some(Loc::Outside),
-        1 => return Some(if same(c(0)?, q) { Loc::Vertex(0) } else { Loc::Outside }),
+        1 => {
+            return Some(if same(c(0)?, q) {
+                Loc::Vertex(0)
+            } else {
+                Loc::Outside
+            })
+        }
         2 => {
             let (c0, c1) = (c(0)?, c(1)?);
-            return Some(if orient2d(c0, c1, q) != Orientation::Collinear || !in_box(c0, c1, q) {
-                Loc::Outside
-            } else if same(c0, q) {
-                Loc::Vertex(0)
-            } else if same(c1, q) {
-                Loc::Vertex(1)
-            } else {
-                Loc::Edge(0)
-            });
+            return Some(
+                if orient2d(c0, c1, q) != Orientation::Collinear || !in_box(c0, c1, q) {
+                    Loc::Outside
+                } else if same(c0, q) {
+                    Loc::Vertex(0)
+                } else if same(c1, q) {
+                    Loc::Vertex(1)
+                } else {
+                    Loc::Edge(0)
+                },
+            );
         }
         _ => {}
     }
@@ -241,11 +262,17 @@ pub(crate) fn with_collinear(points: &[Point2], strict: Vec<u32>) -> Vec<u32> {
     }
     let pt = |k: usize| points[strict[k] as usize];
     on.sort_unstable_by(|&(e, i), &(f, j)| {
-        e.cmp(&f).then_with(|| {
-            let forward = cmp_xy(pt(e), pt((e + 1) % h)) == Ordering::Less;
-            let o = cmp_xy(points[i as usize], points[j as usize]);
-            if forward { o } else { o.reverse() }
-        }).then(i.cmp(&j))
+        e.cmp(&f)
+            .then_with(|| {
+                let forward = cmp_xy(pt(e), pt((e + 1) % h)) == Ordering::Less;
+                let o = cmp_xy(points[i as usize], points[j as usize]);
+                if forward {
+                    o
+                } else {
+                    o.reverse()
+                }
+            })
+            .then(i.cmp(&j))
     });
     on.dedup_by(|a, b| a.0 == b.0 && same(points[a.1 as usize], points[b.1 as usize]));
     let mut out = Vec::with_capacity(h + on.len());

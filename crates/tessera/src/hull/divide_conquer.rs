@@ -61,8 +61,11 @@ fn scan<'a>(points: &[Point2], order: impl Iterator<Item = &'a u32>) -> Vec<u32>
     let mut chain: Vec<u32> = Vec::new();
     for &i in order {
         while chain.len() >= 2
-            && orient2d(pt(chain[chain.len() - 2]), pt(chain[chain.len() - 1]), pt(i))
-                != Orientation::Ccw
+            && orient2d(
+                pt(chain[chain.len() - 2]),
+                pt(chain[chain.len() - 1]),
+                pt(i),
+            ) != Orientation::Ccw
         {
             chain.pop();
         }

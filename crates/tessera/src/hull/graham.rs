@@ -31,7 +31,9 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     let p0 = common::lowest(points);
     let o = points[p0 as usize];
     let pt = |i: u32| points[i as usize];
-    let mut idx: Vec<u32> = (0..points.len() as u32).filter(|&i| !same(pt(i), o)).collect();
+    let mut idx: Vec<u32> = (0..points.len() as u32)
+        .filter(|&i| !same(pt(i), o))
+        .collect();
     idx.sort_unstable_by(|&i, &j| {
         let (a, b) = (pt(i), pt(j));
         match orient2d(o, a, b) {
@@ -46,8 +48,11 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     stack.push(p0);
     for &i in &idx {
         while stack.len() >= 2
-            && orient2d(pt(stack[stack.len() - 2]), pt(stack[stack.len() - 1]), pt(i))
-                != Orientation::Ccw
+            && orient2d(
+                pt(stack[stack.len() - 2]),
+                pt(stack[stack.len() - 1]),
+                pt(i),
+            ) != Orientation::Ccw
         {
             stack.pop();
         }

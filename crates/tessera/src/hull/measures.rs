@@ -63,7 +63,9 @@ pub fn farthest_pair(points: &[Point2]) -> Result<(u32, u32, f64), Error> {
         for i in 0..k {
             // The vertex farthest from edge (i, i+1); the total advance is below 2k.
             let mut steps = 0;
-            while steps < 2 * k && cmp_line_distance(c(i), c(i + 1), c(j + 1), c(j)) == Ordering::Greater {
+            while steps < 2 * k
+                && cmp_line_distance(c(i), c(i + 1), c(j + 1), c(j)) == Ordering::Greater
+            {
                 j += 1;
                 steps += 1;
             }
@@ -114,7 +116,9 @@ pub fn width(points: &[Point2]) -> Result<f64, Error> {
     let mut j = 1;
     for i in 0..k {
         let mut steps = 0;
-        while steps < 2 * k && cmp_line_distance(c(i), c(i + 1), c(j + 1), c(j)) == Ordering::Greater {
+        while steps < 2 * k
+            && cmp_line_distance(c(i), c(i + 1), c(j + 1), c(j)) == Ordering::Greater
+        {
             j += 1;
             steps += 1;
         }
@@ -160,10 +164,16 @@ pub fn min_area_rect(points: &[Point2]) -> Result<Rect, Error> {
     let k = h.len();
     let c = |i: usize| points[h[i % k] as usize];
     if k == 1 {
-        return Ok(Rect { corners: [c(0); 4], area: 0.0 });
+        return Ok(Rect {
+            corners: [c(0); 4],
+            area: 0.0,
+        });
     }
     if k == 2 {
-        return Ok(Rect { corners: [c(0), c(1), c(1), c(0)], area: 0.0 });
+        return Ok(Rect {
+            corners: [c(0), c(1), c(1), c(0)],
+            area: 0.0,
+        });
     }
     let (mut r, mut t, mut l) = (1usize, 1usize, 1usize);
     let mut best: Option<Rect> = None;
@@ -205,7 +215,10 @@ pub fn min_area_rect(points: &[Point2]) -> Result<Rect, Error> {
             });
         }
     }
-    Ok(best.unwrap_or(Rect { corners: [c(0); 4], area: 0.0 }))
+    Ok(best.unwrap_or(Rect {
+        corners: [c(0); 4],
+        area: 0.0,
+    }))
 }
 
 trait BestRect {
@@ -324,7 +337,10 @@ fn closest_rec(points: &[Point2], block: &mut [u32], aux: &mut [u32]) -> (u32, u
 /// assert_eq!(tessera::hull::measures::area(&pts, &[3, 2, 1, 0]), -2.0);
 /// ```
 pub fn area(points: &[Point2], polygon: &[u32]) -> f64 {
-    let vs: Vec<Point2> = polygon.iter().filter_map(|&i| points.get(i as usize).copied()).collect();
+    let vs: Vec<Point2> = polygon
+        .iter()
+        .filter_map(|&i| points.get(i as usize).copied())
+        .collect();
     let n = vs.len();
     if n < 3 {
         return 0.0;
@@ -347,7 +363,10 @@ pub fn area(points: &[Point2], polygon: &[u32]) -> f64 {
 /// assert_eq!(tessera::hull::measures::perimeter(&pts, &[0, 1, 2]), 12.0);
 /// ```
 pub fn perimeter(points: &[Point2], polygon: &[u32]) -> f64 {
-    let vs: Vec<Point2> = polygon.iter().filter_map(|&i| points.get(i as usize).copied()).collect();
+    let vs: Vec<Point2> = polygon
+        .iter()
+        .filter_map(|&i| points.get(i as usize).copied())
+        .collect();
     let n = vs.len();
     if n < 2 {
         return 0.0;

@@ -108,7 +108,8 @@ fn deque_hull(points: &[Point2], order: &[u32]) -> Vec<u32> {
         return s;
     }
     // The collinear prefix is represented by its two extreme points.
-    let first_turn = (2..s.len()).find(|&k| orient2d(pt(s[0]), pt(s[1]), pt(s[k])) != Orientation::Collinear);
+    let first_turn =
+        (2..s.len()).find(|&k| orient2d(pt(s[0]), pt(s[1]), pt(s[k])) != Orientation::Collinear);
     let ext = |part: &[u32]| {
         let mut lo = part[0];
         let mut hi = part[0];

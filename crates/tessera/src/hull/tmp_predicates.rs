@@ -70,10 +70,10 @@ pub(crate) fn cross_sign(a: Point2, b: Point2, c: Point2, d: Point2) -> Orientat
     let ord = filtered(t1 - t2, t1.abs() + t2.abs())
         .or_else(|| exact_small([b[0], a[0]], [d[1], c[1]], [b[1], a[1]], [d[0], c[0]]))
         .unwrap_or_else(|| {
-        let e = |p: f64, q: f64| Dyadic::from_f64(p).sub(&Dyadic::from_f64(q));
-        let (ux, uy, vx, vy) = (e(b[0], a[0]), e(b[1], a[1]), e(d[0], c[0]), e(d[1], c[1]));
-        ux.mul(&vy).sub(&uy.mul(&vx)).sign()
-    });
+            let e = |p: f64, q: f64| Dyadic::from_f64(p).sub(&Dyadic::from_f64(q));
+            let (ux, uy, vx, vy) = (e(b[0], a[0]), e(b[1], a[1]), e(d[0], c[0]), e(d[1], c[1]));
+            ux.mul(&vy).sub(&uy.mul(&vx)).sign()
+        });
     match ord {
         Ordering::Greater => Orientation::Ccw,
         Ordering::Less => Orientation::Cw,
@@ -91,10 +91,10 @@ pub(crate) fn dot_sign(a: Point2, b: Point2, c: Point2, d: Point2) -> Ordering {
     filtered(t1 - t2, t1.abs() + t2.abs())
         .or_else(|| exact_small([b[0], a[0]], [d[0], c[0]], [a[1], b[1]], [d[1], c[1]]))
         .unwrap_or_else(|| {
-        let e = |p: f64, q: f64| Dyadic::from_f64(p).sub(&Dyadic::from_f64(q));
-        let (ux, uy, vx, vy) = (e(b[0], a[0]), e(b[1], a[1]), e(d[0], c[0]), e(d[1], c[1]));
-        ux.mul(&vx).add(&uy.mul(&vy)).sign()
-    })
+            let e = |p: f64, q: f64| Dyadic::from_f64(p).sub(&Dyadic::from_f64(q));
+            let (ux, uy, vx, vy) = (e(b[0], a[0]), e(b[1], a[1]), e(d[0], c[0]), e(d[1], c[1]));
+            ux.mul(&vx).add(&uy.mul(&vy)).sign()
+        })
 }
 
 // TEMPORARY: replaced by crate::predicates::cmp_dist2 at merge

@@ -1,1 +1,199 @@
-//! (being written)
+//! Seeded 2D point generators: the distributions the benchmarks use and the degenerate
+//! families the tests need. Equal `(n, seed)` give equal points.
+//!
+//! ```
+//! use tessera::testing::gen2;
+//! assert_eq!(gen2::uniform(100, 7), gen2::uniform(100, 7));
+//! assert_eq!(gen2::grid(10, 1).len(), 10);
+//! ```
+
+use super::rng::Rng;
+
+/// Uniform in the unit square `[0, 1)²`.
+pub fn uniform(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    (0..n).map(|_| [r.f64(), r.f64()]).collect()
+}
+
+/// Standard normal in both coordinates.
+pub fn gaussian(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    (0..n).map(|_| [r.gaussian(), r.gaussian()]).collect()
+}
+
+/// Uniform in the unit disk (rejection sampling).
+pub fn disk(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let (x, y) = (r.range(-1.0, 1.0), r.range(-1.0, 1.0));
+        if x * x + y * y < 1.0 {
+            out.push([x, y]);
+        }
+    }
+    out
+}
+
+/// Points at random angles on the unit circle, rounded to `f64` (so only nearly cocircular:
+/// some are slightly inside the hull of the others, which exact code must notice).
+pub fn circle(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    (0..n)
+        .map(|_| {
+            let t = r.range(0.0, std::f64::consts::TAU);
+            [t.cos(), t.sin()]
+        })
+        .collect()
+}
+
+/// All integer points on the circle x² + y² = r², in counter-clockwise order from (r, 0).
+/// For r = 5·13·17·29·37 = 1185665 there are 972; every one is a hull vertex, exactly.
+pub fn lattice_circle(r: i64) -> Vec<[f64; 2]> {
+    let r2 = r as i128 * r as i128;
+    let mut quarter = Vec::new();
+    for x in (1..=r).rev() {
+        let y2 = r2 - x as i128 * x as i128;
+        let mut y = (y2 as f64).sqrt() as i128;
+        while y * y > y2 {
+            y -= 1;
+        }
+        while (y + 1) * (y + 1) <= y2 {
+            y += 1;
+        }
+        if y * y == y2 {
+            quarter.push((x as i64, y as i64));
+        }
+    }
+    // quarter runs from (r, 0) up to (·, ·) with x > 0; rotate it four times.
+    let mut out = Vec::with_capacity(4 * quarter.len());
+    for k in 0..4 {
+        for &(x, y) in &quarter {
+            let (a, b) = match k {
+                0 => (x, y),
+                1 => (-y, x),
+                2 => (-x, -y),
+                _ => (y, -x),
+            };
+            out.push([a as f64, b as f64]);
+        }
+    }
+    out
+}
+
+/// `n` points drawn (with repeats once `n` exceeds 972) from [`lattice_circle`]`(1185665)`:
+/// exactly cocircular, in random order.
+pub fn cocircular(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let all = lattice_circle(5 * 13 * 17 * 29 * 37);
+    let mut r = Rng::new(seed);
+    let mut out: Vec<[f64; 2]> = all.iter().copied().cycle().take(n).collect();
+    shuffle(&mut out, &mut r);
+    out
+}
+
+/// The first `n` points of the integer grid with side ⌈√n⌉, in random order.
+pub fn grid(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let side = ((n as f64).sqrt().ceil() as usize).max(1);
+    let mut out: Vec<[f64; 2]> = (0..n)
+        .map(|i| [(i % side) as f64, (i / side) as f64])
+        .collect();
+    shuffle(&mut out, &mut Rng::new(seed));
+    out
+}
+
+/// Exactly collinear points `p + t·d` with small integer `p`, `d` and `t` (some repeated).
+pub fn collinear(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let p = [r.below(21) as f64 - 10.0, r.below(21) as f64 - 10.0];
+    let mut d = [r.below(9) as f64 - 4.0, r.below(9) as f64 - 4.0];
+    if d == [0.0, 0.0] {
+        d = [1.0, 2.0];
+    }
+    (0..n)
+        .map(|_| {
+            let t = r.below(2 * n as u64 + 1) as f64 - n as f64;
+            [p[0] + t * d[0], p[1] + t * d[1]]
+        })
+        .collect()
+}
+
+/// `n` copies of one point.
+pub fn all_equal(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let p = [r.range(-5.0, 5.0), r.range(-5.0, 5.0)];
+    vec![p; n]
+}
+
+/// Many points on the edges of an integer square and a triangle on top of it, plus a few
+/// interior points: collinear boundary points on every edge.
+pub fn on_hull_edges(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let k = 8u64;
+    (0..n)
+        .map(|_| {
+            let t = r.below(k + 1) as f64;
+            match r.below(6) {
+                0 => [t, 0.0],
+                1 => [k as f64, t],
+                2 => [t, k as f64],
+                3 => [0.0, t],
+                // The hypotenuse of the triangle (0, k) – (k, 2k) – … on the line y = x + k.
+                4 => [t, t + k as f64],
+                _ => [r.below(k) as f64 + 0.5, r.below(k) as f64 + 0.5],
+            }
+        })
+        .collect()
+}
+
+/// Uniform points, each repeated 1–4 times, in random order, with some `-0.0` coordinates.
+pub fn duplicates(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let p = [(r.below(9) as f64) * 0.25, (r.below(9) as f64) * 0.25];
+        for _ in 0..=r.below(4) {
+            if out.len() < n {
+                let neg0 = |c: f64, flip: bool| if c == 0.0 && flip { -0.0 } else { c };
+                out.push([neg0(p[0], r.below(2) == 0), neg0(p[1], r.below(2) == 0)]);
+            }
+        }
+    }
+    shuffle(&mut out, &mut r);
+    out
+}
+
+/// `pts` scaled by `scale` and shifted by `offset` (each coordinate rounded): for sweeps over
+/// 1e-300 … 1e300 and large offsets such as 1e15.
+pub fn scaled(pts: &[[f64; 2]], scale: f64, offset: f64) -> Vec<[f64; 2]> {
+    pts.iter()
+        .map(|p| [p[0] * scale + offset, p[1] * scale + offset])
+        .collect()
+}
+
+/// A small random set mixing every family above (for property tests): uniform, grid,
+/// collinear, duplicates, on-edge, cocircular, scaled by 1e-300 or 1e300 or offset by 1e15.
+pub fn mixed(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let base = match r.below(8) {
+        0 => uniform(n, seed),
+        1 => grid(n, seed),
+        2 => collinear(n, seed),
+        3 => duplicates(n, seed),
+        4 => on_hull_edges(n, seed),
+        5 => cocircular(n, seed),
+        6 => circle(n, seed),
+        _ => all_equal(n, seed),
+    };
+    match r.below(6) {
+        0 => scaled(&base, 1e-300, 0.0),
+        1 => scaled(&base, 1e300, 0.0),
+        2 => scaled(&base, 1.0, 1e15),
+        _ => base,
+    }
+}
+
+fn shuffle<T>(v: &mut [T], r: &mut Rng) {
+    for i in (1..v.len()).rev() {
+        let j = r.below(i as u64 + 1) as usize;
+        v.swap(i, j);
+    }
+}
