@@ -4,9 +4,9 @@
 //! The same filter, with a polygon taken from a sample of the input, is the single-pass fast
 //! path of [`Algorithm::Auto`](super::Algorithm::Auto).
 
-use super::common::{self, locate, Loc};
+use super::common::{self, locate_by, Loc};
 use crate::predicates::{orient2d, Orientation};
-use crate::{Error, Point2};
+use crate::{input, Error, Point2};
 
 /// The convex hull by the Akl–Toussaint filter followed by monotone chain, in the normal form
 /// of [`convex_hull`](super::convex_hull).
@@ -39,26 +39,41 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
 }
 
 /// The hull used by `Auto`: below a size threshold plain monotone chain; above, the filter
-/// with the hull of a strided sample as the inner polygon, so the input is read once.
+/// with the hull of a strided sample as the inner polygon. The finiteness check is fused
+/// into the filter pass, so the input is read once.
 pub(crate) fn auto(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> {
-    common::check(points)?;
     let n = points.len();
-    if n < SMALL {
+    if n < SMALL || n > u32::MAX as usize {
+        common::check(points)?;
         let mut idx: Vec<u32> = (0..n as u32).collect();
         common::sort_dedup_xy(points, &mut idx);
         return Ok(common::monotone_chain(points, &idx, keep_collinear));
     }
-    let step = n / SAMPLE;
-    let mut sample: Vec<u32> = (0..SAMPLE).map(|k| (k * step) as u32).collect();
-    common::sort_dedup_xy(points, &mut sample);
-    let poly = common::monotone_chain(points, &sample, false);
-    Ok(filtered_hull(points, &poly, keep_collinear))
+    let size = (n / 512).clamp(1 << 12, 1 << 15);
+    let step = n / size;
+    let sample: Vec<Point2> = (0..size).map(|k| points[k * step]).collect();
+    if !sample.iter().all(|&p| finite(p)) {
+        input::check_points(points)?;
+    }
+    let poly = compact_hull(&sample, &(0..size as u32).collect::<Vec<_>>(), false);
+    let pp: Vec<Point2> = poly.iter().map(|&i| sample[i as usize]).collect();
+    match survivors(points, &pp) {
+        Some(s) => Ok(compact_hull(points, &s, keep_collinear)),
+        None => {
+            // A NaN or infinity was seen: report the first one.
+            input::check_points(points)?;
+            Err(Error::NonFinite { index: 0 })
+        }
+    }
+}
+
+#[inline]
+fn finite(p: Point2) -> bool {
+    p[0].is_finite() & p[1].is_finite()
 }
 
 /// Inputs smaller than this are sorted whole.
 const SMALL: usize = 1 << 15;
-/// Sample size for the inner polygon of the fast path.
-const SAMPLE: usize = 1 << 13;
 
 /// The extreme points in the eight directions, in counter-clockwise order, without
 /// consecutive repeats.
@@ -110,43 +125,63 @@ fn octagon(points: &[Point2]) -> Vec<u32> {
 /// has winding number at least one, so it lies in the interior of the convex hull of the
 /// polygon's vertices, hence in the interior of the hull of all points.
 fn filtered_hull(points: &[Point2], poly: &[u32], keep_collinear: bool) -> Vec<u32> {
-    let mut survivors: Vec<u32> = if poly.len() < 3 {
-        (0..points.len() as u32).collect()
-    } else {
-        let pp: Vec<Point2> = poly.iter().map(|&i| points[i as usize]).collect();
-        let convex = is_strictly_convex(&pp);
-        let inside = |q: Point2| {
-            if convex && pp.len() > 8 {
-                locate(points, poly, q) == Loc::Inside
-            } else {
-                (0..pp.len())
-                    .all(|k| orient2d(pp[k], pp[(k + 1) % pp.len()], q) == Orientation::Ccw)
-            }
-        };
-        let rect = inscribed_rect(&pp);
-        let mut out = Vec::with_capacity(1024);
-        match rect {
-            Some([x0, y0, x1, y1]) => {
-                for (i, &q) in points.iter().enumerate() {
-                    // Strictly inside the rectangle: certainly strictly inside the polygon.
-                    let in_rect = (q[0] > x0) & (q[0] < x1) & (q[1] > y0) & (q[1] < y1);
-                    if !in_rect && !inside(q) {
-                        out.push(i as u32);
-                    }
-                }
-            }
-            None => {
-                for (i, &q) in points.iter().enumerate() {
-                    if !inside(q) {
-                        out.push(i as u32);
-                    }
-                }
-            }
+    let pp: Vec<Point2> = poly.iter().map(|&i| points[i as usize]).collect();
+    // The entry point has checked finiteness, so the filter sees no NaN.
+    let s = survivors(points, &pp).unwrap_or_else(|| (0..points.len() as u32).collect());
+    compact_hull(points, &s, keep_collinear)
+}
+
+/// Monotone chain over the points `ids` (increasing indices) of a large input: they are
+/// first copied together, so the sort does not chase them through the whole input.
+fn compact_hull(points: &[Point2], ids: &[u32], keep_collinear: bool) -> Vec<u32> {
+    let local: Vec<Point2> = ids.iter().map(|&i| points[i as usize]).collect();
+    let mut idx: Vec<u32> = (0..local.len() as u32).collect();
+    // Local order equals global order, so "smallest index among duplicates" carries over.
+    common::sort_dedup_xy(&local, &mut idx);
+    let h = common::monotone_chain(&local, &idx, keep_collinear);
+    h.iter().map(|&k| ids[k as usize]).collect()
+}
+
+/// The indices of the points not strictly inside `poly`, in increasing order; `None` if a
+/// point has a NaN or infinite coordinate. Most points are decided by two axis-aligned
+/// rectangles inside the polygon (a cross: eight comparisons), the rest exactly.
+fn survivors(points: &[Point2], pp: &[Point2]) -> Option<Vec<u32>> {
+    if pp.len() < 3 {
+        return points
+            .iter()
+            .all(|&p| finite(p))
+            .then(|| (0..points.len() as u32).collect());
+    }
+    let convex = is_strictly_convex(pp);
+    let inside = |q: Point2| {
+        if convex && pp.len() > 8 {
+            locate_by(pp.len(), |k| Some(pp[k]), q) == Some(Loc::Inside)
+        } else {
+            (0..pp.len()).all(|k| orient2d(pp[k], pp[(k + 1) % pp.len()], q) == Orientation::Ccw)
         }
-        out
     };
-    common::sort_dedup_xy(points, &mut survivors);
-    common::monotone_chain(points, &survivors, keep_collinear)
+    // An empty rectangle (lower bound above upper bound) contains nothing.
+    const EMPTY: [f64; 4] = [1.0, 1.0, 0.0, 0.0];
+    let (r, t) = inscribed_cross(pp).unwrap_or((EMPTY, EMPTY));
+    let mut out = Vec::with_capacity(1024);
+    let mut all_finite = true;
+    for (i, &q) in points.iter().enumerate() {
+        // Strictly inside a rectangle: certainly strictly inside the polygon. NaN fails
+        // every comparison, so it always reaches the explicit check.
+        let in_r = (q[0] > r[0]) & (q[0] < r[2]) & (q[1] > r[1]) & (q[1] < r[3]);
+        let in_t = (q[0] > t[0]) & (q[0] < t[2]) & (q[1] > t[1]) & (q[1] < t[3]);
+        if in_r | in_t {
+            continue;
+        }
+        if !finite(q) {
+            all_finite = false;
+            continue;
+        }
+        if !inside(q) {
+            out.push(i as u32);
+        }
+    }
+    all_finite.then_some(out)
 }
 
 fn is_strictly_convex(pp: &[Point2]) -> bool {
@@ -154,10 +189,12 @@ fn is_strictly_convex(pp: &[Point2]) -> bool {
     (0..n).all(|k| orient2d(pp[k], pp[(k + 1) % n], pp[(k + 2) % n]) == Orientation::Ccw)
 }
 
-/// A large axis-aligned rectangle `[x0, y0, x1, y1]` whose corners are left of or on every
-/// edge of `pp` (checked exactly), so its open interior is strictly inside: the bounding box
-/// of `pp` shrunk about the vertex centroid by the largest factor found by bisection.
-fn inscribed_rect(pp: &[Point2]) -> Option<[f64; 4]> {
+/// Two axis-aligned rectangles `[x0, y0, x1, y1]` (a wide one and a tall one) whose
+/// corners are left of or on every edge of `pp`, checked exactly, so their open interiors
+/// are strictly inside. Both are the bounding box of `pp` shrunk about the vertex centroid,
+/// by fractions `(a, b)` of the extents in x and y: for a ladder of `a` the largest `b` is
+/// found by bisection (and vice versa), and the pair covering the largest union is kept.
+fn inscribed_cross(pp: &[Point2]) -> Option<([f64; 4], [f64; 4])> {
     let n = pp.len();
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     let mut c = [0.0f64; 2];
@@ -168,12 +205,12 @@ fn inscribed_rect(pp: &[Point2]) -> Option<[f64; 4]> {
             c[k] += p[k] / n as f64;
         }
     }
-    let rect = |s: f64| {
+    let rect = |a: f64, b: f64| {
         [
-            c[0] - s * (c[0] - lo[0]),
-            c[1] - s * (c[1] - lo[1]),
-            c[0] + s * (hi[0] - c[0]),
-            c[1] + s * (hi[1] - c[1]),
+            c[0] - a * (c[0] - lo[0]),
+            c[1] - b * (c[1] - lo[1]),
+            c[0] + a * (hi[0] - c[0]),
+            c[1] + b * (hi[1] - c[1]),
         ]
     };
     let fits = |r: [f64; 4]| {
@@ -182,18 +219,46 @@ fn inscribed_rect(pp: &[Point2]) -> Option<[f64; 4]> {
                 .iter()
                 .all(|&q| (0..n).all(|k| orient2d(pp[k], pp[(k + 1) % n], q) != Orientation::Cw))
     };
-    let (mut good, mut bad) = (0.0f64, 1.0f64);
-    if fits(rect(1.0)) {
-        good = 1.0;
-    } else {
-        for _ in 0..24 {
+    // Largest free fraction for a fixed one, by bisection (fitting is monotone: the
+    // rectangles are nested, and convex sets containing the corners contain the rectangle).
+    let widest = |fixed: f64, free_is_b: bool| {
+        let make = |v: f64| {
+            if free_is_b {
+                rect(fixed, v)
+            } else {
+                rect(v, fixed)
+            }
+        };
+        let (mut good, mut bad) = (0.0f64, 1.0f64);
+        if fits(make(1.0)) {
+            return 1.0;
+        }
+        for _ in 0..20 {
             let mid = 0.5 * (good + bad);
-            if fits(rect(mid)) {
+            if fits(make(mid)) {
                 good = mid;
             } else {
                 bad = mid;
             }
         }
+        good
+    };
+    let mut cands: Vec<(f64, f64)> = Vec::new();
+    for k in 1..=12 {
+        let f = 1.0 - 0.5f64.powi(k);
+        cands.push((f, widest(f, true)));
+        cands.push((widest(f, false), f));
     }
-    (good > 0.0 && fits(rect(good))).then(|| rect(good))
+    cands.retain(|&(a, b)| a > 0.0 && b > 0.0 && fits(rect(a, b)));
+    // Areas in units of the bounding box: the union of two centred rectangles.
+    let mut best: Option<((f64, f64), (f64, f64), f64)> = None;
+    for &p in &cands {
+        for &q in &cands {
+            let union = p.0 * p.1 + q.0 * q.1 - p.0.min(q.0) * p.1.min(q.1);
+            if best.map_or(true, |b| union > b.2) {
+                best = Some((p, q, union));
+            }
+        }
+    }
+    best.map(|(p, q, _)| (rect(p.0, p.1), rect(q.0, q.1)))
 }

@@ -60,9 +60,34 @@ pub(crate) fn check(points: &[Point2]) -> Result<(), Error> {
 
 /// Sorts indices by `(x, y, index)` and drops later copies of equal points, so each distinct
 /// point is represented by its smallest index.
+///
+/// The sort runs on packed integer keys (an order-preserving map of each coordinate to
+/// `u64`), not through the indices, so it streams over a compact array instead of chasing
+/// indices through the whole input.
 pub(crate) fn sort_dedup_xy(points: &[Point2], idx: &mut Vec<u32>) {
-    idx.sort_unstable_by(|&i, &j| cmp_xy(points[i as usize], points[j as usize]).then(i.cmp(&j)));
-    idx.dedup_by(|a, b| same(points[*a as usize], points[*b as usize]));
+    let mut keyed: Vec<(u64, u64, u32)> = idx
+        .iter()
+        .map(|&i| {
+            let p = points[i as usize];
+            (order_key(p[0]), order_key(p[1]), i)
+        })
+        .collect();
+    keyed.sort_unstable();
+    keyed.dedup_by(|a, b| a.0 == b.0 && a.1 == b.1);
+    idx.clear();
+    idx.extend(keyed.iter().map(|k| k.2));
+}
+
+/// A `u64` whose unsigned order is the numeric order of the finite `f64` `c`, with
+/// `-0.0` and `0.0` mapped to the same key.
+#[inline]
+fn order_key(c: f64) -> u64 {
+    let b = (c + 0.0).to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | (1 << 63)
+    }
 }
 
 /// Rotates a CCW hull so that it starts at its lowest vertex (smallest y, then smallest x).

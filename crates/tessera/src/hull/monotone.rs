@@ -27,5 +27,9 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     common::check(points)?;
     let mut idx: Vec<u32> = (0..points.len() as u32).collect();
     common::sort_dedup_xy(points, &mut idx);
-    Ok(common::monotone_chain(points, &idx, keep_collinear))
+    // The chains run over the sorted points copied together (sequential memory access).
+    let sorted: Vec<Point2> = idx.iter().map(|&i| points[i as usize]).collect();
+    let order: Vec<u32> = (0..sorted.len() as u32).collect();
+    let h = common::monotone_chain(&sorted, &order, keep_collinear);
+    Ok(h.iter().map(|&k| idx[k as usize]).collect())
 }

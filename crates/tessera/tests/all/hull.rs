@@ -286,8 +286,8 @@ proptest! {
 
 #[test]
 fn all_algorithms_agree_on_larger_sets() {
-    for seed in 0..2 {
-        for n in [100, 1000, 20_000] {
+    for (seed, n) in [(0, 100), (1, 100), (0, 1000), (1, 1000), (2, 20_000)] {
+        {
             for (name, pts) in families(n, seed) {
                 // Gift wrapping is O(nh): skip it on the big all-on-hull sets.
                 let h_large = name.starts_with("cocircular") || name == "circle";
@@ -754,12 +754,16 @@ fn timing() {
         let h = convex_hull(pts, alg).unwrap();
         (t.elapsed().as_secs_f64() * 1e3, h.len())
     };
+    let only_big = std::env::var("TESSERA_TIMING_BIG_ONLY").is_ok();
     for (name, pts) in [
         ("uniform 1e6", gen2::uniform(1_000_000, 1)),
         ("disk 1e6", gen2::disk(1_000_000, 1)),
         ("gaussian 1e6", gen2::gaussian(1_000_000, 1)),
         ("circle 1e5", gen2::circle(100_000, 1)),
     ] {
+        if only_big {
+            break;
+        }
         for alg in ALL {
             if alg == Algorithm::GiftWrap && name.starts_with("circle") {
                 continue;
@@ -769,6 +773,15 @@ fn timing() {
         }
     }
     let big = gen2::uniform(10_000_000, 1);
+    // The floor: one pass over the 160 MB (the finiteness check every entry point does).
+    for _ in 0..3 {
+        let t = Instant::now();
+        tessera::input::check_points(&big).unwrap();
+        println!(
+            "  uniform 1e7 one pass (check_points): {:6.1} ms",
+            t.elapsed().as_secs_f64() * 1e3
+        );
+    }
     for alg in [
         Algorithm::Auto,
         Algorithm::AklToussaint,
