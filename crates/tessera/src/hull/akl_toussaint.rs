@@ -251,7 +251,8 @@ fn inscribed_cross(pp: &[Point2]) -> Option<([f64; 4], [f64; 4])> {
     }
     cands.retain(|&(a, b)| a > 0.0 && b > 0.0 && fits(rect(a, b)));
     // Areas in units of the bounding box: the union of two centred rectangles.
-    let mut best: Option<((f64, f64), (f64, f64), f64)> = None;
+    type Pair = ((f64, f64), (f64, f64), f64);
+    let mut best: Option<Pair> = None;
     for &p in &cands {
         for &q in &cands {
             let union = p.0 * p.1 + q.0 * q.1 - p.0.min(q.0) * p.1.min(q.1);

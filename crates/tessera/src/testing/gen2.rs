@@ -61,7 +61,7 @@ pub fn lattice_circle(r: i64) -> Vec<[f64; 2]> {
             y += 1;
         }
         if y * y == y2 {
-            quarter.push((x as i64, y as i64));
+            quarter.push((x, y as i64));
         }
     }
     // quarter runs from (r, 0) up to (·, ·) with x > 0; rotate it four times.
