@@ -1,1 +1,376 @@
-//! (being written)
+//! 3D convex hull: both algorithms against the brute-force oracle and the exact validator on
+//! random and degenerate families, qhull's answers on the rbox sets, the PCL bunny, errors.
+
+use proptest::prelude::*;
+use tessera::hull3d::{convex_hull, convex_hull_with, Algorithm, Hull3};
+use tessera::testing::gen3;
+use tessera::testing::oracle3::{brute_force_hull3, validate_hull3};
+use tessera::{Error, Point3};
+
+const ALGOS: [Algorithm; 2] = [Algorithm::Incremental, Algorithm::DivideConquer];
+
+fn sorted_facets(h: &Hull3, pts: &[Point3]) -> Vec<Vec<u32>> {
+    let mut f: Vec<Vec<u32>> = h
+        .facets(pts)
+        .into_iter()
+        .map(|mut f| {
+            f.sort_unstable();
+            f
+        })
+        .collect();
+    f.sort();
+    f
+}
+
+/// Every algorithm agrees with the oracle (vertices and facets) and passes the validator;
+/// flat sets are refused by every algorithm and by the oracle.
+fn check_against_oracle(pts: &[Point3]) -> Result<(), String> {
+    let oracle = brute_force_hull3(pts);
+    for algo in ALGOS {
+        match (convex_hull_with(pts, algo), &oracle) {
+            (Ok(h), Some(o)) => {
+                validate_hull3(pts, &h).map_err(|e| format!("{algo:?}: {e} on {pts:?}"))?;
+                if h.vertices() != o.vertices.as_slice() {
+                    return Err(format!(
+                        "{algo:?}: vertices {:?} != oracle {:?} on {pts:?}",
+                        h.vertices(),
+                        o.vertices
+                    ));
+                }
+                if sorted_facets(&h, pts) != o.facets {
+                    return Err(format!(
+                        "{algo:?}: facets differ from the oracle on {pts:?}"
+                    ));
+                }
+            }
+            (Err(Error::Degenerate { .. } | Error::TooFewPoints { .. }), None) => {}
+            (r, o) => {
+                return Err(format!(
+                    "{algo:?}: {:?} but the oracle says {o:?} on {pts:?}",
+                    r.map(|h| h.vertices().to_vec())
+                ))
+            }
+        }
+    }
+    Ok(())
+}
+
+fn families(seed: u64) -> Vec<Vec<Point3>> {
+    let n = 4 + (seed % 17) as usize;
+    vec![
+        gen3::cube(n, seed),
+        gen3::sphere(n, seed),
+        gen3::small_grid(n, 1, seed),
+        gen3::small_grid(n, 2, seed),
+        gen3::small_grid(n + 6, 3, seed),
+        gen3::many_on_face(n, seed),
+        gen3::duplicates(n + 4, seed),
+        gen3::snapped_sphere(n + 4, 2, seed),
+        gen3::scaled(&gen3::small_grid(n, 2, seed ^ 7), 1e-90),
+        gen3::scaled(&gen3::small_grid(n, 2, seed ^ 9), 1e90),
+    ]
+}
+
+#[test]
+fn oracle_random_and_degenerate_families() {
+    for seed in 0..300 {
+        for pts in families(seed) {
+            if let Err(e) = check_against_oracle(&pts) {
+                panic!("seed {seed}: {e}");
+            }
+        }
+    }
+}
+
+/// The trap of strict visibility: a point inserted early ends in the middle of a later edge
+/// or face. Every permutation of this set must give the 4 extreme points.
+#[test]
+fn early_vertex_in_middle_of_later_edge() {
+    let base: Vec<Point3> = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [2.0, 0.0, 0.0],
+        [0.0, 0.0, 3.0],
+        [0.0, 2.0, 0.0],
+        [1.0, 1.0, 0.0],
+    ];
+    let mut rng = tessera::testing::rng::Rng::new(1);
+    for _ in 0..200 {
+        let mut pts = base.clone();
+        for i in (1..pts.len()).rev() {
+            pts.swap(i, rng.below(i as u64 + 1) as usize);
+        }
+        check_against_oracle(&pts).unwrap();
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+    #[test]
+    fn prop_small_integer_sets(raw in prop::collection::vec((0u8..4, 0u8..4, 0u8..4), 4..24)) {
+        let pts: Vec<Point3> = raw.iter().map(|&(x, y, z)| [x as f64, y as f64, z as f64]).collect();
+        prop_assert_eq!(check_against_oracle(&pts), Ok(()));
+    }
+
+    #[test]
+    fn prop_random_reals(raw in prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0), 4..20)) {
+        let pts: Vec<Point3> = raw.iter().map(|&(x, y, z)| [x, y, z]).collect();
+        prop_assert_eq!(check_against_oracle(&pts), Ok(()));
+    }
+}
+
+#[test]
+fn larger_families_validate_and_agree() {
+    let sets: Vec<(&str, Vec<Point3>)> = vec![
+        ("cube", gen3::cube(3000, 1)),
+        ("sphere", gen3::sphere(3000, 2)),
+        ("ball", gen3::ball(2000, 3)),
+        ("gaussian", gen3::gaussian3(2000, 4)),
+        ("grid6", gen3::cubic_grid(6)),
+        ("grid11", gen3::cubic_grid(11)),
+        ("many_on_face", gen3::many_on_face(2000, 5)),
+        ("duplicates", gen3::duplicates(500, 6)),
+        ("snapped_sphere", gen3::snapped_sphere(2000, 8, 7)),
+        ("tiny", gen3::scaled(&gen3::cube(500, 8), 1e-90)),
+        ("huge", gen3::scaled(&gen3::sphere(500, 9), 1e90)),
+    ];
+    for (name, pts) in &sets {
+        let a = convex_hull_with(pts, Algorithm::Incremental).unwrap();
+        validate_hull3(pts, &a).unwrap_or_else(|e| panic!("{name} incremental: {e}"));
+        let b = convex_hull_with(pts, Algorithm::DivideConquer).unwrap();
+        validate_hull3(pts, &b).unwrap_or_else(|e| panic!("{name} divide-conquer: {e}"));
+        assert_eq!(a.vertices(), b.vertices(), "{name}");
+        assert_eq!(sorted_facets(&a, pts), sorted_facets(&b, pts), "{name}");
+    }
+    let g = gen3::cubic_grid(11);
+    let h = convex_hull(&g).unwrap();
+    assert_eq!(h.vertices().len(), 8);
+    assert_eq!(h.facets(&g).len(), 6);
+    assert_eq!(h.volume(&g), 1000.0);
+}
+
+/// Coordinates near 1e-300 and 1e300, where products under- and overflow. Ignored until the
+/// predicates branch (fully exact orient3d) is merged: the preliminary `robust`-based orient3d
+/// calls tiny sets flat. Run: `cargo test --release -p tessera --test all hull3d::extreme_scales -- --ignored`
+#[test]
+#[ignore]
+fn extreme_scales() {
+    for seed in 0..50 {
+        for s in [1e-300, 1e300, 1e-200] {
+            let pts = gen3::scaled(&gen3::small_grid(12, 2, seed), s);
+            let raw = gen3::small_grid(12, 2, seed);
+            let want = brute_force_hull3(&raw).map(|o| o.vertices);
+            let got = convex_hull(&pts).ok().map(|h| h.vertices().to_vec());
+            assert_eq!(got, want, "seed {seed} scale {s}");
+            check_against_oracle(&pts).unwrap();
+        }
+        let pts = gen3::scaled(&gen3::cube(300, seed), 1e-300);
+        let h = convex_hull(&pts).unwrap();
+        validate_hull3(&pts, &h).unwrap();
+    }
+}
+
+#[test]
+fn errors() {
+    assert_eq!(
+        convex_hull(&[[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
+        Err(Error::TooFewPoints {
+            needed: 4,
+            found: 3
+        })
+    );
+    for algo in ALGOS {
+        let flat = gen3::coplanar(100, 1);
+        match convex_hull_with(&flat, algo) {
+            Err(Error::Degenerate { what }) => assert!(what.contains("coplanar"), "{what}"),
+            r => panic!("{r:?}"),
+        }
+        let line: Vec<Point3> = (0..10).map(|i| [i as f64, 2.0 * i as f64, 1.0]).collect();
+        match convex_hull_with(&line, algo) {
+            Err(Error::Degenerate { what }) => assert!(what.contains("collinear"), "{what}"),
+            r => panic!("{r:?}"),
+        }
+        match convex_hull_with(&[[1.0, 2.0, 3.0]; 7], algo) {
+            Err(Error::Degenerate { what }) => assert!(what.contains("equal"), "{what}"),
+            r => panic!("{r:?}"),
+        }
+        let mut bad = gen3::cube(10, 1);
+        bad[4][1] = f64::NAN;
+        assert_eq!(
+            convex_hull_with(&bad, algo),
+            Err(Error::NonFinite { index: 4 })
+        );
+        bad[4][1] = f64::INFINITY;
+        assert_eq!(
+            convex_hull_with(&bad, algo),
+            Err(Error::NonFinite { index: 4 })
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Real data: qhull's rbox sets with qhull's own answers, and the PCL bunny.
+
+fn data_path(rel: &str) -> String {
+    concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/").to_string() + rel
+}
+
+fn read_rbox(name: &str) -> Option<Vec<Point3>> {
+    let text = std::fs::read_to_string(data_path(&format!("qhull-rbox/{name}.txt"))).ok()?;
+    let mut lines = text.lines();
+    lines.next()?;
+    let n: usize = lines.next()?.trim().parse().ok()?;
+    let pts: Vec<Point3> = lines
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|t| t.parse().ok())
+                .collect();
+            (v.len() == 3).then(|| [v[0], v[1], v[2]])
+        })
+        .collect();
+    assert_eq!(pts.len(), n, "{name}");
+    Some(pts)
+}
+
+#[test]
+fn qhull_rbox_sets() {
+    let Ok(text) = std::fs::read_to_string(data_path("qhull-rbox/qhull_expected.json")) else {
+        println!("note: shared/data/qhull-rbox missing, test skipped");
+        return;
+    };
+    let expected: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // Sets in general position or exactly degenerate: qhull's counts are the exact answer.
+    // The near-degenerate ones (W1e-13, C1,1e-13) are merged by qhull within its tolerance,
+    // so there only validity is checked.
+    let exact = [
+        "cube_corners_3d",
+        "diamond_3d",
+        "sphere_1000_3d",
+        "cube_random_1000_3d",
+        "cube_surface_1000_3d",
+        "grid_27_3d",
+        "spiral_100_3d",
+        "cube_plus_center_dups_3d",
+        "lens_100_3d",
+    ];
+    // simplex_surface: points "on" the tilted faces of a simplex are only coplanar up to
+    // rounding, so exactly some of them are extreme (qhull: 4 vertices within tolerance).
+    let near = [
+        "cube_near_surface_1000_3d",
+        "sphere_near_dup_3d",
+        "simplex_surface_1000_3d",
+    ];
+    // The cone's regular polygons are coplanar only up to rounding: qhull merges them into 21
+    // facets, exactly they are 31 facets; vertices and triangles still agree.
+    let loose = ["cone_3d"];
+    for name in exact.iter().chain(&near).chain(&loose) {
+        let pts = read_rbox(name).unwrap();
+        let e = &expected[*name];
+        for algo in ALGOS {
+            let h = convex_hull_with(&pts, algo).unwrap();
+            validate_hull3(&pts, &h).unwrap_or_else(|err| panic!("{name} {algo:?}: {err}"));
+            if near.contains(name) {
+                continue;
+            }
+            let s = &e["qconvex s FA"];
+            assert_eq!(
+                h.vertices().len() as u64,
+                s["vertices"].as_u64().unwrap(),
+                "{name}"
+            );
+            if loose.contains(name) {
+                let t = &e["qconvex Qt s FA"];
+                assert_eq!(
+                    h.faces().len() as u64,
+                    t["facets"].as_u64().unwrap(),
+                    "{name}"
+                );
+                continue;
+            }
+            assert_eq!(
+                h.facets(&pts).len() as u64,
+                s["facets"].as_u64().unwrap(),
+                "{name}"
+            );
+            let t = &e["qconvex Qt s FA"];
+            assert_eq!(
+                h.faces().len() as u64,
+                t["facets"].as_u64().unwrap(),
+                "{name}"
+            );
+            let vol = s["volume"].as_f64().unwrap();
+            let area = s["area"].as_f64().unwrap();
+            assert!(
+                (h.volume(&pts) - vol).abs() <= 1e-7 * vol.max(1.0),
+                "{name} volume"
+            );
+            assert!(
+                (h.area(&pts) - area).abs() <= 1e-7 * area.max(1.0),
+                "{name} area"
+            );
+            let fx: Vec<u32> = e["qconvex Fx (extreme point indices)"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_u64().unwrap() as u32)
+                .collect();
+            let mut fx_sorted = fx.clone();
+            fx_sorted.sort_unstable();
+            assert_eq!(h.vertices(), fx_sorted.as_slice(), "{name} extreme points");
+        }
+    }
+}
+
+#[test]
+fn pcl_bunny() {
+    let Ok(text) = std::fs::read_to_string(data_path("pcl/bunny.pcd")) else {
+        println!("note: shared/data/pcl/bunny.pcd missing, test skipped");
+        return;
+    };
+    let pts: Vec<Point3> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("DATA"))
+        .skip(1)
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|t| t.parse().ok())
+                .collect();
+            (v.len() == 3).then(|| [v[0], v[1], v[2]])
+        })
+        .collect();
+    assert_eq!(pts.len(), 397);
+    for algo in ALGOS {
+        let h = convex_hull_with(&pts, algo).unwrap();
+        validate_hull3(&pts, &h).unwrap();
+        assert_eq!(h.vertices().len(), 105);
+        assert_eq!(h.faces().len(), 206);
+        assert!((h.volume(&pts) - 0.000830232).abs() < 1e-9);
+        assert!((h.area(&pts) - 0.0523367).abs() < 1e-6);
+    }
+}
+
+/// Timings of both algorithms on 10^5 / 10^6 cube and sphere points. Run by hand:
+/// `cargo test --release -p tessera --test all hull3d::timings -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn timings() {
+    for &n in &[100_000usize, 1_000_000] {
+        for (name, pts) in [("cube", gen3::cube(n, 1)), ("sphere", gen3::sphere(n, 1))] {
+            for algo in ALGOS {
+                let t = std::time::Instant::now();
+                let h = convex_hull_with(&pts, algo).unwrap();
+                let dt = t.elapsed();
+                println!(
+                    "{name:6} n={n:8} {algo:?}: {:.3} s, {} vertices, {} faces",
+                    dt.as_secs_f64(),
+                    h.vertices().len(),
+                    h.faces().len()
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,428 @@
+//! Randomized incremental 3D hull with one conflict face per outside point.
+//!
+//! Layout: faces are slots in flat arrays (`fv` vertices, `tw` twin half-edges `3g + j`,
+//! `head` first conflict point); points carry `pface` (their conflict face) and `pnext` (the
+//! next point in the same conflict list). Freed face slots are reused, so the arrays stay
+//! about `2 n` long even on a sphere.
+//!
+//! Each outside point is assigned to one face it sees strictly (`orient3d == Above`). To insert
+//! it, the visible region is grown from that face through the adjacency, the horizon is
+//! replaced by a cone of new faces, and the conflict points of the dead faces are re-tested
+//! against the new faces only: a point that saw a dead face and sees none of the new faces is
+//! inside the new hull (qhull's partitioning lemma). Points on a face plane count as not
+//! visible, so no zero-area face is ever made; the price is that an early vertex may end in
+//! the middle of a later edge or facet, which the caller's final check removes.
+//!
+//! The throw-away filter: the extreme points in 14 directions seed the hull, then the largest
+//! box (around the bounding-box centre) whose 8 corners are strictly inside that seed hull is
+//! found by exact tests on the corners; points strictly inside the box are inside the hull and
+//! are dropped by six coordinate comparisons.
+
+use super::{flat_error, initial_simplex, non_extreme_vertices, smallest_duplicates, Hull3, NONE};
+use crate::predicates::{orient3d, PlaneSide};
+use crate::{Error, Point3};
+
+/// `pface` value of a point that has been inserted.
+const DONE: u32 = u32::MAX - 1;
+
+pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
+    let all: Vec<u32> = (0..points.len() as u32).collect();
+    let mut b = Builder::new(points);
+    let filtered = b.run(&all, true)?;
+    let (mut faces, mut neighbors) = b.output();
+    let mut dup_candidates = filtered;
+    loop {
+        let bad = non_extreme_vertices(points, &faces, &neighbors, points.len());
+        if bad.is_empty() {
+            break;
+        }
+        // Rebuild from the extreme points only: every inserted point is then a final vertex,
+        // so the second run has nothing left to remove.
+        let mut is_bad = vec![false; points.len()];
+        for &v in &bad {
+            is_bad[v as usize] = true;
+        }
+        let mut keep: Vec<u32> = faces.iter().flatten().copied().collect();
+        keep.sort_unstable();
+        keep.dedup();
+        keep.retain(|&v| !is_bad[v as usize]);
+        let mut b = Builder::new(points);
+        b.run(&keep, false)?;
+        (faces, neighbors) = b.output();
+        dup_candidates.clear();
+        dup_candidates.extend_from_slice(&all);
+    }
+    let mut vertices: Vec<u32> = {
+        let mut seen = vec![false; points.len()];
+        let mut v = Vec::new();
+        for &x in faces.iter().flatten() {
+            if !seen[x as usize] {
+                seen[x as usize] = true;
+                v.push(x);
+            }
+        }
+        v
+    };
+    smallest_duplicates(
+        points,
+        &mut faces,
+        &mut vertices,
+        dup_candidates.iter().copied(),
+    );
+    Ok(Hull3 {
+        faces,
+        neighbors,
+        vertices,
+    })
+}
+
+struct Builder<'a> {
+    pts: &'a [Point3],
+    fv: Vec<[u32; 3]>,
+    tw: Vec<[u32; 3]>,
+    head: Vec<u32>,
+    mark: Vec<u32>,
+    free: Vec<u32>,
+    pnext: Vec<u32>,
+    pface: Vec<u32>,
+    vnew: Vec<u32>,
+    stamp: u32,
+    visible: Vec<u32>,
+    horizon: Vec<[u32; 3]>,
+    newf: Vec<u32>,
+    heads: Vec<u32>,
+    stack: Vec<u32>,
+}
+
+impl<'a> Builder<'a> {
+    fn new(pts: &'a [Point3]) -> Self {
+        let n = pts.len();
+        Builder {
+            pts,
+            fv: Vec::new(),
+            tw: Vec::new(),
+            head: Vec::new(),
+            mark: Vec::new(),
+            free: Vec::new(),
+            pnext: vec![NONE; n],
+            pface: vec![NONE; n],
+            vnew: vec![NONE; n],
+            stamp: 0,
+            visible: Vec::new(),
+            horizon: Vec::new(),
+            newf: Vec::new(),
+            heads: Vec::new(),
+            stack: Vec::new(),
+        }
+    }
+
+    #[inline]
+    fn above(&self, f: u32, q: u32) -> bool {
+        let [a, b, c] = self.fv[f as usize];
+        let p = self.pts;
+        orient3d(p[a as usize], p[b as usize], p[c as usize], p[q as usize]) == PlaneSide::Above
+    }
+
+    fn alloc(&mut self, v: [u32; 3]) -> u32 {
+        if let Some(f) = self.free.pop() {
+            self.fv[f as usize] = v;
+            self.head[f as usize] = NONE;
+            f
+        } else {
+            self.fv.push(v);
+            self.tw.push([NONE; 3]);
+            self.head.push(NONE);
+            self.mark.push(0);
+            (self.fv.len() - 1) as u32
+        }
+    }
+
+    fn live_faces(&self) -> impl Iterator<Item = u32> + '_ {
+        (0..self.fv.len() as u32).filter(|&f| self.fv[f as usize][0] != NONE)
+    }
+
+    /// Builds the hull of `ids`; returns the points that survived the filter (only they can
+    /// be duplicates of a hull vertex).
+    fn run(&mut self, ids: &[u32], filter: bool) -> Result<Vec<u32>, Error> {
+        let pts = self.pts;
+        let p = |i: u32| pts[i as usize];
+        // Seeds: extreme points along the axes and the 8 diagonals. The sums are rounded
+        // constructions used only to choose seeds; every decision below is exact.
+        let mut seeds: Vec<u32> = Vec::with_capacity(14);
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        if filter {
+            let mut best = [(f64::NEG_INFINITY, NONE); 14];
+            for &i in ids {
+                let q = p(i);
+                for k in 0..3 {
+                    lo[k] = lo[k].min(q[k]);
+                    hi[k] = hi[k].max(q[k]);
+                }
+                let vals = [
+                    q[0],
+                    -q[0],
+                    q[1],
+                    -q[1],
+                    q[2],
+                    -q[2],
+                    q[0] + q[1] + q[2],
+                    -(q[0] + q[1] + q[2]),
+                    q[0] + q[1] - q[2],
+                    -(q[0] + q[1] - q[2]),
+                    q[0] - q[1] + q[2],
+                    -(q[0] - q[1] + q[2]),
+                    -q[0] + q[1] + q[2],
+                    -(-q[0] + q[1] + q[2]),
+                ];
+                for (b, v) in best.iter_mut().zip(vals) {
+                    if v > b.0 {
+                        *b = (v, i);
+                    }
+                }
+            }
+            for &(_, i) in &best {
+                if i != NONE && !seeds.contains(&i) {
+                    seeds.push(i);
+                }
+            }
+        }
+        let Some([a, b, c, d]) = initial_simplex(pts, ids, &seeds) else {
+            return Err(flat_error(pts, ids));
+        };
+        self.make_tetrahedron([a, b, c, d]);
+        for &v in &[a, b, c, d] {
+            self.pface[v as usize] = DONE;
+        }
+        // Seeds go in by brute-force location: there are at most 14 of them.
+        for &s in &seeds {
+            if self.pface[s as usize] == DONE {
+                continue;
+            }
+            let found = self.live_faces().find(|&f| self.above(f, s));
+            if let Some(f) = found {
+                self.pface[s as usize] = f;
+                self.pnext[s as usize] = NONE;
+                self.head[f as usize] = s;
+                self.insert(s);
+            }
+        }
+        let faces: Vec<u32> = self.live_faces().collect();
+        let boxed = if filter {
+            self.inscribed_box(&faces, lo, hi)
+        } else {
+            None
+        };
+        let mut survivors = Vec::new();
+        let mut order = Vec::new();
+        for &i in ids {
+            if self.pface[i as usize] == DONE {
+                survivors.push(i);
+                continue;
+            }
+            let q = p(i);
+            if let Some((bl, bh)) = boxed {
+                if q[0] > bl[0]
+                    && q[0] < bh[0]
+                    && q[1] > bl[1]
+                    && q[1] < bh[1]
+                    && q[2] > bl[2]
+                    && q[2] < bh[2]
+                {
+                    continue;
+                }
+            }
+            survivors.push(i);
+            for &f in &faces {
+                if self.above(f, i) {
+                    self.pface[i as usize] = f;
+                    self.pnext[i as usize] = self.head[f as usize];
+                    self.head[f as usize] = i;
+                    order.push(i);
+                    break;
+                }
+            }
+        }
+        // A fixed seed keeps the output deterministic.
+        let mut state = 0x5eed_3du64;
+        for i in (1..order.len()).rev() {
+            let j = ((splitmix(&mut state) as u128 * (i as u128 + 1)) >> 64) as usize;
+            order.swap(i, j);
+        }
+        for &q in &order {
+            let f = self.pface[q as usize];
+            if f != NONE && f != DONE {
+                self.insert(q);
+            }
+        }
+        Ok(survivors)
+    }
+
+    fn make_tetrahedron(&mut self, t: [u32; 4]) {
+        // orient3d(t0, t1, t2, t3) is Below: (t0, t1, t2) is outward; the other three faces
+        // follow from it.
+        let [a, b, c, d] = t;
+        let faces = [[a, b, c], [a, d, b], [b, d, c], [c, d, a]];
+        for f in faces {
+            self.alloc(f);
+        }
+        let nb = super::adjacency(&faces);
+        for (f, row) in nb.iter().enumerate() {
+            for k in 0..3 {
+                let g = row[k];
+                let (x, y) = (faces[f][k], faces[f][(k + 1) % 3]);
+                let j = (0..3)
+                    .find(|&j| faces[g as usize][j] == y && faces[g as usize][(j + 1) % 3] == x)
+                    .unwrap_or(0);
+                self.tw[f][k] = 3 * g + j as u32;
+            }
+        }
+    }
+
+    /// The largest box around the bounding-box centre (bisection on the scale) whose corners
+    /// are strictly below every face: its interior is strictly inside the current hull.
+    fn inscribed_box(&self, faces: &[u32], lo: Point3, hi: Point3) -> Option<(Point3, Point3)> {
+        let mid = [0, 1, 2].map(|k| 0.5 * lo[k] + 0.5 * hi[k]);
+        let half = [0, 1, 2].map(|k| 0.5 * hi[k] - 0.5 * lo[k]);
+        let make = |s: f64| {
+            let bl = [0, 1, 2].map(|k| mid[k] - s * half[k]);
+            let bh = [0, 1, 2].map(|k| mid[k] + s * half[k]);
+            (bl, bh)
+        };
+        let fits = |(bl, bh): (Point3, Point3)| {
+            let pts = self.pts;
+            (0..8).all(|m| {
+                let q = [
+                    if m & 1 == 0 { bl[0] } else { bh[0] },
+                    if m & 2 == 0 { bl[1] } else { bh[1] },
+                    if m & 4 == 0 { bl[2] } else { bh[2] },
+                ];
+                faces.iter().all(|&f| {
+                    let [a, b, c] = self.fv[f as usize];
+                    orient3d(pts[a as usize], pts[b as usize], pts[c as usize], q)
+                        == PlaneSide::Below
+                })
+            })
+        };
+        let (mut ok, mut bad) = (0.0, 1.0);
+        for _ in 0..14 {
+            let s = 0.5 * (ok + bad);
+            if fits(make(s)) {
+                ok = s;
+            } else {
+                bad = s;
+            }
+        }
+        (ok > 0.0).then(|| make(ok))
+    }
+
+    fn insert(&mut self, p: u32) {
+        let f0 = self.pface[p as usize];
+        if self.stamp >= u32::MAX - 4 {
+            self.mark.iter_mut().for_each(|m| *m = 0);
+            self.stamp = 0;
+        }
+        self.stamp += 2;
+        let (vis, inv) = (self.stamp, self.stamp + 1);
+        self.visible.clear();
+        self.horizon.clear();
+        self.stack.clear();
+        self.stack.push(f0);
+        self.mark[f0 as usize] = vis;
+        while let Some(f) = self.stack.pop() {
+            self.visible.push(f);
+            for k in 0..3 {
+                let h = self.tw[f as usize][k];
+                let g = h / 3;
+                let m = self.mark[g as usize];
+                if m == vis {
+                    continue;
+                }
+                if m != inv {
+                    if self.above(g, p) {
+                        self.mark[g as usize] = vis;
+                        self.stack.push(g);
+                        continue;
+                    }
+                    self.mark[g as usize] = inv;
+                }
+                let fv = self.fv[f as usize];
+                self.horizon.push([fv[k], fv[(k + 1) % 3], h]);
+            }
+        }
+        self.heads.clear();
+        for i in 0..self.visible.len() {
+            let f = self.visible[i] as usize;
+            if self.head[f] != NONE {
+                self.heads.push(self.head[f]);
+            }
+            self.fv[f][0] = NONE;
+            self.free.push(f as u32);
+        }
+        self.newf.clear();
+        for i in 0..self.horizon.len() {
+            let [a, b, h] = self.horizon[i];
+            let n = self.alloc([a, b, p]);
+            self.tw[n as usize][0] = h;
+            self.tw[(h / 3) as usize][(h % 3) as usize] = 3 * n;
+            self.vnew[a as usize] = n;
+            self.newf.push(n);
+        }
+        for i in 0..self.newf.len() {
+            let n = self.newf[i];
+            let b = self.fv[n as usize][1];
+            let m = self.vnew[b as usize];
+            self.tw[n as usize][1] = 3 * m + 2;
+            self.tw[m as usize][2] = 3 * n + 1;
+        }
+        self.pface[p as usize] = DONE;
+        for i in 0..self.heads.len() {
+            let mut q = self.heads[i];
+            while q != NONE {
+                let nx = self.pnext[q as usize];
+                if q != p {
+                    self.assign(q);
+                }
+                q = nx;
+            }
+        }
+    }
+
+    #[inline]
+    fn assign(&mut self, q: u32) {
+        for i in 0..self.newf.len() {
+            let n = self.newf[i];
+            if self.above(n, q) {
+                self.pface[q as usize] = n;
+                self.pnext[q as usize] = self.head[n as usize];
+                self.head[n as usize] = q;
+                return;
+            }
+        }
+        self.pface[q as usize] = NONE;
+    }
+
+    /// The live faces compacted, with their adjacency as face ids.
+    fn output(&self) -> (Vec<[u32; 3]>, Vec<[u32; 3]>) {
+        let mut id = vec![NONE; self.fv.len()];
+        let mut faces = Vec::new();
+        for f in self.live_faces() {
+            id[f as usize] = faces.len() as u32;
+            faces.push(self.fv[f as usize]);
+        }
+        let neighbors = self
+            .live_faces()
+            .map(|f| self.tw[f as usize].map(|h| id[(h / 3) as usize]))
+            .collect();
+        (faces, neighbors)
+    }
+}
+
+/// SplitMix64: enough randomness for the insertion order, without a dependency.
+fn splitmix(state: &mut u64) -> u64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut x = *state;
+    x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    x ^ (x >> 31)
+}
