@@ -27,10 +27,16 @@ const DONE: u32 = u32::MAX - 1;
 
 pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     let all: Vec<u32> = (0..points.len() as u32).collect();
+    // Stage 1, on the caller's points: the filter. What survives is the seed hull's vertices
+    // and the points outside it; `near` also keeps the points on its boundary, the only ones
+    // that can duplicate a hull vertex.
     let mut b = Builder::new(points);
-    let filtered = b.run(&all, true)?;
-    let (mut faces, mut neighbors) = b.output();
-    let mut dup_candidates = filtered;
+    let (cand, near) = b.filter(&all)?;
+    drop(b);
+    // Stage 2, on a copy of the candidates relabelled along a Morton curve: the conflict
+    // lists then hold points that are close in memory as well as in space.
+    let (mut faces, mut neighbors) = build_local(points, cand)?;
+    let mut dup_candidates = near;
     loop {
         let bad = non_extreme_vertices(points, &faces, &neighbors, points.len());
         if bad.is_empty() {
@@ -46,9 +52,7 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
         keep.sort_unstable();
         keep.dedup();
         keep.retain(|&v| !is_bad[v as usize]);
-        let mut b = Builder::new(points);
-        b.run(&keep, false)?;
-        (faces, neighbors) = b.output();
+        (faces, neighbors) = build_local(points, keep)?;
         dup_candidates.clear();
         dup_candidates.extend_from_slice(&all);
     }
@@ -74,6 +78,69 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
         neighbors,
         vertices,
     })
+}
+
+/// The hull of `ids` (in the caller's numbering), built on a Morton-ordered copy.
+#[allow(clippy::type_complexity)]
+fn build_local(
+    points: &[Point3],
+    mut ids: Vec<u32>,
+) -> Result<(Vec<[u32; 3]>, Vec<[u32; 3]>), Error> {
+    morton_sort(points, &mut ids);
+    let local: Vec<Point3> = ids.iter().map(|&i| points[i as usize]).collect();
+    let mut b = Builder::new(&local);
+    let lids: Vec<u32> = (0..local.len() as u32).collect();
+    b.run(&lids)?;
+    let (mut faces, neighbors) = b.output();
+    for f in faces.iter_mut() {
+        *f = f.map(|v| ids[v as usize]);
+    }
+    Ok((faces, neighbors))
+}
+
+/// Sorts point ids along a Morton (Z-order) curve of their bounding box. The keys are rounded
+/// constructions used for memory order only.
+fn morton_sort(points: &[Point3], ids: &mut [u32]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for &i in ids.iter() {
+        let q = points[i as usize];
+        for k in 0..3 {
+            lo[k] = lo[k].min(q[k]);
+            hi[k] = hi[k].max(q[k]);
+        }
+    }
+    let scale = [0, 1, 2].map(|k| {
+        let w = 0.5 * hi[k] - 0.5 * lo[k];
+        if w > 0.0 && w.is_finite() {
+            1048575.0 / (2.0 * w)
+        } else {
+            0.0
+        }
+    });
+    let spread = |x: u64| {
+        let mut x = x & 0x1f_ffff;
+        x = (x | (x << 32)) & 0x1f00000000ffff;
+        x = (x | (x << 16)) & 0x1f0000ff0000ff;
+        x = (x | (x << 8)) & 0x100f00f00f00f00f;
+        x = (x | (x << 4)) & 0x10c30c30c30c30c3;
+        (x | (x << 2)) & 0x1249249249249249
+    };
+    let mut keyed: Vec<(u64, u32)> = ids
+        .iter()
+        .map(|&i| {
+            let q = points[i as usize];
+            let c = [0, 1, 2].map(|k| {
+                let t = ((q[k] - lo[k]) * scale[k]).clamp(0.0, 1048575.0);
+                t as u64
+            });
+            (spread(c[0]) | (spread(c[1]) << 1) | (spread(c[2]) << 2), i)
+        })
+        .collect();
+    keyed.sort_unstable();
+    for (slot, (_, i)) in ids.iter_mut().zip(keyed) {
+        *slot = i;
+    }
 }
 
 struct Builder<'a> {
@@ -141,9 +208,9 @@ impl<'a> Builder<'a> {
         (0..self.fv.len() as u32).filter(|&f| self.fv[f as usize][0] != NONE)
     }
 
-    /// Builds the hull of `ids`; returns the points that survived the filter (only they can
-    /// be duplicates of a hull vertex).
-    fn run(&mut self, ids: &[u32], filter: bool) -> Result<Vec<u32>, Error> {
+    /// The throw-away filter over `ids`: returns the candidates (seed-hull vertices and the
+    /// points strictly outside the seed hull) and the points outside the inscribed box.
+    fn filter(&mut self, ids: &[u32]) -> Result<(Vec<u32>, Vec<u32>), Error> {
         let pts = self.pts;
         let p = |i: u32| pts[i as usize];
         // Seeds: extreme points along the axes and the 8 diagonals. The sums are rounded
@@ -151,75 +218,45 @@ impl<'a> Builder<'a> {
         let mut seeds: Vec<u32> = Vec::with_capacity(14);
         let mut lo = [f64::INFINITY; 3];
         let mut hi = [f64::NEG_INFINITY; 3];
-        if filter {
-            let mut best = [(f64::NEG_INFINITY, NONE); 14];
-            for &i in ids {
-                let q = p(i);
-                for k in 0..3 {
-                    lo[k] = lo[k].min(q[k]);
-                    hi[k] = hi[k].max(q[k]);
-                }
-                let vals = [
-                    q[0],
-                    -q[0],
-                    q[1],
-                    -q[1],
-                    q[2],
-                    -q[2],
-                    q[0] + q[1] + q[2],
-                    -(q[0] + q[1] + q[2]),
-                    q[0] + q[1] - q[2],
-                    -(q[0] + q[1] - q[2]),
-                    q[0] - q[1] + q[2],
-                    -(q[0] - q[1] + q[2]),
-                    -q[0] + q[1] + q[2],
-                    -(-q[0] + q[1] + q[2]),
-                ];
-                for (b, v) in best.iter_mut().zip(vals) {
-                    if v > b.0 {
-                        *b = (v, i);
-                    }
-                }
-            }
-            for &(_, i) in &best {
-                if i != NONE && !seeds.contains(&i) {
-                    seeds.push(i);
-                }
-            }
-        }
-        let Some([a, b, c, d]) = initial_simplex(pts, ids, &seeds) else {
-            return Err(flat_error(pts, ids));
-        };
-        self.make_tetrahedron([a, b, c, d]);
-        for &v in &[a, b, c, d] {
-            self.pface[v as usize] = DONE;
-        }
-        // Seeds go in by brute-force location: there are at most 14 of them.
-        for &s in &seeds {
-            if self.pface[s as usize] == DONE {
-                continue;
-            }
-            let found = self.live_faces().find(|&f| self.above(f, s));
-            if let Some(f) = found {
-                self.pface[s as usize] = f;
-                self.pnext[s as usize] = NONE;
-                self.head[f as usize] = s;
-                self.insert(s);
-            }
-        }
-        let faces: Vec<u32> = self.live_faces().collect();
-        let boxed = if filter {
-            self.inscribed_box(&faces, lo, hi)
-        } else {
-            None
-        };
-        let mut survivors = Vec::new();
-        let mut order = Vec::new();
+        let mut best = [(f64::NEG_INFINITY, NONE); 14];
         for &i in ids {
-            if self.pface[i as usize] == DONE {
-                survivors.push(i);
-                continue;
+            let q = p(i);
+            for k in 0..3 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
             }
+            let s1 = q[0] + q[1] + q[2];
+            let s2 = q[0] + q[1] - q[2];
+            let s3 = q[0] - q[1] + q[2];
+            let s4 = -q[0] + q[1] + q[2];
+            let vals = [
+                q[0], -q[0], q[1], -q[1], q[2], -q[2], s1, -s1, s2, -s2, s3, -s3, s4, -s4,
+            ];
+            for (b, v) in best.iter_mut().zip(vals) {
+                if v > b.0 {
+                    *b = (v, i);
+                }
+            }
+        }
+        for &(_, i) in &best {
+            if i != NONE && !seeds.contains(&i) {
+                seeds.push(i);
+            }
+        }
+        self.seed_hull(ids, &seeds)?;
+        let faces: Vec<u32> = self.live_faces().collect();
+        let boxed = self.inscribed_box(&faces, lo, hi);
+        let mut near = Vec::new();
+        let mut cand: Vec<u32> = self
+            .fv
+            .iter()
+            .flatten()
+            .copied()
+            .filter(|&v| v != NONE)
+            .collect();
+        cand.sort_unstable();
+        cand.dedup();
+        for &i in ids {
             let q = p(i);
             if let Some((bl, bh)) = boxed {
                 if q[0] > bl[0]
@@ -232,7 +269,50 @@ impl<'a> Builder<'a> {
                     continue;
                 }
             }
-            survivors.push(i);
+            near.push(i);
+            if self.pface[i as usize] == DONE {
+                continue;
+            }
+            if faces.iter().any(|&f| self.above(f, i)) {
+                cand.push(i);
+            }
+        }
+        Ok((cand, near))
+    }
+
+    /// The initial tetrahedron plus the seeds, inserted by brute-force location (few).
+    fn seed_hull(&mut self, ids: &[u32], seeds: &[u32]) -> Result<(), Error> {
+        let Some([a, b, c, d]) = initial_simplex(self.pts, ids, seeds) else {
+            return Err(flat_error(self.pts, ids));
+        };
+        self.make_tetrahedron([a, b, c, d]);
+        for &v in &[a, b, c, d] {
+            self.pface[v as usize] = DONE;
+        }
+        for &s in seeds {
+            if self.pface[s as usize] == DONE {
+                continue;
+            }
+            let found = self.live_faces().find(|&f| self.above(f, s));
+            if let Some(f) = found {
+                self.pface[s as usize] = f;
+                self.pnext[s as usize] = NONE;
+                self.head[f as usize] = s;
+                self.insert(s);
+            }
+        }
+        Ok(())
+    }
+
+    /// The hull of `ids`, inserted in random order with conflict lists.
+    fn run(&mut self, ids: &[u32]) -> Result<(), Error> {
+        self.seed_hull(ids, &[])?;
+        let faces: Vec<u32> = self.live_faces().collect();
+        let mut order = Vec::with_capacity(ids.len());
+        for &i in ids {
+            if self.pface[i as usize] == DONE {
+                continue;
+            }
             for &f in &faces {
                 if self.above(f, i) {
                     self.pface[i as usize] = f;
@@ -243,11 +323,22 @@ impl<'a> Builder<'a> {
                 }
             }
         }
-        // A fixed seed keeps the output deterministic.
-        let mut state = 0x5eed_3du64;
-        for i in (1..order.len()).rev() {
-            let j = ((splitmix(&mut state) as u128 * (i as u128 + 1)) >> 64) as usize;
-            order.swap(i, j);
+        // Biased randomized insertion order (Amenta–Choi–Rote): each point falls in round k
+        // with probability 2^-(k+1); rounds go from the smallest (random sample) to the
+        // largest, and within a round the ids keep their Morton order. The expected work is
+        // that of a random order while consecutive insertions touch nearby memory. A fixed
+        // seed keeps the output deterministic.
+        let mut state = 0x005e_ed3d_u64;
+        let mut keyed: Vec<(u32, u32)> = order
+            .iter()
+            .map(|&q| {
+                let round = splitmix(&mut state).trailing_zeros().min(30);
+                (30 - round, q)
+            })
+            .collect();
+        keyed.sort_unstable();
+        for (slot, (_, q)) in order.iter_mut().zip(keyed) {
+            *slot = q;
         }
         for &q in &order {
             let f = self.pface[q as usize];
@@ -255,7 +346,7 @@ impl<'a> Builder<'a> {
                 self.insert(q);
             }
         }
-        Ok(survivors)
+        Ok(())
     }
 
     fn make_tetrahedron(&mut self, t: [u32; 4]) {

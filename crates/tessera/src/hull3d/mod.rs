@@ -510,7 +510,7 @@ pub(crate) fn non_extreme_vertices(
 pub(crate) fn smallest_duplicates(
     points: &[Point3],
     faces: &mut [[u32; 3]],
-    vertices: &mut Vec<u32>,
+    vertices: &mut [u32],
     candidates: impl Iterator<Item = u32>,
 ) {
     use std::collections::HashMap;

@@ -108,7 +108,7 @@ pub fn brute_force_hull3(points: &[Point3]) -> Option<OracleHull3> {
                         }
                     }
                 }
-                if !(left && right) && !outside {
+                if !(outside || left && right) {
                     ext.insert(u);
                     ext.insert(w);
                 }
