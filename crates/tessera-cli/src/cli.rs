@@ -1,0 +1,114 @@
+//! The raw command line (clap derive). Each command owns its `Args` struct in
+//! `commands/<name>.rs`; adding a command is that file plus one variant here and one match arm
+//! in `commands::run`.
+
+use crate::commands;
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+const MAIN_AFTER_HELP: &str = "\
+Examples:
+  tessera demo                                   pictures of a real data set in this folder
+  tessera hull points.txt                        hull as json on standard output
+  tessera hull points.csv -o hull.svg            a picture of the points and their hull
+  cat cloud.ply | tessera hull --3d --format off > hull.off
+
+Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.
+Run `tessera <command> --help` for each command's options and examples.";
+
+/// Exact computational geometry on the command line: convex hulls (2D and 3D) of point files.
+#[derive(Parser, Debug)]
+#[command(name = "tessera", version, after_help = MAIN_AFTER_HELP, arg_required_else_help = true)]
+pub struct Cli {
+    /// The command to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The commands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// The convex hull of 2D points (3D with --3d), exact on every input.
+    #[command(after_help = commands::hull::AFTER_HELP)]
+    Hull(commands::hull::Args),
+    /// Compute the hull of a small real data set and draw it (demo-hull.svg in this folder).
+    #[command(after_help = commands::demo::AFTER_HELP)]
+    Demo(commands::demo::Args),
+}
+
+/// Input, output and verbosity options shared by the commands that read a point file.
+#[derive(clap::Args, Debug, Clone)]
+pub struct IoArgs {
+    /// Input file (.txt .xyz .csv .tsv, .geojson .json, .ply, .obj, .off); `-` or nothing reads
+    /// standard input (its format is recognised from the content, or give --input-format).
+    pub input: Option<PathBuf>,
+    /// Output file, written atomically; its extension gives the format. Without it the result
+    /// goes to standard output as json.
+    #[arg(short, long, value_name = "OUTPUT")]
+    pub output: Option<PathBuf>,
+    /// Output format, overriding the extension of -o (needed for other formats on stdout).
+    #[arg(short, long, value_enum, value_name = "FORMAT")]
+    pub format: Option<OutputFormat>,
+    /// Input format, overriding the extension of INPUT.
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    pub input_format: Option<InputFormatArg>,
+    /// No progress bar and no notes on standard error (errors are still printed).
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// Output formats.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OutputFormat {
+    /// The json described in INTERFACE.md (indices into the input).
+    Json,
+    /// A GeoJSON FeatureCollection: the hull polygon and the points.
+    Geojson,
+    /// A picture.
+    Svg,
+    /// OFF mesh.
+    Off,
+    /// Wavefront OBJ mesh.
+    Obj,
+    /// Ascii PLY mesh.
+    Ply,
+}
+
+/// Input formats for --input-format.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InputFormatArg {
+    /// `x y [z]` per line.
+    Text,
+    /// GeoJSON, or a JSON array of [x, y] positions.
+    Geojson,
+    /// PLY (ascii or binary).
+    Ply,
+    /// Wavefront OBJ.
+    Obj,
+    /// OFF.
+    Off,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn verify_cli() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn every_command_has_examples() {
+        let mut cmd = Cli::command();
+        for sub in cmd.get_subcommands_mut() {
+            let help = sub.render_long_help().to_string();
+            assert!(
+                help.contains("Examples:"),
+                "{} --help lacks examples",
+                sub.get_name()
+            );
+        }
+    }
+}

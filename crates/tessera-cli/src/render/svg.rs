@@ -1,0 +1,396 @@
+//! SVG pictures that read at a glance at any data scale and point count.
+//!
+//! Data coordinates are mapped to a fixed pixel canvas (about 1000 px across, y up, equal
+//! scale on both axes), so stroke widths and point radii are in pixels, never in data units:
+//! the same picture comes out for coordinates around 1e-300 or 1e300. At most [`MAX_POINTS`]
+//! input points are drawn (a seeded sample, said in the caption); hull vertices are always
+//! drawn. The mapping works on half-coordinates so that spans up to 2·f64::MAX stay finite.
+
+use std::fmt::Write as _;
+use tessera::predicates::{orient2d, Orientation};
+
+/// At most this many input points are drawn as dots.
+pub const MAX_POINTS: usize = 20_000;
+
+const CANVAS: f64 = 1000.0;
+const MARGIN: f64 = 40.0;
+const CAPTION_LINE: f64 = 20.0;
+
+/// Something drawn on top of the hull, with a legend entry.
+pub struct Overlay {
+    /// Legend text ("diameter 12.5").
+    pub label: String,
+    /// Stroke colour (CSS).
+    pub color: &'static str,
+    /// The polyline or polygon, in data coordinates.
+    pub path: Vec<[f64; 2]>,
+    /// Closed polygon (true) or open polyline.
+    pub closed: bool,
+}
+
+/// A 2D picture: points, their hull (indices, counter-clockwise) and overlays.
+pub struct Scene<'a> {
+    /// All input points.
+    pub points: &'a [[f64; 2]],
+    /// The hull polygon as indices into `points`.
+    pub hull: &'a [u32],
+    /// Extra shapes (diameter, rectangle, ...).
+    pub overlays: Vec<Overlay>,
+    /// Caption lines (the first one is the command).
+    pub caption: Vec<String>,
+}
+
+/// Maps data coordinates to canvas pixels.
+struct Frame {
+    x0: f64,
+    y1: f64,
+    scale: f64,
+    off_x: f64,
+    off_y: f64,
+    width: f64,
+    height: f64,
+}
+
+impl Frame {
+    fn new(bbox: [[f64; 2]; 2], caption_lines: usize) -> Frame {
+        let [[x0, y0], [x1, y1]] = bbox;
+        let hw = x1 * 0.5 - x0 * 0.5;
+        let hh = y1 * 0.5 - y0 * 0.5;
+        let span = hw.max(hh);
+        let scale = if span > 0.0 { CANVAS / span } else { 1.0 };
+        let inner_w = hw * scale;
+        let inner_h = hh * scale;
+        // Flat data (one row of points) still gets a visible band.
+        let band = 120.0;
+        let width = inner_w.max(band) + 2.0 * MARGIN;
+        let height = inner_h.max(band) + 2.0 * MARGIN + CAPTION_LINE * caption_lines as f64;
+        Frame {
+            x0,
+            y1,
+            scale,
+            off_x: MARGIN + (inner_w.max(band) - inner_w) * 0.5,
+            off_y: MARGIN + (inner_h.max(band) - inner_h) * 0.5,
+            width,
+            height,
+        }
+    }
+
+    fn map(&self, p: [f64; 2]) -> (f64, f64) {
+        (
+            self.off_x + (p[0] * 0.5 - self.x0 * 0.5) * self.scale,
+            self.off_y + (self.y1 * 0.5 - p[1] * 0.5) * self.scale,
+        )
+    }
+}
+
+fn bbox(points: impl Iterator<Item = [f64; 2]>) -> Option<[[f64; 2]; 2]> {
+    let mut b: Option<[[f64; 2]; 2]> = None;
+    for p in points {
+        let e = b.get_or_insert([p, p]);
+        for k in 0..2 {
+            e[0][k] = e[0][k].min(p[k]);
+            e[1][k] = e[1][k].max(p[k]);
+        }
+    }
+    b
+}
+
+/// XML-escapes text content and attribute values.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Knuth's selection sampling (Algorithm S): `k` of `n` indices, ascending, each subset equally
+/// likely, one pass and no memory beyond the output. Seeded, so pictures are reproducible.
+pub fn sample(n: usize, k: usize, seed: u64) -> Vec<usize> {
+    if k >= n {
+        return (0..n).collect();
+    }
+    let mut state = seed;
+    let mut next = move || {
+        // splitmix64
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut out = Vec::with_capacity(k);
+    for i in 0..n {
+        let left = (n - i) as f64;
+        let need = (k - out.len()) as f64;
+        if left * next() < need {
+            out.push(i);
+            if out.len() == k {
+                break;
+            }
+        }
+    }
+    out
+}
+
+const SAMPLE_SEED: u64 = 0x7e55_e7a0;
+
+fn header(out: &mut String, f: &Frame) {
+    let _ = writeln!(
+        out,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {w:.0} {h:.0}" width="{w:.0}" height="{h:.0}" font-family="Helvetica, Arial, sans-serif">"##,
+        w = f.width.ceil(),
+        h = f.height.ceil()
+    );
+    let _ = writeln!(
+        out,
+        r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
+    );
+}
+
+fn dots(out: &mut String, f: &Frame, points: impl Iterator<Item = [f64; 2]>, r: f64, style: &str) {
+    let _ = writeln!(out, "<g {style}>");
+    for p in points {
+        let (x, y) = f.map(p);
+        let _ = writeln!(out, r#"<circle cx="{x:.1}" cy="{y:.1}" r="{r:.2}"/>"#);
+    }
+    let _ = writeln!(out, "</g>");
+}
+
+fn path_d(f: &Frame, pts: &[[f64; 2]], closed: bool) -> String {
+    let mut d = String::new();
+    for (k, p) in pts.iter().enumerate() {
+        let (x, y) = f.map(*p);
+        let _ = write!(d, "{}{x:.1} {y:.1} ", if k == 0 { "M" } else { "L" });
+    }
+    if closed {
+        d.push('Z');
+    }
+    d
+}
+
+fn caption(out: &mut String, f: &Frame, lines: &[String]) {
+    let base = f.height - CAPTION_LINE * lines.len() as f64 - 6.0;
+    for (k, line) in lines.iter().enumerate() {
+        let (size, fill) = if k == 0 {
+            (14, "#222222")
+        } else {
+            (13, "#555555")
+        };
+        let _ = writeln!(
+            out,
+            r##"<text x="{MARGIN}" y="{:.0}" font-size="{size}" fill="{fill}">{}</text>"##,
+            base + CAPTION_LINE * (k as f64 + 1.0),
+            escape(line)
+        );
+    }
+}
+
+fn point_radius(drawn: usize) -> f64 {
+    (3.0 * (2000.0 / drawn.max(1) as f64).sqrt()).clamp(0.8, 3.5)
+}
+
+/// Renders a 2D scene.
+pub fn render(scene: &Scene<'_>) -> String {
+    let pts = scene.points;
+    let all = pts
+        .iter()
+        .copied()
+        .chain(scene.overlays.iter().flat_map(|o| o.path.iter().copied()));
+    let b = bbox(all).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
+    let mut lines = scene.caption.clone();
+    let chosen = sample(pts.len(), MAX_POINTS, SAMPLE_SEED);
+    let mut info = format!("{} points", pts.len());
+    if chosen.len() < pts.len() {
+        let _ = write!(info, " ({} drawn: a seeded sample)", chosen.len());
+    }
+    let _ = write!(info, ", {} hull vertices", scene.hull.len());
+    for o in &scene.overlays {
+        let _ = write!(info, "; {}", o.label);
+    }
+    lines.push(info);
+    let f = Frame::new(b, lines.len());
+    let mut out = String::with_capacity(64 * chosen.len() + 4096);
+    header(&mut out, &f);
+    dots(
+        &mut out,
+        &f,
+        chosen.iter().map(|&i| pts[i]),
+        point_radius(chosen.len()),
+        r##"fill="#5b6f95" fill-opacity="0.55""##,
+    );
+    let ring: Vec<[f64; 2]> = scene.hull.iter().map(|&i| pts[i as usize]).collect();
+    if ring.len() >= 2 {
+        let _ = writeln!(
+            out,
+            r##"<path class="hull" d="{}" fill="#f4a261" fill-opacity="0.22" stroke="#d1495b" stroke-width="2.5" stroke-linejoin="round"/>"##,
+            path_d(&f, &ring, ring.len() >= 3)
+        );
+    }
+    for o in &scene.overlays {
+        let _ = writeln!(
+            out,
+            r##"<path d="{}" fill="none" stroke="{}" stroke-width="2" stroke-dasharray="8 5"/>"##,
+            path_d(&f, &o.path, o.closed),
+            o.color
+        );
+    }
+    dots(
+        &mut out,
+        &f,
+        ring.iter().copied(),
+        3.5,
+        r##"class="hull-vertices" fill="#d1495b""##,
+    );
+    // A small legend, top left.
+    let mut y = MARGIN * 0.5 + 4.0;
+    let mut legend = vec![("convex hull", "#d1495b")];
+    legend.extend(scene.overlays.iter().map(|o| (o.label.as_str(), o.color)));
+    for (label, color) in legend {
+        let _ = writeln!(
+            out,
+            r##"<line x1="8" y1="{y:.0}" x2="26" y2="{y:.0}" stroke="{color}" stroke-width="3"/><text x="30" y="{:.0}" font-size="12" fill="#333333">{}</text>"##,
+            y + 4.0,
+            escape(label)
+        );
+        y += 16.0;
+    }
+    caption(&mut out, &f, &lines);
+    out.push_str("</svg>\n");
+    out
+}
+
+/// Renders a 3D hull as an orthographic view from above (+z, x right, y up): faces facing the
+/// viewer drawn bold and lightly filled, the back faces thin and light underneath. Facing is
+/// decided exactly, by the orientation of the projected triangle.
+pub fn render3(
+    points: &[[f64; 3]],
+    faces: &[[u32; 3]],
+    hull_vertices: &[u32],
+    caption_lines: Vec<String>,
+) -> String {
+    let xy = |i: u32| {
+        let p = points[i as usize];
+        [p[0], p[1]]
+    };
+    let b = bbox(points.iter().map(|p| [p[0], p[1]])).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
+    let mut lines = caption_lines;
+    let chosen = sample(points.len(), MAX_POINTS, SAMPLE_SEED);
+    let mut info = format!("{} points", points.len());
+    if chosen.len() < points.len() {
+        let _ = write!(info, " ({} drawn: a seeded sample)", chosen.len());
+    }
+    let _ = write!(
+        info,
+        ", {} hull vertices, {} faces; view from +z (x right, y up), back faces light",
+        hull_vertices.len(),
+        faces.len()
+    );
+    lines.push(info);
+    let f = Frame::new(b, lines.len());
+    let mut out = String::new();
+    header(&mut out, &f);
+    dots(
+        &mut out,
+        &f,
+        chosen.iter().map(|&i| [points[i][0], points[i][1]]),
+        point_radius(chosen.len()),
+        r##"fill="#5b6f95" fill-opacity="0.35""##,
+    );
+    let (mut front, mut back) = (String::new(), String::new());
+    for t in faces {
+        let [a, b2, c] = t.map(xy);
+        let d = path_d(&f, &[a, b2, c], true);
+        let target = if orient2d(a, b2, c) == Orientation::Ccw {
+            &mut front
+        } else {
+            &mut back
+        };
+        let _ = write!(target, "{d} ");
+    }
+    let _ = writeln!(
+        out,
+        r##"<path class="back-faces" d="{back}" fill="none" stroke="#9aa5b1" stroke-width="0.8" stroke-opacity="0.7" stroke-dasharray="3 3"/>"##
+    );
+    let _ = writeln!(
+        out,
+        r##"<path class="front-faces" d="{front}" fill="#f4a261" fill-opacity="0.12" stroke="#d1495b" stroke-width="1.3" stroke-linejoin="round"/>"##
+    );
+    dots(
+        &mut out,
+        &f,
+        hull_vertices.iter().map(|&i| xy(i)),
+        2.5,
+        r##"class="hull-vertices" fill="#d1495b""##,
+    );
+    caption(&mut out, &f, &lines);
+    out.push_str("</svg>\n");
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sample_is_exact_sized_sorted_and_seeded() {
+        let s = sample(100_000, 20_000, 1);
+        assert_eq!(s.len(), 20_000);
+        assert!(s.windows(2).all(|w| w[0] < w[1]));
+        assert_eq!(s, sample(100_000, 20_000, 1));
+        assert_eq!(sample(5, 10, 1), vec![0, 1, 2, 3, 4]);
+    }
+
+    #[test]
+    fn same_picture_at_every_scale() {
+        let base = [[0.0, 0.0], [2.0, 0.0], [1.0, 1.0], [1.0, 0.3]];
+        let draw = |s: f64| {
+            let pts: Vec<[f64; 2]> = base.iter().map(|p| [p[0] * s, p[1] * s]).collect();
+            render(&Scene {
+                points: &pts,
+                hull: &[0, 1, 2],
+                overlays: vec![],
+                caption: vec!["t".into()],
+            })
+        };
+        let reference = draw(1.0);
+        assert!(reference.starts_with("<svg"));
+        assert!(reference.contains("class=\"hull\""));
+        for s in [1e-300, 1e-9, 1e9, 1e300, 8e307] {
+            assert_eq!(draw(s), reference, "scale {s}");
+        }
+    }
+
+    #[test]
+    fn flat_and_single_point_inputs_draw() {
+        for pts in [vec![[0.0, 5.0], [3.0, 5.0]], vec![[1.0, 1.0]]] {
+            let hull: Vec<u32> = (0..pts.len() as u32).collect();
+            let svg = render(&Scene {
+                points: &pts,
+                hull: &hull,
+                overlays: vec![],
+                caption: vec![],
+            });
+            assert!(svg.contains("hull-vertices") && !svg.contains("NaN") && !svg.contains("inf"));
+        }
+    }
+
+    #[test]
+    fn big_inputs_are_sampled_and_said() {
+        let pts: Vec<[f64; 2]> = (0..50_000)
+            .map(|i| [i as f64, (i * 7 % 1000) as f64])
+            .collect();
+        let svg = render(&Scene {
+            points: &pts,
+            hull: &[0],
+            overlays: vec![],
+            caption: vec![],
+        });
+        assert!(svg.contains("50000 points (20000 drawn: a seeded sample)"));
+        assert!(svg.len() < 2_000_000);
+    }
+
+    #[test]
+    fn escapes_caption() {
+        assert_eq!(escape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+    }
+}
