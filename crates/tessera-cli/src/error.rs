@@ -67,11 +67,13 @@ impl CliError {
             std::io::ErrorKind::InvalidData => "the file is not valid UTF-8 text",
             _ => "",
         };
-        CliError::input(
-            place,
-            format!("{doing}: {}", lower_first(&err.to_string())),
-            hint,
-        )
+        let text = err.to_string();
+        // "No such file or directory (os error 2)": the number helps nobody.
+        let text = match text.find(" (os error") {
+            Some(k) => &text[..k],
+            None => &text,
+        };
+        CliError::input(place, format!("{doing}: {}", lower_first(text)), hint)
     }
 }
 

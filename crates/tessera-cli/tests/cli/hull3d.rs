@@ -1,0 +1,74 @@
+//! `tessera hull --3d`. The 3D hull arrives with the hull3d merge; until then (a build without
+//! the `merged-api` feature) these tests are ignored. Run them with
+//! `cargo test --release -p tessera-cli --features merged-api --test cli hull3d`.
+
+use crate::harness::{binary_ply, shared_data, vertices, TestEnv};
+
+const CUBE_PLUS_CENTRE: [[f32; 3]; 9] = [
+    [0.0, 0.0, 0.0],
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [1.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [1.0, 0.0, 1.0],
+    [0.0, 1.0, 1.0],
+    [1.0, 1.0, 1.0],
+    [0.5, 0.5, 0.5],
+];
+
+#[test]
+#[cfg_attr(
+    not(feature = "merged-api"),
+    ignore = "needs the hull3d merge (--features merged-api)"
+)]
+fn cube_every_format() {
+    let env = TestEnv::new();
+    env.write("cube.ply", binary_ply(&CUBE_PLUS_CENTRE, &[], false));
+    for alg in ["auto", "incremental", "divide-conquer"] {
+        let v = env.run(&["hull", "cube.ply", "--3d", "-a", alg]).json();
+        assert_eq!(v["dimension"], 3);
+        assert_eq!(vertices(&v), [0, 1, 2, 3, 4, 5, 6, 7], "{alg}");
+        assert_eq!(v["faces"].as_array().unwrap().len(), 12, "{alg}");
+    }
+    let v = env.run(&["hull", "cube.ply", "--3d", "--facets"]).json();
+    assert_eq!(v["facets"].as_array().unwrap().len(), 6);
+    for ext in ["off", "obj", "ply"] {
+        let name = format!("h.{ext}");
+        assert_eq!(
+            env.run(&["hull", "cube.ply", "--3d", "--facets", "-o", &name])
+                .code,
+            0
+        );
+        let v = env.run(&["hull", &name, "--3d"]).json();
+        assert_eq!(vertices(&v).len(), 8, "{ext}");
+    }
+    let r = env.run(&["hull", "cube.ply", "--3d", "--format", "svg"]);
+    assert!(
+        r.stdout.starts_with("<svg") && r.stdout.contains("front-faces"),
+        "{r:?}"
+    );
+}
+
+#[test]
+#[cfg_attr(
+    not(feature = "merged-api"),
+    ignore = "needs the hull3d merge (--features merged-api)"
+)]
+fn qhull_sphere_1000() {
+    let Some(path) = shared_data("qhull-rbox/sphere_1000_3d.txt") else {
+        return;
+    };
+    let env = TestEnv::new();
+    let v = env.run(&["hull", path.to_str().unwrap(), "--3d"]).json();
+    assert_eq!(vertices(&v).len(), 1000);
+    assert_eq!(v["faces"].as_array().unwrap().len(), 1996);
+}
+
+#[test]
+fn flat_input_is_a_clear_error() {
+    // Holds before and after the merge: a flat set has no 3D hull.
+    let env = TestEnv::new();
+    env.write("flat.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0\n");
+    let r = env.run(&["hull", "flat.xyz", "--3d"]);
+    r.fails(1, "flat.xyz: degenerate input");
+}

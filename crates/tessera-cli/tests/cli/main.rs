@@ -1,0 +1,9 @@
+//! Integration tests of the real `tessera` binary: one test binary, a small harness with a
+//! temporary directory per test, modules per topic.
+
+mod demo;
+mod errors;
+mod formats;
+mod harness;
+mod hull;
+mod hull3d;
