@@ -402,12 +402,11 @@ fn mesh_format(f: OutputFormat) -> mesh::MeshFormat {
     }
 }
 
+/// A 3D hull and, when asked for, its merged coplanar facets.
+type Hull3Result = std::result::Result<(Hull3, Option<Vec<Vec<u32>>>), tessera::Error>;
+
 #[cfg(feature = "merged-api")]
-fn hull_3d(
-    points: &[[f64; 3]],
-    algorithm: AlgorithmArg,
-    facets: bool,
-) -> std::result::Result<(Hull3, Option<Vec<Vec<u32>>>), tessera::Error> {
+fn hull_3d(points: &[[f64; 3]], algorithm: AlgorithmArg, facets: bool) -> Hull3Result {
     use tessera::hull3d::Algorithm as A3;
     let a = match algorithm {
         AlgorithmArg::Incremental => A3::Incremental,
@@ -420,11 +419,7 @@ fn hull_3d(
 }
 
 #[cfg(not(feature = "merged-api"))]
-fn hull_3d(
-    points: &[[f64; 3]],
-    _algorithm: AlgorithmArg,
-    _facets: bool,
-) -> std::result::Result<(Hull3, Option<Vec<Vec<u32>>>), tessera::Error> {
+fn hull_3d(points: &[[f64; 3]], _algorithm: AlgorithmArg, _facets: bool) -> Hull3Result {
     // Config::resolve allows only `auto` without facets in this build.
     Ok((tessera::hull3d::convex_hull(points)?, None))
 }

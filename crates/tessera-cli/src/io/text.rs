@@ -305,3 +305,28 @@ mod tests {
         assert_eq!(s.coords, Coords::D2(vec![[1.0, 2.0], [3.0, 4.0]]));
     }
 }
+
+/// Reading speed on a big file: `TESSERA_BIG_TEXT=/path/to/10M-lines.txt cargo test --release
+/// -p tessera-cli --bin tessera -- --ignored --nocapture read_speed` prints MB/s.
+#[cfg(test)]
+mod speed {
+    #[test]
+    #[ignore = "needs a big file named by TESSERA_BIG_TEXT"]
+    fn read_speed() {
+        let Ok(path) = std::env::var("TESSERA_BIG_TEXT") else {
+            eprintln!("note: set TESSERA_BIG_TEXT to a big point file");
+            return;
+        };
+        let file = std::fs::File::open(&path).expect("TESSERA_BIG_TEXT names a readable file");
+        let bytes = file.metadata().expect("metadata").len();
+        let start = std::time::Instant::now();
+        let set = super::read(file, &path).expect("the big file parses");
+        let secs = start.elapsed().as_secs_f64();
+        eprintln!(
+            "read {} points, {:.1} MB in {secs:.2} s: {:.0} MB/s",
+            set.coords.len(),
+            bytes as f64 / 1e6,
+            bytes as f64 / 1e6 / secs
+        );
+    }
+}

@@ -227,12 +227,22 @@ pub fn render(scene: &Scene<'_>) -> String {
         );
     }
     for o in &scene.overlays {
+        // Closed shapes (rectangles) dashed, open ones (segments) solid with end marks.
+        let dash = if o.closed {
+            r#" stroke-dasharray="8 5""#
+        } else {
+            ""
+        };
         let _ = writeln!(
             out,
-            r##"<path d="{}" fill="none" stroke="{}" stroke-width="2" stroke-dasharray="8 5"/>"##,
+            r##"<path class="overlay" d="{}" fill="none" stroke="{}" stroke-width="2.2"{dash}/>"##,
             path_d(&f, &o.path, o.closed),
             o.color
         );
+        if !o.closed {
+            let style = format!(r#"fill="{}""#, o.color);
+            dots(&mut out, &f, o.path.iter().copied(), 4.5, &style);
+        }
     }
     dots(
         &mut out,
@@ -387,6 +397,45 @@ mod tests {
         });
         assert!(svg.contains("50000 points (20000 drawn: a seeded sample)"));
         assert!(svg.len() < 2_000_000);
+    }
+
+    #[test]
+    fn three_d_front_and_back_faces() {
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
+        let faces = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+        let svg = render3(&pts, &faces, &[0, 1, 2, 3], vec!["t".into()]);
+        let path_of = |class: &str| {
+            let start = svg.find(&format!("class=\"{class}\" d=\"")).unwrap();
+            let rest = &svg[start..];
+            rest[..rest.find("\" fill").unwrap()].matches('M').count()
+        };
+        // Seen from +z only the slanted face [1, 2, 3] faces the viewer; two are edge-on.
+        assert_eq!(path_of("front-faces"), 1);
+        assert_eq!(path_of("back-faces"), 3);
+        assert!(svg.contains("4 points, 4 hull vertices, 4 faces"));
+    }
+
+    #[test]
+    fn overlays_are_drawn_with_a_legend() {
+        let pts = [[0.0, 0.0], [2.0, 0.0], [1.0, 1.0]];
+        let svg = render(&Scene {
+            points: &pts,
+            hull: &[0, 1, 2],
+            overlays: vec![Overlay {
+                label: "diameter 2".into(),
+                color: "#2a9d8f",
+                path: vec![pts[0], pts[1]],
+                closed: false,
+            }],
+            caption: vec![],
+        });
+        assert_eq!(svg.matches("class=\"overlay\"").count(), 1);
+        assert!(svg.contains(">diameter 2</text>"));
     }
 
     #[test]
