@@ -52,10 +52,12 @@ impl Progress {
                 Some(t) => ProgressBar::with_draw_target(Some(t), ProgressDrawTarget::stderr()),
                 None => ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr()),
             };
+            // The bar appears a second into the work, so indicatif's own rate and eta (measured
+            // from the bar's creation) would be wrong: show amounts only.
             let template = if s.total.is_some() {
-                "{msg} [{bar:30}] {bytes}/{total_bytes} ({bytes_per_sec}, eta {eta})"
+                "{msg} [{bar:30}] {bytes}/{total_bytes} {percent}%"
             } else {
-                "{msg} {bytes} ({bytes_per_sec})"
+                "{msg} {bytes}"
             };
             if let Ok(style) = ProgressStyle::with_template(template) {
                 bar.set_style(style.progress_chars("=> "));
