@@ -307,10 +307,14 @@ pub fn render3(
         r##"fill="#5b6f95" fill-opacity="0.35""##,
     );
     let (mut front, mut back) = (String::new(), String::new());
+    let mut on_front = vec![false; points.len()];
     for t in faces {
         let [a, b2, c] = t.map(xy);
         let d = path_d(&f, &[a, b2, c], true);
         let target = if orient2d(a, b2, c) == Orientation::Ccw {
+            for &i in t {
+                on_front[i as usize] = true;
+            }
             &mut front
         } else {
             &mut back
@@ -321,6 +325,15 @@ pub fn render3(
         out,
         r##"<path class="back-faces" d="{back}" fill="none" stroke="#9aa5b1" stroke-width="0.8" stroke-opacity="0.7" stroke-dasharray="3 3"/>"##
     );
+    let (seen, hidden): (Vec<u32>, Vec<u32>) =
+        hull_vertices.iter().partition(|&&i| on_front[i as usize]);
+    dots(
+        &mut out,
+        &f,
+        hidden.iter().map(|&i| xy(i)),
+        2.0,
+        r##"class="hidden-vertices" fill="#9aa5b1""##,
+    );
     let _ = writeln!(
         out,
         r##"<path class="front-faces" d="{front}" fill="#f4a261" fill-opacity="0.12" stroke="#d1495b" stroke-width="1.3" stroke-linejoin="round"/>"##
@@ -328,7 +341,7 @@ pub fn render3(
     dots(
         &mut out,
         &f,
-        hull_vertices.iter().map(|&i| xy(i)),
+        seen.iter().map(|&i| xy(i)),
         2.5,
         r##"class="hull-vertices" fill="#d1495b""##,
     );
@@ -418,6 +431,9 @@ mod tests {
         assert_eq!(path_of("front-faces"), 1);
         assert_eq!(path_of("back-faces"), 3);
         assert!(svg.contains("4 points, 4 hull vertices, 4 faces"));
+        // Vertex 0 (the origin) is only on faces turned away from the viewer.
+        let hidden = &svg[svg.find("hidden-vertices").unwrap()..];
+        assert_eq!(hidden[..hidden.find("</g>").unwrap()].matches("<circle").count(), 1);
     }
 
     #[test]
