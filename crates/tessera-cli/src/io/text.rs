@@ -1,7 +1,8 @@
 //! Text point files (`.txt .xyz .csv .tsv`): one point `x y` or `x y z` per line.
 //!
 //! * Separators: any mix of spaces, tabs, commas and semicolons (runs count as one, so `1, 2`
-//!   and `1 ,2` both work; a decimal comma is not supported).
+//!   and `1 ,2` both work; a decimal comma is not supported); double quotes around fields are
+//!   ignored.
 //! * `#` starts a comment that runs to the end of the line; blank lines are skipped.
 //! * The first line that is not a point is a header when its first unparsable field starts like
 //!   a word (`x,y,z`, `lon;lat`); a first line whose field starts like a number but does not
@@ -18,10 +19,14 @@ use super::{at_line, check_finite, Coords, Origin, PointSet};
 use crate::error::{CliError, Result};
 use std::io::{BufRead, BufReader, Read};
 
-/// Bytes that separate fields.
+/// Bytes that separate fields. Double quotes count as separators so that quoted CSV fields
+/// (`"1.5","2"`, as spreadsheets export them) read like plain ones.
 #[inline]
 fn is_sep(b: u8) -> bool {
-    matches!(b, b' ' | b'\t' | b',' | b';' | b'\r' | b'\x0c' | b'\x0b')
+    matches!(
+        b,
+        b' ' | b'\t' | b',' | b';' | b'"' | b'\r' | b'\x0c' | b'\x0b'
+    )
 }
 
 /// Up to `MAX_FIELDS` field slices of a line; `count` may exceed that (then the line is
@@ -240,6 +245,12 @@ mod tests {
         assert_eq!(s.origin.locate(0), Some(Loc::Line(3)));
         assert_eq!(s.origin.locate(2), Some(Loc::Line(6)));
         assert_eq!(s.origin.locate(4), Some(Loc::Line(8)));
+    }
+
+    #[test]
+    fn quoted_csv() {
+        let s = read_str("\"x\",\"y\"\n\"1.5\",\"2\"\n3,\"4\"\n").unwrap();
+        assert_eq!(s.coords, Coords::D2(vec![[1.5, 2.0], [3.0, 4.0]]));
     }
 
     #[test]

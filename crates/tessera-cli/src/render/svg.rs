@@ -433,7 +433,12 @@ mod tests {
         assert!(svg.contains("4 points, 4 hull vertices, 4 faces"));
         // Vertex 0 (the origin) is only on faces turned away from the viewer.
         let hidden = &svg[svg.find("hidden-vertices").unwrap()..];
-        assert_eq!(hidden[..hidden.find("</g>").unwrap()].matches("<circle").count(), 1);
+        assert_eq!(
+            hidden[..hidden.find("</g>").unwrap()]
+                .matches("<circle")
+                .count(),
+            1
+        );
     }
 
     #[test]
