@@ -1,1 +1,182 @@
-//! Benchmarks (being written).
+//! # tessera-bench — tessera side by side with its peers
+//!
+//! Every library under comparison is wrapped in a [`HullPeer`] adapter (as in spade's
+//! `delaunay_compare`): a name and one call from plain `[f64; D]` points to a hull size. The
+//! `report` binary runs every adapter on every [`Dist2`]/[`Dist3`] distribution and size in one
+//! process, checks that the hull sizes agree, and writes `BENCHMARKS.md` (see [`markdown`]).
+//!
+//! The crate is not a default workspace member, so `cargo test` never compiles the peers:
+//!
+//! ```text
+//! cargo run --release -p tessera-bench --bin report -- --quick
+//! ```
+//!
+//! ```
+//! use tessera_bench::{peers2, Dist2};
+//! let points = Dist2::Uniform.points(1000, 1);
+//! for peer in peers2() {
+//!     let mut run = peer.prepare(&points);
+//!     let size = run().expect("every 2D peer handles 1000 uniform points");
+//!     assert!(size >= 3);
+//! }
+//! ```
+
+mod dist;
+pub mod markdown;
+pub mod peers;
+pub mod timing;
+
+pub use peers::{peer2, peer3, peers2, peers3};
+
+/// One timed call prepared by [`HullPeer::prepare`]: computes the hull and returns the number
+/// of hull vertices, or a one-line reason why the peer could not.
+pub type Run<'a> = Box<dyn FnMut() -> Result<usize, String> + 'a>;
+
+/// What a [`HullPeer`] is, which decides how the report treats its hull size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A tessera algorithm: exact, so its hull size is the reference and any disagreement
+    /// among tessera algorithms is a bug.
+    Tessera,
+    /// Another crate; its hull size is compared with tessera's and differences are reported.
+    Peer,
+    /// Not a hull: one pass over the points, the memory-bandwidth floor.
+    Floor,
+}
+
+/// An adapter around one convex hull implementation for `D`-dimensional points.
+///
+/// Converting the points to the peer's own type happens in [`prepare`](Self::prepare),
+/// outside the timed call; whatever the peer copies or allocates itself is timed.
+pub trait HullPeer<const D: usize>: Sync {
+    /// A stable identifier for the command line (`--child`) and for [`peer2`]/[`peer3`].
+    fn id(&self) -> &'static str;
+    /// The name shown in the report, including the crate and its algorithm.
+    fn name(&self) -> &'static str;
+    /// How the report treats this adapter's hull size.
+    fn kind(&self) -> Kind;
+    /// Whether the peer may take very long (or never finish) on inputs of this
+    /// distribution, so that the report runs it in a child process with a time limit.
+    fn may_hang(&self, dist: &str) -> bool;
+    /// Converts `points` to the peer's input type and returns the timed call.
+    fn prepare<'a>(&'a self, points: &'a [[f64; D]]) -> Run<'a>;
+}
+
+/// A 2D hull adapter: `name` + `fn(&[[f64; 2]]) -> hull size`.
+pub type Hull2Peer = dyn HullPeer<2>;
+/// A 3D hull adapter: `name` + `fn(&[[f64; 3]]) -> number of hull vertices`.
+pub type Hull3Peer = dyn HullPeer<3>;
+
+/// The 2D point distributions of the report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dist2 {
+    /// Uniform in the unit square (hull size O(log n)).
+    Uniform,
+    /// Standard normal (hull size O(sqrt(log n))).
+    Gaussian,
+    /// Uniform in the unit disk (hull size O(n^(1/3))).
+    Disk,
+    /// On the unit circle (every point on the hull).
+    Circle,
+    /// A shuffled integer grid (collinear everywhere; hull size at most 6).
+    Grid,
+}
+
+impl Dist2 {
+    /// Every 2D distribution, in report order.
+    pub const ALL: [Dist2; 5] = [
+        Dist2::Uniform,
+        Dist2::Gaussian,
+        Dist2::Disk,
+        Dist2::Circle,
+        Dist2::Grid,
+    ];
+
+    /// The lowercase name used on the command line and in the report.
+    pub fn name(self) -> &'static str {
+        match self {
+            Dist2::Uniform => "uniform",
+            Dist2::Gaussian => "gaussian",
+            Dist2::Disk => "disk",
+            Dist2::Circle => "circle",
+            Dist2::Grid => "grid",
+        }
+    }
+
+    /// The distribution called `name`, if any.
+    pub fn from_name(name: &str) -> Option<Dist2> {
+        Dist2::ALL.into_iter().find(|d| d.name() == name)
+    }
+
+    /// `n` points of this distribution; equal seeds give equal points.
+    ///
+    /// ```
+    /// use tessera_bench::Dist2;
+    /// assert_eq!(Dist2::Grid.points(9, 1).len(), 9);
+    /// ```
+    pub fn points(self, n: usize, seed: u64) -> Vec<[f64; 2]> {
+        match self {
+            Dist2::Uniform => dist::uniform(n, seed),
+            Dist2::Gaussian => dist::gaussian(n, seed),
+            Dist2::Disk => dist::disk(n, seed),
+            Dist2::Circle => dist::circle(n, seed),
+            Dist2::Grid => dist::grid(n, seed),
+        }
+    }
+}
+
+/// The 3D point distributions of the report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dist3 {
+    /// Uniform in a cube (hull size O(log^2 n)).
+    Cube,
+    /// On the unit sphere (every point on the hull).
+    Sphere,
+}
+
+impl Dist3 {
+    /// Every 3D distribution, in report order.
+    pub const ALL: [Dist3; 2] = [Dist3::Cube, Dist3::Sphere];
+
+    /// The lowercase name used on the command line and in the report.
+    pub fn name(self) -> &'static str {
+        match self {
+            Dist3::Cube => "cube",
+            Dist3::Sphere => "sphere",
+        }
+    }
+
+    /// The distribution called `name`, if any.
+    pub fn from_name(name: &str) -> Option<Dist3> {
+        Dist3::ALL.into_iter().find(|d| d.name() == name)
+    }
+
+    /// `n` points of this distribution; equal seeds give equal points.
+    ///
+    /// ```
+    /// use tessera_bench::Dist3;
+    /// assert_eq!(Dist3::Sphere.points(5, 1).len(), 5);
+    /// ```
+    pub fn points(self, n: usize, seed: u64) -> Vec<[f64; 3]> {
+        match self {
+            Dist3::Cube => dist::cube(n, seed),
+            Dist3::Sphere => dist::sphere(n, seed),
+        }
+    }
+}
+
+/// The seed of the point set for `(distribution, n)`: fixed, so a report is reproducible and
+/// a child process regenerates exactly the parent's points.
+///
+/// ```
+/// assert_eq!(tessera_bench::seed_for("uniform", 1000), tessera_bench::seed_for("uniform", 1000));
+/// assert_ne!(tessera_bench::seed_for("uniform", 1000), tessera_bench::seed_for("disk", 1000));
+/// ```
+pub fn seed_for(dist: &str, n: usize) -> u64 {
+    // FNV-1a over the name, mixed with n: stable across platforms and releases.
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in dist.bytes() {
+        h = (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h ^ (n as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15)
+}

@@ -1,0 +1,463 @@
+//! Runs every benchmark suite in one process and writes `BENCHMARKS.md`.
+//!
+//! ```text
+//! cargo run --release -p tessera-bench --bin report -- [--quick] [--only hull2|hull3]
+//!     [--max-n N] [--limit SECONDS] [--out FILE]
+//! ```
+//!
+//! Peers that may take very long on a distribution (gift wrapping on circles, the 3D crates
+//! on spheres) run in a child process of this same binary (`--child ...`) that is killed at
+//! the time limit.
+
+use std::io::Read as _;
+use std::process::{Command, ExitCode, Stdio};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use tessera_bench::markdown::{self, Outcome, Report, Row, RunInfo, Suite};
+use tessera_bench::timing::{self, Policy, Sample};
+use tessera_bench::{seed_for, Dist2, Dist3, HullPeer};
+
+const USAGE: &str =
+    "usage: report [--quick] [--only hull2|hull3] [--max-n N] [--limit SECONDS] [--out FILE]
+
+  --quick        sizes up to 10^5, 3-5 runs per measurement: a smoke test of the harness
+  --only P       run only the 2D (hull2) or the 3D (hull3) suite
+  --max-n N      largest point count (default 10^7 in 2D, 10^6 in 3D; 10^5 with --quick)
+  --limit S      per-call time limit in seconds (default 20; 5 with --quick)
+  --out FILE     where to write the report (default BENCHMARKS.md at the workspace root)
+
+example: cargo run --release -p tessera-bench --bin report -- --quick --out /tmp/bench.md";
+
+/// The resolved command line.
+struct Config {
+    quick: bool,
+    hull2: bool,
+    hull3: bool,
+    max_n: Option<usize>,
+    limit: Duration,
+    out: String,
+    args: Vec<String>,
+}
+
+fn parse(args: &[String]) -> Result<Config, String> {
+    let mut cfg = Config {
+        quick: false,
+        hull2: true,
+        hull3: true,
+        max_n: None,
+        limit: Duration::ZERO,
+        out: concat!(env!("CARGO_MANIFEST_DIR"), "/../../BENCHMARKS.md").to_string(),
+        args: args.to_vec(),
+    };
+    let mut limit = None;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = |name: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{name} needs a value"))
+        };
+        match a.as_str() {
+            "--quick" => cfg.quick = true,
+            "--only" => match value("--only")?.as_str() {
+                "hull2" => cfg.hull3 = false,
+                "hull3" => cfg.hull2 = false,
+                other => return Err(format!("--only takes hull2 or hull3, not {other:?}")),
+            },
+            "--max-n" => {
+                let v = value("--max-n")?;
+                let n = parse_count(&v).ok_or_else(|| format!("--max-n: {v:?} is not a count"))?;
+                cfg.max_n = Some(n);
+            }
+            "--limit" => {
+                let v = value("--limit")?;
+                let s: f64 = v
+                    .parse()
+                    .ok()
+                    .filter(|s: &f64| s.is_finite() && *s > 0.0)
+                    .ok_or_else(|| format!("--limit: {v:?} is not a positive number of seconds"))?;
+                limit = Some(Duration::from_secs_f64(s));
+            }
+            "--out" => cfg.out = value("--out")?,
+            "-h" | "--help" => return Err(String::new()),
+            other => return Err(format!("unknown argument {other:?}")),
+        }
+    }
+    cfg.limit = limit.unwrap_or(Duration::from_secs(if cfg.quick { 5 } else { 20 }));
+    Ok(cfg)
+}
+
+/// `1000000`, `1_000_000` or `1e6`.
+fn parse_count(s: &str) -> Option<usize> {
+    let s = s.replace('_', "");
+    if let Ok(n) = s.parse::<usize>() {
+        return Some(n);
+    }
+    let v: f64 = s.parse().ok()?;
+    (v.is_finite() && v >= 1.0 && v.fract() == 0.0 && v <= 1e10).then_some(v as usize)
+}
+
+/// Powers of ten from 10^3 up to `max` (and `max` itself when it is not one).
+fn sizes(max: usize) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut n = 1000;
+    while n <= max {
+        out.push(n);
+        n *= 10;
+    }
+    if out.last() != Some(&max) {
+        out.push(max);
+    }
+    out
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("--child") {
+        return child(&args[1..]);
+    }
+    let cfg = match parse(&args) {
+        Ok(c) => c,
+        Err(e) if e.is_empty() => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("report: {e}\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    let policy = if cfg.quick {
+        Policy::QUICK
+    } else {
+        Policy::FULL
+    };
+    let started = Instant::now();
+    let mut info = machine_info(&cfg);
+    let mut report = Report::default();
+    let default_max = |full: usize| if cfg.quick { 100_000 } else { full };
+    if cfg.hull2 {
+        let max = cfg.max_n.unwrap_or(default_max(10_000_000));
+        for dist in Dist2::ALL {
+            let suite = run_suite(
+                "hull2",
+                dist.name(),
+                &sizes(max),
+                "tessera-auto",
+                &tessera_bench::peers2(),
+                |n| dist.points(n, seed_for(dist.name(), n)),
+                &cfg,
+                &policy,
+            );
+            report.suites.push(suite);
+        }
+    }
+    if cfg.hull3 {
+        let max = cfg.max_n.unwrap_or(default_max(1_000_000));
+        for dist in Dist3::ALL {
+            let suite = run_suite(
+                "hull3",
+                dist.name(),
+                &sizes(max),
+                "tessera",
+                &tessera_bench::peers3(),
+                |n| dist.points(n, seed_for(dist.name(), n)),
+                &cfg,
+                &policy,
+            );
+            report.suites.push(suite);
+        }
+    }
+    info.wall = started.elapsed();
+    info.load.1 = loadavg();
+    report.info = info;
+    let md = markdown::render(&report);
+    // Written to a temporary file first so an interrupted run never leaves half a report.
+    let tmp = format!("{}.tmp", cfg.out);
+    if let Err(e) = std::fs::write(&tmp, &md).and_then(|()| std::fs::rename(&tmp, &cfg.out)) {
+        eprintln!("report: cannot write {}: {e}", cfg.out);
+        return ExitCode::FAILURE;
+    }
+    eprintln!(
+        "report: wrote {} in {:.0} s",
+        cfg.out,
+        report.info.wall.as_secs_f64()
+    );
+    ExitCode::SUCCESS
+}
+
+/// Runs every peer on every size of one distribution. Points are generated once per size and
+/// dropped before the next size, so at most one set of 10^7 points is alive at a time.
+#[allow(clippy::too_many_arguments)]
+fn run_suite<const D: usize>(
+    problem: &'static str,
+    dist: &'static str,
+    sizes: &[usize],
+    baseline: &'static str,
+    peers: &[Box<dyn HullPeer<D>>],
+    generate: impl Fn(usize) -> Vec<[f64; D]>,
+    cfg: &Config,
+    policy: &Policy,
+) -> Suite {
+    let mut rows: Vec<Row> = peers
+        .iter()
+        .map(|p| Row {
+            id: p.id(),
+            name: p.name(),
+            kind: p.kind(),
+            cells: Vec::new(),
+        })
+        .collect();
+    let mut history: Vec<Vec<(usize, Duration)>> = vec![Vec::new(); peers.len()];
+    let mut given_up: Vec<Option<String>> = vec![None; peers.len()];
+    for &n in sizes {
+        let points = generate(n);
+        for (k, peer) in peers.iter().enumerate() {
+            let outcome = if let Some(why) = &given_up[k] {
+                Outcome::Skipped(why.clone())
+            } else if let Some(est) = timing::predict(&history[k], n).filter(|&t| t > cfg.limit) {
+                Outcome::Skipped(format!(
+                    "skipped (est {:.0} s > {:.0} s limit)",
+                    est.as_secs_f64(),
+                    cfg.limit.as_secs_f64()
+                ))
+            } else if peer.may_hang(dist) {
+                in_child(problem, peer.id(), dist, n, cfg, policy)
+            } else {
+                match timing::measure(policy, &mut peer.prepare(&points)) {
+                    Ok(s) => Outcome::Done(s),
+                    Err(e) => Outcome::Failed(e),
+                }
+            };
+            match &outcome {
+                Outcome::Done(s) => history[k].push((n, s.median)),
+                Outcome::Skipped(why) if why.starts_with("timeout") => {
+                    given_up[k] = Some(format!(
+                        "skipped (timeout at n = {})",
+                        markdown::size_label(n)
+                    ));
+                }
+                _ => {}
+            }
+            eprintln!(
+                "{problem} {dist:>8} n={:<9} {:<36} {}",
+                n,
+                peer.name(),
+                describe(&outcome)
+            );
+            rows[k].cells.push(outcome);
+        }
+    }
+    Suite {
+        problem,
+        dist,
+        sizes: sizes.to_vec(),
+        baseline,
+        rows,
+    }
+}
+
+fn describe(o: &Outcome) -> String {
+    match o {
+        Outcome::Done(s) => format!(
+            "{} ms (min {} ms, {} runs), hull size {}",
+            markdown::ms(s.median),
+            markdown::ms(s.min),
+            s.runs,
+            s.size
+        ),
+        Outcome::Failed(e) => format!("error: {e}"),
+        Outcome::Skipped(w) => w.clone(),
+    }
+}
+
+/// Runs one measurement in a child process of this binary, killing it at the time limit
+/// (plus the repetition budget and time to generate the points).
+fn in_child(
+    problem: &str,
+    id: &str,
+    dist: &str,
+    n: usize,
+    cfg: &Config,
+    policy: &Policy,
+) -> Outcome {
+    let exe = match std::env::current_exe() {
+        Ok(e) => e,
+        Err(e) => return Outcome::Failed(format!("cannot find own executable: {e}")),
+    };
+    let mut cmd = Command::new(exe);
+    cmd.args(["--child", problem, id, dist, &n.to_string()]);
+    if cfg.quick {
+        cmd.arg("--quick");
+    }
+    let mut child = match cmd.stdout(Stdio::piped()).stdin(Stdio::null()).spawn() {
+        Ok(c) => c,
+        Err(e) => return Outcome::Failed(format!("cannot start child process: {e}")),
+    };
+    let deadline = Instant::now() + cfg.limit + policy.budget + Duration::from_secs(10);
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(status)) => break status,
+            Ok(None) if Instant::now() >= deadline => {
+                // The child is ours; kill it by its handle and reap it.
+                let _ = child.kill();
+                let _ = child.wait();
+                return Outcome::Skipped(format!("timeout (> {:.0} s)", cfg.limit.as_secs_f64()));
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(20)),
+            Err(e) => return Outcome::Failed(format!("waiting for child: {e}")),
+        }
+    };
+    let mut text = String::new();
+    if let Some(mut out) = child.stdout.take() {
+        let _ = out.read_to_string(&mut text);
+    }
+    match parse_child_line(text.trim()) {
+        Some(o) => o,
+        None => Outcome::Failed(format!("child process ended with {status} and no result")),
+    }
+}
+
+/// Child protocol: one line, `ok MEDIAN_NS MIN_NS RUNS SIZE` or `err MESSAGE`.
+fn parse_child_line(line: &str) -> Option<Outcome> {
+    if let Some(msg) = line.strip_prefix("err ") {
+        return Some(Outcome::Failed(msg.to_string()));
+    }
+    let rest = line.strip_prefix("ok ")?;
+    let v: Vec<u64> = rest
+        .split_whitespace()
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .ok()?;
+    let [median, min, runs, size] = v[..] else {
+        return None;
+    };
+    Some(Outcome::Done(Sample {
+        median: Duration::from_nanos(median),
+        min: Duration::from_nanos(min),
+        runs: runs as usize,
+        size: size as usize,
+    }))
+}
+
+/// `--child PROBLEM PEER DIST N [--quick]`: regenerates the point set and measures one peer.
+fn child(args: &[String]) -> ExitCode {
+    let result = run_child(args);
+    match result {
+        Ok(s) => println!(
+            "ok {} {} {} {}",
+            s.median.as_nanos(),
+            s.min.as_nanos(),
+            s.runs,
+            s.size
+        ),
+        Err(e) => println!("err {}", e.replace('\n', " ")),
+    }
+    ExitCode::SUCCESS
+}
+
+fn run_child(args: &[String]) -> Result<Sample, String> {
+    let [problem, id, dist, n, rest @ ..] = args else {
+        return Err("--child needs PROBLEM PEER DIST N".into());
+    };
+    let n = parse_count(n).ok_or("bad N")?;
+    let policy = if rest.iter().any(|a| a == "--quick") {
+        Policy::QUICK
+    } else {
+        Policy::FULL
+    };
+    let seed = seed_for(dist, n);
+    match problem.as_str() {
+        "hull2" => {
+            let d = Dist2::from_name(dist).ok_or("unknown 2D distribution")?;
+            let peer = tessera_bench::peer2(id).ok_or("unknown 2D peer")?;
+            measure_owned(peer.as_ref(), &d.points(n, seed), &policy)
+        }
+        "hull3" => {
+            let d = Dist3::from_name(dist).ok_or("unknown 3D distribution")?;
+            let peer = tessera_bench::peer3(id).ok_or("unknown 3D peer")?;
+            measure_owned(peer.as_ref(), &d.points(n, seed), &policy)
+        }
+        other => Err(format!("unknown problem {other}")),
+    }
+}
+
+fn measure_owned<const D: usize>(
+    peer: &dyn HullPeer<D>,
+    points: &[[f64; D]],
+    policy: &Policy,
+) -> Result<Sample, String> {
+    timing::measure(policy, &mut peer.prepare(points))
+}
+
+fn machine_info(cfg: &Config) -> RunInfo {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let cpu = cpuinfo
+        .lines()
+        .find(|l| l.starts_with("model name"))
+        .and_then(|l| l.split(':').nth(1))
+        .map(|s| s.trim().to_string())
+        .unwrap_or_else(|| "unknown".into());
+    let meminfo = std::fs::read_to_string("/proc/meminfo").unwrap_or_default();
+    let memory = meminfo
+        .lines()
+        .find(|l| l.starts_with("MemTotal"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|kb| kb.parse::<f64>().ok())
+        .map(|kb| format!("{:.1} GiB", kb / (1024.0 * 1024.0)))
+        .unwrap_or_else(|| "unknown".into());
+    let rustc = Command::new(std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into()))
+        .arg("-V")
+        .output()
+        .ok()
+        .and_then(|o| String::from_utf8(o.stdout).ok())
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "unknown".into());
+    let mut command = String::from("cargo run --release -p tessera-bench --bin report --");
+    for a in &cfg.args {
+        command.push(' ');
+        command.push_str(a);
+    }
+    RunInfo {
+        cpu,
+        cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
+        memory,
+        rustc,
+        date: utc_now(),
+        command,
+        load: (loadavg(), String::new()),
+        wall: Duration::ZERO,
+        limit: cfg.limit,
+        quick: cfg.quick,
+    }
+}
+
+fn loadavg() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|| "unknown".into())
+}
+
+/// The current UTC time as `YYYY-MM-DD HH:MM`, without a date crate.
+fn utc_now() -> String {
+    let secs = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs()) as i64;
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    // Howard Hinnant's days-to-civil conversion.
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!(
+        "{y:04}-{m:02}-{d:02} {:02}:{:02}",
+        rem / 3600,
+        (rem % 3600) / 60
+    )
+}

@@ -1,0 +1,792 @@
+//! The results of a report run and their rendering as `BENCHMARKS.md`.
+//!
+//! Kept apart from the binary so the rendering and the goal checks are unit-tested on
+//! hand-made results.
+
+use crate::timing::Sample;
+use crate::Kind;
+use std::fmt::Write as _;
+use std::time::Duration;
+
+/// What happened when one peer met one point set.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    /// Timed.
+    Done(Sample),
+    /// The peer returned an error or panicked (the message).
+    Failed(String),
+    /// Not run, or stopped at the time limit (the reason).
+    Skipped(String),
+}
+
+impl Outcome {
+    /// The sample, if the peer finished.
+    pub fn sample(&self) -> Option<&Sample> {
+        match self {
+            Outcome::Done(s) => Some(s),
+            _ => None,
+        }
+    }
+}
+
+/// One peer's outcomes over the sizes of its [`Suite`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// The peer's id.
+    pub id: &'static str,
+    /// The peer's display name.
+    pub name: &'static str,
+    /// The peer's kind.
+    pub kind: Kind,
+    /// One outcome per entry of [`Suite::sizes`].
+    pub cells: Vec<Outcome>,
+}
+
+/// Every peer on one (problem, distribution) over a range of sizes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Suite {
+    /// `"hull2"` or `"hull3"`.
+    pub problem: &'static str,
+    /// The distribution's name.
+    pub dist: &'static str,
+    /// The point counts, ascending.
+    pub sizes: Vec<usize>,
+    /// The id of the row that ratios are computed against (`tessera-auto`, `tessera`).
+    pub baseline: &'static str,
+    /// One row per peer.
+    pub rows: Vec<Row>,
+}
+
+impl Suite {
+    /// The row of peer `id`.
+    pub fn row(&self, id: &str) -> Option<&Row> {
+        self.rows.iter().find(|r| r.id == id)
+    }
+
+    /// The column of size `n`.
+    pub fn column(&self, n: usize) -> Option<usize> {
+        self.sizes.iter().position(|&m| m == n)
+    }
+
+    /// The exact hull size at column `col`: the baseline's if it finished, else that of any
+    /// other tessera row, else the most common size among the peers (marked `false`: not
+    /// known to be exact).
+    pub fn reference_size(&self, col: usize) -> Option<(usize, bool)> {
+        let sizes = |kind: Kind| {
+            self.rows
+                .iter()
+                .filter(move |r| r.kind == kind)
+                .filter_map(move |r| r.cells[col].sample().map(|s| s.size))
+        };
+        if let Some(s) = self.row(self.baseline).and_then(|r| r.cells[col].sample()) {
+            return Some((s.size, true));
+        }
+        if let Some(s) = sizes(Kind::Tessera).next() {
+            return Some((s, true));
+        }
+        let mut all: Vec<usize> = sizes(Kind::Peer).collect();
+        all.sort_unstable();
+        let mut best: Option<(usize, usize)> = None;
+        for chunk in all.chunk_by(|a, b| a == b) {
+            if best.is_none_or(|(_, c)| chunk.len() > c) {
+                best = Some((chunk[0], chunk.len()));
+            }
+        }
+        best.map(|(s, _)| (s, false))
+    }
+
+    /// The median of peer `id` at `n` points, if it finished.
+    pub fn median(&self, id: &str, n: usize) -> Option<Duration> {
+        let col = self.column(n)?;
+        Some(self.row(id)?.cells[col].sample()?.median)
+    }
+}
+
+/// The machine and the run that produced a report.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RunInfo {
+    /// Processor model from /proc/cpuinfo.
+    pub cpu: String,
+    /// Logical cores available to the process.
+    pub cores: usize,
+    /// Installed memory.
+    pub memory: String,
+    /// `rustc -V`.
+    pub rustc: String,
+    /// Date and time (UTC) at the start.
+    pub date: String,
+    /// The command that reproduces the report.
+    pub command: String,
+    /// Load average at the start and at the end (from /proc/loadavg).
+    pub load: (String, String),
+    /// Wall time of the whole run.
+    pub wall: Duration,
+    /// The per-call time limit.
+    pub limit: Duration,
+    /// Whether this was a `--quick` smoke run.
+    pub quick: bool,
+}
+
+/// A whole report.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Report {
+    /// Machine and run.
+    pub info: RunInfo,
+    /// Every (problem, distribution).
+    pub suites: Vec<Suite>,
+}
+
+impl Report {
+    /// The suite of `problem` on `dist`.
+    pub fn suite(&self, problem: &str, dist: &str) -> Option<&Suite> {
+        self.suites
+            .iter()
+            .find(|s| s.problem == problem && s.dist == dist)
+    }
+}
+
+/// `n` as a power of ten (`10³`) when it is one, else with thousands separators.
+///
+/// ```
+/// use tessera_bench::markdown::size_label;
+/// assert_eq!(size_label(1_000_000), "10⁶");
+/// assert_eq!(size_label(25_000), "25 000");
+/// ```
+pub fn size_label(n: usize) -> String {
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let mut m = n;
+    let mut e = 0;
+    while m >= 10 && m.is_multiple_of(10) {
+        m /= 10;
+        e += 1;
+    }
+    if m == 1 && e > 1 {
+        let exp: String = e
+            .to_string()
+            .bytes()
+            .map(|b| SUP[(b - b'0') as usize])
+            .collect();
+        return format!("10{exp}");
+    }
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// Milliseconds with three significant digits.
+///
+/// ```
+/// use std::time::Duration;
+/// use tessera_bench::markdown::ms;
+/// assert_eq!(ms(Duration::from_micros(1234)), "1.23");
+/// assert_eq!(ms(Duration::from_millis(512)), "512");
+/// assert_eq!(ms(Duration::from_micros(42)), "0.042");
+/// ```
+pub fn ms(d: Duration) -> String {
+    let v = d.as_secs_f64() * 1e3;
+    if v >= 100.0 {
+        format!("{v:.0}")
+    } else if v >= 10.0 {
+        format!("{v:.1}")
+    } else if v >= 1.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    }
+}
+
+fn ratio(peer: Duration, base: Duration) -> String {
+    let r = peer.as_secs_f64() / base.as_secs_f64().max(1e-12);
+    if r >= 10.0 {
+        format!("×{r:.0}")
+    } else {
+        format!("×{r:.2}")
+    }
+}
+
+fn problem_title(problem: &str) -> &'static str {
+    match problem {
+        "hull2" => "2D convex hull",
+        "hull3" => "3D convex hull",
+        _ => "other",
+    }
+}
+
+/// Renders the whole `BENCHMARKS.md`.
+pub fn render(report: &Report) -> String {
+    let mut out = String::new();
+    let info = &report.info;
+    let _ = writeln!(out, "# Benchmarks\n");
+    let _ = writeln!(
+        out,
+        "Generated by `crates/tessera-bench` (`src/bin/report.rs`): tessera and its peers run \
+         side by side in one process on the same seeded point sets. Do not edit by hand — \
+         rerun the command below.\n"
+    );
+    if info.quick {
+        let _ = writeln!(
+            out,
+            "> **Smoke run (`--quick`)**: few runs and small sizes only; the numbers show that \
+             the harness works, not how fast anything is.\n"
+        );
+    }
+    let _ = writeln!(out, "## Reproduce\n\n```sh\n{}\n```\n", info.command);
+    let _ = writeln!(out, "## Machine\n");
+    let _ = writeln!(out, "| | |\n|---|---|");
+    let _ = writeln!(out, "| CPU | {} |", info.cpu);
+    let _ = writeln!(out, "| cores (nproc) | {} |", info.cores);
+    let _ = writeln!(out, "| memory | {} |", info.memory);
+    let _ = writeln!(out, "| compiler | {} |", info.rustc);
+    let _ = writeln!(
+        out,
+        "| profile | release (workspace profile: codegen-units = 4, no target-cpu flags) |"
+    );
+    let _ = writeln!(out, "| date (UTC) | {} |", info.date);
+    let _ = writeln!(
+        out,
+        "| load average (1, 5, 15 min) at start / end | {} / {} |",
+        info.load.0, info.load.1
+    );
+    let _ = writeln!(
+        out,
+        "| wall time of the run | {:.0} s |",
+        info.wall.as_secs_f64()
+    );
+    let _ = writeln!(
+        out,
+        "| per-call time limit | {:.0} s |\n",
+        info.limit.as_secs_f64()
+    );
+    let _ = writeln!(out, "## How to read the tables\n");
+    let _ = writeln!(
+        out,
+        "* Cells are the **median wall time in ms** of one call, then the ratio to tessera's \
+         default (`Auto` in 2D, `hull3d::convex_hull` in 3D): ×4 means four times slower \
+         than tessera, ×0.5 twice as fast.\n\
+         * Each call runs 5–11 times (fewer for calls over 1 s, one for calls over 4 s) or \
+         until about 2 s are spent; the point set is generated once per (distribution, n), \
+         and conversion into a peer's own point type is not timed.\n\
+         * *hull size* is the number of hull vertices of tessera's exact hull (no points in \
+         the interior of hull edges). The last column lists every size where a peer \
+         disagrees with it — f32 peers and epsilon-based peers drop or add vertices.\n\
+         * *skipped (est …)*: the growth seen at smaller sizes predicts a call over the time \
+         limit; *timeout*: the call ran in a child process and was stopped at the limit; \
+         peers that may take very long run in a child process.\n\
+         * The *floor* row is one pass over the points (bounding box): the memory-bandwidth \
+         limit any hull algorithm must pay.\n"
+    );
+    render_goals(&mut out, report);
+    for problem in ["hull2", "hull3"] {
+        let suites: Vec<&Suite> = report
+            .suites
+            .iter()
+            .filter(|s| s.problem == problem)
+            .collect();
+        if suites.is_empty() {
+            continue;
+        }
+        let _ = writeln!(out, "## {}\n", problem_title(problem));
+        for suite in &suites {
+            render_suite(&mut out, suite);
+        }
+        render_scaling(&mut out, &suites);
+    }
+    out
+}
+
+fn render_suite(out: &mut String, suite: &Suite) {
+    let _ = writeln!(
+        out,
+        "### {} — {} (median ms, ratio to tessera)\n",
+        problem_title(suite.problem),
+        suite.dist
+    );
+    let mut header = String::from("| implementation |");
+    let mut rule = String::from("|---|");
+    for &n in &suite.sizes {
+        let _ = write!(header, " n = {} |", size_label(n));
+        rule.push_str("---:|");
+    }
+    header.push_str(" hull size differs |");
+    rule.push_str("---|");
+    let _ = writeln!(out, "{header}\n{rule}");
+    for row in &suite.rows {
+        let mut line = format!("| {} |", escape(row.name));
+        let mut differs = Vec::new();
+        for (col, cell) in row.cells.iter().enumerate() {
+            let n = suite.sizes[col];
+            let text = match cell {
+                Outcome::Done(s) => {
+                    let base = suite.median(suite.baseline, n);
+                    match base {
+                        Some(b) if row.id != suite.baseline => {
+                            format!("{} ({})", ms(s.median), ratio(s.median, b))
+                        }
+                        _ => ms(s.median),
+                    }
+                }
+                Outcome::Failed(e) => format!("error: {}", escape(e)),
+                Outcome::Skipped(why) => escape(why),
+            };
+            let _ = write!(line, " {text} |");
+            if let (Outcome::Done(s), Some((exact, _)), false) =
+                (cell, suite.reference_size(col), row.kind == Kind::Floor)
+            {
+                if s.size != exact {
+                    differs.push(format!("{}: {} (exact {})", size_label(n), s.size, exact));
+                }
+            }
+        }
+        let diff = match (row.kind, differs.is_empty()) {
+            (Kind::Floor, _) => "—".to_string(),
+            (_, true) => "no".to_string(),
+            (Kind::Tessera, false) => format!("**BUG** {}", differs.join("; ")),
+            (Kind::Peer, false) => differs.join("; "),
+        };
+        let _ = writeln!(line, " {diff} |");
+        out.push_str(&line);
+    }
+    let mut sizes_line = String::from("| *hull size* |");
+    for col in 0..suite.sizes.len() {
+        let text = match suite.reference_size(col) {
+            Some((s, true)) => s.to_string(),
+            Some((s, false)) => format!("{s} (peers' majority)"),
+            None => "—".to_string(),
+        };
+        let _ = write!(sizes_line, " {text} |");
+    }
+    let _ = writeln!(out, "{sizes_line} |\n");
+}
+
+fn render_scaling(out: &mut String, suites: &[&Suite]) {
+    let Some(first) = suites.first() else {
+        return;
+    };
+    let _ = writeln!(
+        out,
+        "### {} — scaling per algorithm (ns per input point; constant = linear, growing \
+         like log n = n log n, growing tenfold per decade = quadratic)\n",
+        problem_title(first.problem)
+    );
+    let mut sizes: Vec<usize> = suites
+        .iter()
+        .flat_map(|s| s.sizes.iter().copied())
+        .collect();
+    sizes.sort_unstable();
+    sizes.dedup();
+    // Every algorithm that appears in any suite, in first-seen order.
+    let mut algorithms: Vec<(&'static str, &'static str)> = Vec::new();
+    for suite in suites {
+        for row in &suite.rows {
+            if !algorithms.iter().any(|(id, _)| *id == row.id) {
+                algorithms.push((row.id, row.name));
+            }
+        }
+    }
+    for (id, name) in algorithms {
+        let _ = writeln!(out, "**{}**\n", escape(name));
+        let mut header = String::from("| distribution |");
+        let mut rule = String::from("|---|");
+        for &n in &sizes {
+            let _ = write!(header, " {} |", size_label(n));
+            rule.push_str("---:|");
+        }
+        let _ = writeln!(out, "{header} growth exponent |\n{rule}---:|");
+        for suite in suites {
+            let mut line = format!("| {} |", suite.dist);
+            let mut measured = Vec::new();
+            for &n in &sizes {
+                let text = match suite.median(id, n) {
+                    Some(t) => {
+                        measured.push((n, t));
+                        format!("{:.1}", t.as_secs_f64() * 1e9 / n as f64)
+                    }
+                    None => match suite
+                        .column(n)
+                        .and_then(|c| suite.row(id).map(|r| &r.cells[c]))
+                    {
+                        Some(Outcome::Skipped(_)) => "skipped".to_string(),
+                        Some(Outcome::Failed(_)) => "error".to_string(),
+                        _ => "—".to_string(),
+                    },
+                };
+                let _ = write!(line, " {text} |");
+            }
+            let _ = writeln!(line, " {} |", growth_exponent(&measured));
+            out.push_str(&line);
+        }
+        out.push('\n');
+    }
+}
+
+/// The fitted exponent `e` of `t ~ n^e` between the two largest measured sizes with at least
+/// 0.5 ms of work (smaller timings are dominated by noise), as text.
+///
+/// ```
+/// use std::time::Duration;
+/// use tessera_bench::markdown::growth_exponent;
+/// let pts = [(10_000, Duration::from_millis(1)), (100_000, Duration::from_millis(100))];
+/// assert_eq!(growth_exponent(&pts), "2.00");
+/// assert_eq!(growth_exponent(&pts[..1]), "—");
+/// ```
+pub fn growth_exponent(measured: &[(usize, Duration)]) -> String {
+    let usable: Vec<&(usize, Duration)> = measured
+        .iter()
+        .filter(|(_, t)| *t >= Duration::from_micros(500))
+        .collect();
+    let pair = match usable.len() {
+        0 | 1 if measured.len() >= 2 => {
+            (&measured[measured.len() - 2], &measured[measured.len() - 1])
+        }
+        0 | 1 => return "—".to_string(),
+        len => (usable[len - 2], usable[len - 1]),
+    };
+    let ((n1, t1), (n2, t2)) = pair;
+    let e = (t2.as_secs_f64() / t1.as_secs_f64().max(1e-12)).ln() / (*n2 as f64 / *n1 as f64).ln();
+    format!("{e:.2}")
+}
+
+fn escape(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+fn seconds(d: Duration) -> String {
+    format!("{:.3} s", d.as_secs_f64())
+}
+
+/// One goal of the issue: what it asks, what was measured, whether it is met.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Goal {
+    /// The goal as stated.
+    pub goal: String,
+    /// The measured numbers.
+    pub measured: String,
+    /// `Some(true)` met, `Some(false)` not met, `None` not measured in this run.
+    pub met: Option<bool>,
+}
+
+/// The goals of the benchmark issue, checked against `report`.
+pub fn goals(report: &Report) -> Vec<Goal> {
+    let mut out = Vec::new();
+
+    // Goal 1: 2D uniform 10^7, at least 4x faster than geo.
+    let n = 10_000_000;
+    let s = report.suite("hull2", "uniform");
+    let t = s.and_then(|s| s.median("tessera-auto", n));
+    let g = s.and_then(|s| s.median("geo-quickhull", n));
+    let f = s.and_then(|s| s.median("floor", n));
+    out.push(match (t, g) {
+        (Some(t), Some(g)) => Goal {
+            goal: "2D hull of 10⁷ uniform points ≥ 4× faster than geo's ConvexHull".into(),
+            measured: format!(
+                "tessera Auto {}, geo {}: {:.2}× faster{}",
+                seconds(t),
+                seconds(g),
+                g.as_secs_f64() / t.as_secs_f64(),
+                f.map(|f| format!(
+                    "; one pass over the points {} (tessera = {:.1} passes)",
+                    seconds(f),
+                    t.as_secs_f64() / f.as_secs_f64().max(1e-12)
+                ))
+                .unwrap_or_default()
+            ),
+            met: Some(g.as_secs_f64() >= 4.0 * t.as_secs_f64()),
+        },
+        _ => not_measured(
+            "2D hull of 10⁷ uniform points ≥ 4× faster than geo's ConvexHull",
+            s,
+            "tessera-auto",
+            n,
+        ),
+    });
+
+    // Goal 2: 3D cube 10^6, at least as fast as the fastest peer with the exact hull size.
+    let n = 1_000_000;
+    let text = "3D hull of 10⁶ points in a cube at least as fast as the fastest crate";
+    let s = report.suite("hull3", "cube");
+    match (s, s.and_then(|s| s.median("tessera", n))) {
+        (Some(s), Some(t)) => {
+            let col = s.column(n).unwrap_or(0);
+            let exact = s.reference_size(col).map(|(v, _)| v);
+            let mut best: Option<(&str, Duration)> = None;
+            let mut lossy = Vec::new();
+            for row in s.rows.iter().filter(|r| r.kind == Kind::Peer) {
+                if let Some(smp) = row.cells[col].sample() {
+                    if Some(smp.size) == exact {
+                        if best.is_none_or(|(_, b)| smp.median < b) {
+                            best = Some((row.name, smp.median));
+                        }
+                    } else {
+                        lossy.push(format!(
+                            "{} {} with {} vertices",
+                            row.name,
+                            seconds(smp.median),
+                            smp.size
+                        ));
+                    }
+                }
+            }
+            out.push(Goal {
+                goal: text.into(),
+                measured: format!(
+                    "tessera {}{}{}",
+                    seconds(t),
+                    match best {
+                        Some((name, b)) =>
+                            format!("; fastest exact-size crate: {name} {}", seconds(b)),
+                        None => "; no crate finished with the exact hull size".into(),
+                    },
+                    if lossy.is_empty() {
+                        String::new()
+                    } else {
+                        format!(
+                            "; wrong hull size (exact {}): {}",
+                            exact.unwrap_or(0),
+                            lossy.join(", ")
+                        )
+                    }
+                ),
+                met: Some(best.is_none_or(|(_, b)| t <= b)),
+            });
+        }
+        _ => out.push(not_measured(text, s, "tessera", n)),
+    }
+
+    // Goal 3: 3D sphere 10^6 under 5 s.
+    let text = "3D hull of 10⁶ points on a sphere (every point on the hull) in under 5 s";
+    let s = report.suite("hull3", "sphere");
+    match s.and_then(|s| s.median("tessera", n)) {
+        Some(t) => {
+            let others: Vec<String> = s
+                .map(|s| {
+                    s.rows
+                        .iter()
+                        .filter(|r| r.kind == Kind::Peer)
+                        .filter_map(|r| {
+                            let c = s.column(n)?;
+                            Some(match &r.cells[c] {
+                                Outcome::Done(x) => format!("{} {}", r.name, seconds(x.median)),
+                                Outcome::Failed(e) => format!("{}: error ({e})", r.name),
+                                Outcome::Skipped(w) => format!("{}: {w}", r.name),
+                            })
+                        })
+                        .collect()
+                })
+                .unwrap_or_default();
+            out.push(Goal {
+                goal: text.into(),
+                measured: format!("tessera {}; {}", seconds(t), others.join("; ")),
+                met: Some(t < Duration::from_secs(5)),
+            });
+        }
+        None => out.push(not_measured(text, s, "tessera", n)),
+    }
+
+    // Goal 4: scaling visible, gift wrapping's O(nh) on circles included.
+    let text = "each algorithm's scaling visible, gift wrapping's O(nh) on circles included";
+    let s = report.suite("hull2", "circle");
+    let gw: Vec<(usize, Duration)> = s
+        .map(|s| {
+            s.sizes
+                .iter()
+                .filter_map(|&n| s.median("tessera-gift-wrap", n).map(|t| (n, t)))
+                .collect()
+        })
+        .unwrap_or_default();
+    out.push(Goal {
+        goal: text.into(),
+        measured: if gw.len() >= 2 {
+            format!(
+                "scaling tables below; gift wrap on circles measured at n = {}, growth exponent {} (2 = quadratic)",
+                gw.iter().map(|(n, _)| size_label(*n)).collect::<Vec<_>>().join(", "),
+                growth_exponent(&gw)
+            )
+        } else {
+            "gift wrap on circles was measured at fewer than two sizes".into()
+        },
+        met: Some(gw.len() >= 2),
+    });
+    out
+}
+
+fn not_measured(goal: &str, suite: Option<&Suite>, id: &str, n: usize) -> Goal {
+    let why = match suite.and_then(|s| Some((s, s.column(n)?))) {
+        None => format!(
+            "not measured: this run did not include n = {}",
+            size_label(n)
+        ),
+        Some((s, col)) => match s.row(id).map(|r| &r.cells[col]) {
+            Some(Outcome::Failed(e)) => format!("tessera failed: {e}"),
+            Some(Outcome::Skipped(w)) => format!("tessera {w}"),
+            _ => "a peer needed for the comparison did not finish".into(),
+        },
+    };
+    let met = suite.and_then(|s| s.column(n)).map(|_| false);
+    Goal {
+        goal: goal.into(),
+        measured: why,
+        met,
+    }
+}
+
+fn render_goals(out: &mut String, report: &Report) {
+    let _ = writeln!(out, "## Goals\n");
+    let _ = writeln!(out, "| goal | measured | met |\n|---|---|---|");
+    for g in goals(report) {
+        let met = match g.met {
+            Some(true) => "**yes**",
+            Some(false) => "**no**",
+            None => "not measured",
+        };
+        let _ = writeln!(out, "| {} | {} | {met} |", g.goal, escape(&g.measured));
+    }
+    out.push('\n');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn done(ms_: u64, size: usize) -> Outcome {
+        Outcome::Done(Sample {
+            median: Duration::from_millis(ms_),
+            min: Duration::from_millis(ms_),
+            runs: 5,
+            size,
+        })
+    }
+
+    fn report() -> Report {
+        let sizes = vec![1_000_000, 10_000_000];
+        let hull2 = Suite {
+            problem: "hull2",
+            dist: "uniform",
+            sizes: sizes.clone(),
+            baseline: "tessera-auto",
+            rows: vec![
+                Row {
+                    id: "tessera-auto",
+                    name: "tessera Auto",
+                    kind: Kind::Tessera,
+                    cells: vec![done(10, 30), done(100, 40)],
+                },
+                Row {
+                    id: "geo-quickhull",
+                    name: "geo",
+                    kind: Kind::Peer,
+                    cells: vec![done(50, 30), done(500, 40)],
+                },
+                Row {
+                    id: "quickhull2d",
+                    name: "quickhull | f32",
+                    kind: Kind::Peer,
+                    cells: vec![done(5, 29), Outcome::Failed("boom".into())],
+                },
+                Row {
+                    id: "floor",
+                    name: "floor",
+                    kind: Kind::Floor,
+                    cells: vec![done(2, 1_000_000), done(20, 10_000_000)],
+                },
+            ],
+        };
+        let circle = Suite {
+            dist: "circle",
+            rows: vec![Row {
+                id: "tessera-gift-wrap",
+                name: "tessera GiftWrap",
+                kind: Kind::Tessera,
+                cells: vec![done(1, 1000), Outcome::Skipped("skipped (est 90 s)".into())],
+            }],
+            sizes: vec![1000, 1_000_000],
+            ..hull2.clone()
+        };
+        let cube = Suite {
+            problem: "hull3",
+            dist: "cube",
+            sizes: vec![1_000_000],
+            baseline: "tessera",
+            rows: vec![
+                Row {
+                    id: "tessera",
+                    name: "tessera hull3d",
+                    kind: Kind::Tessera,
+                    cells: vec![Outcome::Failed("not yet".into())],
+                },
+                Row {
+                    id: "parry3d",
+                    name: "parry3d",
+                    kind: Kind::Peer,
+                    cells: vec![done(180, 300)],
+                },
+            ],
+        };
+        Report {
+            info: RunInfo {
+                command: "cargo run --release -p tessera-bench --bin report".into(),
+                ..RunInfo::default()
+            },
+            suites: vec![hull2, circle, cube],
+        }
+    }
+
+    #[test]
+    fn goals_are_checked_against_the_numbers() {
+        let g = goals(&report());
+        assert_eq!(g.len(), 4);
+        // 500 ms vs 100 ms: five times faster.
+        assert_eq!(g[0].met, Some(true));
+        assert!(g[0].measured.contains("5.00×"), "{}", g[0].measured);
+        // tessera's 3D hull failed: the goal is measured and not met.
+        assert_eq!(g[1].met, Some(false));
+        assert!(g[1].measured.contains("not yet"));
+        // No sphere suite at all.
+        assert_eq!(g[2].met, None);
+        // Gift wrap ran at one size only.
+        assert_eq!(g[3].met, Some(false));
+    }
+
+    #[test]
+    fn tables_show_ratios_errors_and_disagreements() {
+        let md = render(&report());
+        assert!(
+            md.contains("| geo | 50.0 (×5.00) | 500 (×5.00) | no |"),
+            "{md}"
+        );
+        assert!(md.contains("quickhull \\| f32"));
+        assert!(md.contains("error: boom"));
+        assert!(md.contains("10⁶: 29 (exact 30)"));
+        assert!(md.contains("| *hull size* | 30 | 40 |"));
+        assert!(md.contains("(peers' majority)"), "{md}");
+        assert!(md.contains("skipped (est 90 s)"));
+        assert!(md.contains("cargo run --release -p tessera-bench --bin report"));
+        // Scaling: 10 ms for 10^6 points = 10 ns per point.
+        assert!(md.contains("| uniform | — | 10.0 | 10.0 | 1.00 |"), "{md}");
+        assert!(md.contains("**tessera GiftWrap**"));
+        assert!(md.contains("| circle | 1000.0 | skipped | — | — |"), "{md}");
+    }
+
+    #[test]
+    fn reference_size_prefers_tessera() {
+        let r = report();
+        let s = r.suite("hull2", "uniform").unwrap();
+        assert_eq!(s.reference_size(0), Some((30, true)));
+        let c = r.suite("hull3", "cube").unwrap();
+        assert_eq!(c.reference_size(0), Some((300, false)));
+    }
+
+    #[test]
+    fn labels() {
+        assert_eq!(size_label(1000), "10³");
+        assert_eq!(size_label(10_000_000), "10⁷");
+        assert_eq!(size_label(10), "10");
+        assert_eq!(size_label(1_234_567), "1 234 567");
+        assert_eq!(size_label(2000), "2 000");
+    }
+}
