@@ -125,6 +125,8 @@ pub struct RunInfo {
     pub limit: Duration,
     /// Whether this was a `--quick` smoke run.
     pub quick: bool,
+    /// How often each call was repeated, as a phrase ("5–11 times or about 2 s").
+    pub repetition: String,
 }
 
 /// A whole report.
@@ -269,8 +271,8 @@ pub fn render(report: &Report) -> String {
         "* Cells are the **median wall time in ms** of one call, then the ratio to tessera's \
          default (`Auto` in 2D, `hull3d::convex_hull` in 3D): ×4 means four times slower \
          than tessera, ×0.5 twice as fast.\n\
-         * Each call runs 5–11 times (fewer for calls over 1 s, one for calls over 4 s) or \
-         until about 2 s are spent; the point set is generated once per (distribution, n), \
+         * Each call runs {} (fewer for calls longer than half that time, one for calls \
+         longer than twice that time); the point set is generated once per (distribution, n), \
          and conversion into a peer's own point type is not timed.\n\
          * *hull size* is the number of hull vertices of tessera's exact hull (no points in \
          the interior of hull edges). The last column lists every size where a peer \
@@ -279,7 +281,8 @@ pub fn render(report: &Report) -> String {
          limit; *timeout*: the call ran in a child process and was stopped at the limit; \
          peers that may take very long run in a child process.\n\
          * The *floor* row is one pass over the points (bounding box): the memory-bandwidth \
-         limit any hull algorithm must pay.\n"
+         limit any hull algorithm must pay.\n",
+        info.repetition
     );
     render_goals(&mut out, report);
     for problem in ["hull2", "hull3"] {

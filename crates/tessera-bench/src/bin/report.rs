@@ -21,6 +21,8 @@ const USAGE: &str =
 
   --quick        sizes up to 10^5, 3-5 runs per measurement: a smoke test of the harness
   --only P       run only the 2D (hull2) or the 3D (hull3) suite
+  --dist LIST    only these distributions, comma-separated
+                 (uniform,gaussian,disk,circle,grid for 2D; cube,sphere for 3D)
   --max-n N      largest point count (default 10^7 in 2D, 10^6 in 3D; 10^5 with --quick)
   --limit S      per-call time limit in seconds (default 20; 5 with --quick)
   --out FILE     where to write the report (default BENCHMARKS.md at the workspace root)
@@ -33,9 +35,18 @@ struct Config {
     hull2: bool,
     hull3: bool,
     max_n: Option<usize>,
+    dists: Option<Vec<String>>,
     limit: Duration,
     out: String,
     args: Vec<String>,
+}
+
+impl Config {
+    fn wants(&self, dist: &str) -> bool {
+        self.dists
+            .as_ref()
+            .is_none_or(|list| list.iter().any(|d| d == dist))
+    }
 }
 
 fn parse(args: &[String]) -> Result<Config, String> {
@@ -44,6 +55,7 @@ fn parse(args: &[String]) -> Result<Config, String> {
         hull2: true,
         hull3: true,
         max_n: None,
+        dists: None,
         limit: Duration::ZERO,
         out: concat!(env!("CARGO_MANIFEST_DIR"), "/../../BENCHMARKS.md").to_string(),
         args: args.to_vec(),
@@ -76,6 +88,16 @@ fn parse(args: &[String]) -> Result<Config, String> {
                     .filter(|s: &f64| s.is_finite() && *s > 0.0)
                     .ok_or_else(|| format!("--limit: {v:?} is not a positive number of seconds"))?;
                 limit = Some(Duration::from_secs_f64(s));
+            }
+            "--dist" => {
+                let list: Vec<String> = value("--dist")?.split(',').map(str::to_string).collect();
+                if let Some(bad) = list
+                    .iter()
+                    .find(|d| Dist2::from_name(d).is_none() && Dist3::from_name(d).is_none())
+                {
+                    return Err(format!("--dist: unknown distribution {bad:?}"));
+                }
+                cfg.dists = Some(list);
             }
             "--out" => cfg.out = value("--out")?,
             "-h" | "--help" => return Err(String::new()),
@@ -132,12 +154,12 @@ fn main() -> ExitCode {
         Policy::FULL
     };
     let started = Instant::now();
-    let mut info = machine_info(&cfg);
+    let mut info = machine_info(&cfg, &policy);
     let mut report = Report::default();
     let default_max = |full: usize| if cfg.quick { 100_000 } else { full };
     if cfg.hull2 {
         let max = cfg.max_n.unwrap_or(default_max(10_000_000));
-        for dist in Dist2::ALL {
+        for dist in Dist2::ALL.into_iter().filter(|d| cfg.wants(d.name())) {
             let suite = run_suite(
                 "hull2",
                 dist.name(),
@@ -153,7 +175,7 @@ fn main() -> ExitCode {
     }
     if cfg.hull3 {
         let max = cfg.max_n.unwrap_or(default_max(1_000_000));
-        for dist in Dist3::ALL {
+        for dist in Dist3::ALL.into_iter().filter(|d| cfg.wants(d.name())) {
             let suite = run_suite(
                 "hull3",
                 dist.name(),
@@ -389,7 +411,7 @@ fn measure_owned<const D: usize>(
     timing::measure(policy, &mut peer.prepare(points))
 }
 
-fn machine_info(cfg: &Config) -> RunInfo {
+fn machine_info(cfg: &Config, policy: &Policy) -> RunInfo {
     let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
     let cpu = cpuinfo
         .lines()
@@ -429,6 +451,12 @@ fn machine_info(cfg: &Config) -> RunInfo {
         wall: Duration::ZERO,
         limit: cfg.limit,
         quick: cfg.quick,
+        repetition: format!(
+            "{}–{} times or until about {:.1} s are spent",
+            policy.min_runs,
+            policy.max_runs,
+            policy.budget.as_secs_f64()
+        ),
     }
 }
 
