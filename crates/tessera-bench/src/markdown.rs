@@ -43,6 +43,28 @@ pub struct Row {
 }
 
 /// Every peer on one (problem, distribution) over a range of sizes.
+///
+/// ```
+/// use std::time::Duration;
+/// use tessera_bench::markdown::{Outcome, Row, Suite};
+/// use tessera_bench::{timing::Sample, Kind};
+/// let done = |ms, size| Outcome::Done(Sample {
+///     median: Duration::from_millis(ms), min: Duration::from_millis(ms), runs: 5, size,
+/// });
+/// let suite = Suite {
+///     problem: "hull2",
+///     dist: "uniform",
+///     sizes: vec![1000],
+///     baseline: "tessera-auto",
+///     rows: vec![
+///         Row { id: "tessera-auto", name: "tessera Auto", kind: Kind::Tessera, cells: vec![done(2, 21)] },
+///         Row { id: "f32", name: "some f32 crate", kind: Kind::Peer, cells: vec![done(1, 20)] },
+///     ],
+/// };
+/// assert_eq!(suite.column(1000), Some(0));
+/// assert_eq!(suite.reference_size(0), Some((21, true)));
+/// assert_eq!(suite.median("f32", 1000), Some(Duration::from_millis(1)));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Suite {
     /// `"hull2"` or `"hull3"`.
@@ -69,8 +91,8 @@ impl Suite {
     }
 
     /// The exact hull size at column `col`: the baseline's if it finished, else that of any
-    /// other tessera row, else the most common size among the peers (marked `false`: not
-    /// known to be exact).
+    /// other tessera row, else the size most peers agree on (marked `false`: not known to be
+    /// exact); `None` when nothing finished or the peers are split evenly.
     pub fn reference_size(&self, col: usize) -> Option<(usize, bool)> {
         let sizes = |kind: Kind| {
             self.rows
@@ -86,13 +108,16 @@ impl Suite {
         }
         let mut all: Vec<usize> = sizes(Kind::Peer).collect();
         all.sort_unstable();
-        let mut best: Option<(usize, usize)> = None;
-        for chunk in all.chunk_by(|a, b| a == b) {
-            if best.is_none_or(|(_, c)| chunk.len() > c) {
-                best = Some((chunk[0], chunk.len()));
-            }
+        let mut counts: Vec<(usize, usize)> = all
+            .chunk_by(|a, b| a == b)
+            .map(|chunk| (chunk.len(), chunk[0]))
+            .collect();
+        counts.sort_unstable_by(|a, b| b.cmp(a));
+        match counts[..] {
+            [] => None,
+            [(c1, _), (c2, _), ..] if c1 == c2 => None,
+            [(_, s), ..] => Some((s, false)),
         }
-        best.map(|(s, _)| (s, false))
     }
 
     /// The median of peer `id` at `n` points, if it finished.
@@ -220,7 +245,14 @@ fn problem_title(problem: &str) -> &'static str {
     }
 }
 
-/// Renders the whole `BENCHMARKS.md`.
+/// Renders the whole `BENCHMARKS.md`: machine, command, goals, peers, one table per
+/// (problem, distribution) and the scaling tables.
+///
+/// ```
+/// let md = tessera_bench::markdown::render(&Default::default());
+/// assert!(md.starts_with("# Benchmarks"));
+/// assert!(md.contains("## Goals"));
+/// ```
 pub fn render(report: &Report) -> String {
     let mut out = String::new();
     let info = &report.info;
@@ -285,6 +317,7 @@ pub fn render(report: &Report) -> String {
         info.repetition
     );
     render_goals(&mut out, report);
+    render_peers(&mut out);
     for problem in ["hull2", "hull3"] {
         let suites: Vec<&Suite> = report
             .suites
@@ -360,6 +393,13 @@ fn render_suite(out: &mut String, suite: &Suite) {
         let text = match suite.reference_size(col) {
             Some((s, true)) => s.to_string(),
             Some((s, false)) => format!("{s} (peers' majority)"),
+            None if suite
+                .rows
+                .iter()
+                .any(|r| r.kind == Kind::Peer && r.cells[col].sample().is_some()) =>
+            {
+                "peers disagree".to_string()
+            }
             None => "—".to_string(),
         };
         let _ = write!(sizes_line, " {text} |");
@@ -475,6 +515,13 @@ pub struct Goal {
 }
 
 /// The goals of the benchmark issue, checked against `report`.
+///
+/// ```
+/// // An empty report measured nothing.
+/// let goals = tessera_bench::markdown::goals(&Default::default());
+/// assert_eq!(goals.len(), 4);
+/// assert!(goals.iter().all(|g| g.met.is_none()));
+/// ```
 pub fn goals(report: &Report) -> Vec<Goal> {
     let mut out = Vec::new();
 
@@ -488,10 +535,10 @@ pub fn goals(report: &Report) -> Vec<Goal> {
         (Some(t), Some(g)) => Goal {
             goal: "2D hull of 10⁷ uniform points ≥ 4× faster than geo's ConvexHull".into(),
             measured: format!(
-                "tessera Auto {}, geo {}: {:.2}× faster{}",
+                "tessera Auto {}, geo {}: {}{}",
                 seconds(t),
                 seconds(g),
-                g.as_secs_f64() / t.as_secs_f64(),
+                faster(t, g),
                 f.map(|f| format!(
                     "; one pass over the points {} (tessera = {:.1} passes)",
                     seconds(f),
@@ -604,7 +651,9 @@ pub fn goals(report: &Report) -> Vec<Goal> {
         .unwrap_or_default();
     out.push(Goal {
         goal: text.into(),
-        measured: if gw.len() >= 2 {
+        measured: if s.is_none() {
+            "not measured: this run did not include the 2D circle suite".into()
+        } else if gw.len() >= 2 {
             format!(
                 "scaling tables below; gift wrap on circles measured at n = {}, growth exponent {} (2 = quadratic)",
                 gw.iter().map(|(n, _)| size_label(*n)).collect::<Vec<_>>().join(", "),
@@ -613,15 +662,26 @@ pub fn goals(report: &Report) -> Vec<Goal> {
         } else {
             "gift wrap on circles was measured at fewer than two sizes".into()
         },
-        met: Some(gw.len() >= 2),
+        met: s.map(|_| gw.len() >= 2),
     });
     out
+}
+
+/// "2.50× faster" or "2.50× slower": `ours` against `theirs`.
+fn faster(ours: Duration, theirs: Duration) -> String {
+    let r = theirs.as_secs_f64() / ours.as_secs_f64().max(1e-12);
+    if r >= 1.0 {
+        format!("{r:.2}× faster")
+    } else {
+        format!("{:.2}× slower", 1.0 / r.max(1e-12))
+    }
 }
 
 fn not_measured(goal: &str, suite: Option<&Suite>, id: &str, n: usize) -> Goal {
     let why = match suite.and_then(|s| Some((s, s.column(n)?))) {
         None => format!(
-            "not measured: this run did not include n = {}",
+            "not measured: this run did not include {} at n = {}",
+            suite.map_or("this distribution", |s| s.dist),
             size_label(n)
         ),
         Some((s, col)) => match s.row(id).map(|r| &r.cells[col]) {
@@ -636,6 +696,23 @@ fn not_measured(goal: &str, suite: Option<&Suite>, id: &str, n: usize) -> Goal {
         measured: why,
         met,
     }
+}
+
+fn render_peers(out: &mut String) {
+    let _ = writeln!(out, "## Peers\n");
+    let _ = writeln!(
+        out,
+        "| crate | version | called | note |\n|---|---|---|---|"
+    );
+    for (krate, called, note) in crate::peers::PEER_CRATES {
+        let version = crate::peers::locked_version(krate).unwrap_or("?");
+        let _ = writeln!(out, "| {krate} | {version} | {called} | {note} |");
+    }
+    let _ = writeln!(
+        out,
+        "\nNot included: `qhull` (bindings to the C library) needs libclang for bindgen at \
+         build time; `spade` and `delaunator` compute Delaunay triangulations, not hulls.\n"
+    );
 }
 
 fn render_goals(out: &mut String, report: &Report) {
@@ -782,6 +859,21 @@ mod tests {
         assert_eq!(s.reference_size(0), Some((30, true)));
         let c = r.suite("hull3", "cube").unwrap();
         assert_eq!(c.reference_size(0), Some((300, false)));
+        let mut split = c.clone();
+        split.rows.push(Row {
+            id: "other",
+            name: "other",
+            kind: Kind::Peer,
+            cells: vec![done(1, 299)],
+        });
+        assert_eq!(split.reference_size(0), None);
+        split.rows.push(Row {
+            id: "third",
+            name: "third",
+            kind: Kind::Peer,
+            cells: vec![done(1, 299)],
+        });
+        assert_eq!(split.reference_size(0), Some((299, false)));
     }
 
     #[test]

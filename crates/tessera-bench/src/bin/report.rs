@@ -489,3 +489,67 @@ fn utc_now() -> String {
         (rem % 3600) / 60
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn strings(a: &[&str]) -> Vec<String> {
+        a.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn counts_and_sizes() {
+        assert_eq!(parse_count("1e6"), Some(1_000_000));
+        assert_eq!(parse_count("10_000"), Some(10_000));
+        assert_eq!(parse_count("2.5"), None);
+        assert_eq!(parse_count("-1"), None);
+        assert_eq!(sizes(100_000), vec![1000, 10_000, 100_000]);
+        assert_eq!(sizes(3_000), vec![1000, 3000]);
+        assert_eq!(sizes(500), vec![500]);
+    }
+
+    #[test]
+    fn command_line() {
+        let cfg = parse(&strings(&[
+            "--quick", "--only", "hull3", "--dist", "sphere",
+        ]))
+        .unwrap();
+        assert!(cfg.quick && cfg.hull3 && !cfg.hull2);
+        assert!(cfg.wants("sphere") && !cfg.wants("cube"));
+        assert_eq!(cfg.limit, Duration::from_secs(5));
+        assert!(parse(&strings(&["--only", "hull4"])).is_err());
+        assert!(parse(&strings(&["--limit", "-3"])).is_err());
+        assert!(parse(&strings(&["--max-n"])).is_err());
+        assert!(parse(&strings(&["--dist", "cube,torus"])).is_err());
+        assert_eq!(parse(&strings(&["--help"])).err(), Some(String::new()));
+    }
+
+    #[test]
+    fn child_protocol_round_trips() {
+        let s = run_child(&strings(&["hull2", "tessera-auto", "circle", "1000"])).unwrap();
+        assert!(s.size > 3 && s.runs >= 1);
+        let line = format!(
+            "ok {} {} {} {}",
+            s.median.as_nanos(),
+            s.min.as_nanos(),
+            s.runs,
+            s.size
+        );
+        assert_eq!(parse_child_line(&line), Some(Outcome::Done(s)));
+        assert_eq!(
+            parse_child_line("err no"),
+            Some(Outcome::Failed("no".into()))
+        );
+        assert_eq!(parse_child_line("garbage"), None);
+        assert!(run_child(&strings(&["hull3", "nope", "cube", "10"])).is_err());
+        assert!(run_child(&strings(&["hull2"])).is_err());
+    }
+
+    #[test]
+    fn utc_date_has_the_right_shape() {
+        let d = utc_now();
+        assert_eq!(d.len(), 16, "{d}");
+        assert!(d.starts_with("20"));
+    }
+}

@@ -63,6 +63,49 @@ pub fn peer3(id: &str) -> Option<Box<Hull3Peer>> {
     peers3().into_iter().find(|p| p.id() == id)
 }
 
+/// The peer crates: (crate, what is called, what to know when reading the numbers).
+pub const PEER_CRATES: &[(&str, &str, &str)] = &[
+    (
+        "geo",
+        "`ConvexHull::convex_hull` (quickhull) and `graham_hull`",
+        "f64 with robust orientation predicates; drops collinear boundary points",
+    ),
+    (
+        "parry2d-f64",
+        "`transformation::convex_hull_idx`",
+        "f64 quickhull with epsilon tests; keeps some collinear boundary points (grid)",
+    ),
+    (
+        "parry3d-f64",
+        "`transformation::try_convex_hull`",
+        "f64 quickhull with epsilon tests; hull size = distinct face vertices",
+    ),
+    (
+        "quickhull",
+        "`ConvexHull2d::from_points`, `ConvexTriangleMesh::try_from_points`",
+        "glam f32 input: rounding merges or drops hull vertices",
+    ),
+    (
+        "chull",
+        "`ConvexHull::try_new(points, 200 ε, None)`",
+        "n-dimensional quickhull over `Vec<f64>` points with a distance threshold",
+    ),
+];
+
+/// The version of `krate` that this build resolved, from the workspace `Cargo.lock`.
+///
+/// ```
+/// assert!(tessera_bench::peers::locked_version("geo").is_some());
+/// assert!(tessera_bench::peers::locked_version("no-such-crate").is_none());
+/// ```
+pub fn locked_version(krate: &str) -> Option<&'static str> {
+    const LOCK: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../Cargo.lock"));
+    let needle = format!("name = \"{krate}\"\n");
+    let at = LOCK.find(&needle)? + needle.len();
+    let line = LOCK[at..].lines().next()?;
+    line.strip_prefix("version = \"")?.strip_suffix('"')
+}
+
 /// Runs `f`, turning a panic into an error string naming the peer.
 pub(crate) fn guarded<T>(peer: &str, f: impl FnOnce() -> T) -> Result<T, String> {
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).map_err(|payload| {
