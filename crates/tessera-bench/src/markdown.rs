@@ -228,6 +228,17 @@ pub fn ms(d: Duration) -> String {
     }
 }
 
+/// Three significant digits (at least one decimal below 100).
+fn significant(v: f64) -> String {
+    if v >= 100.0 {
+        format!("{v:.0}")
+    } else if v >= 10.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
+}
+
 fn ratio(peer: Duration, base: Duration) -> String {
     let r = peer.as_secs_f64() / base.as_secs_f64().max(1e-12);
     if r >= 10.0 {
@@ -337,6 +348,8 @@ pub fn render(report: &Report) -> String {
 }
 
 fn render_suite(out: &mut String, suite: &Suite) {
+    // Error messages become numbered notes under the table so that cells stay short.
+    let mut notes: Vec<String> = Vec::new();
     let _ = writeln!(
         out,
         "### {} — {} (median ms, ratio to tessera)\n",
@@ -367,7 +380,13 @@ fn render_suite(out: &mut String, suite: &Suite) {
                         _ => ms(s.median),
                     }
                 }
-                Outcome::Failed(e) => format!("error: {}", escape(e)),
+                Outcome::Failed(e) => {
+                    let k = notes.iter().position(|m| m == e).unwrap_or_else(|| {
+                        notes.push(e.clone());
+                        notes.len() - 1
+                    });
+                    format!("error [{}]", k + 1)
+                }
                 Outcome::Skipped(why) => escape(why),
             };
             let _ = write!(line, " {text} |");
@@ -405,6 +424,12 @@ fn render_suite(out: &mut String, suite: &Suite) {
         let _ = write!(sizes_line, " {text} |");
     }
     let _ = writeln!(out, "{sizes_line} |\n");
+    for (k, note) in notes.iter().enumerate() {
+        let _ = writeln!(out, "[{}] {}  ", k + 1, escape(note));
+    }
+    if !notes.is_empty() {
+        out.push('\n');
+    }
 }
 
 fn render_scaling(out: &mut String, suites: &[&Suite]) {
@@ -448,7 +473,7 @@ fn render_scaling(out: &mut String, suites: &[&Suite]) {
                 let text = match suite.median(id, n) {
                     Some(t) => {
                         measured.push((n, t));
-                        format!("{:.1}", t.as_secs_f64() * 1e9 / n as f64)
+                        significant(t.as_secs_f64() * 1e9 / n as f64)
                     }
                     None => match suite
                         .column(n)
@@ -840,7 +865,8 @@ mod tests {
             "{md}"
         );
         assert!(md.contains("quickhull \\| f32"));
-        assert!(md.contains("error: boom"));
+        assert!(md.contains("error [1]"));
+        assert!(md.contains("[1] boom"));
         assert!(md.contains("10⁶: 29 (exact 30)"));
         assert!(md.contains("| *hull size* | 30 | 40 |"));
         assert!(md.contains("(peers' majority)"), "{md}");
@@ -848,8 +874,8 @@ mod tests {
         assert!(md.contains("cargo run --release -p tessera-bench --bin report"));
         // Scaling: 10 ms for 10^6 points = 10 ns per point.
         assert!(md.contains("| uniform | — | 10.0 | 10.0 | 1.00 |"), "{md}");
+        assert!(md.contains("| circle | 1000 | skipped | — | — |"), "{md}");
         assert!(md.contains("**tessera GiftWrap**"));
-        assert!(md.contains("| circle | 1000.0 | skipped | — | — |"), "{md}");
     }
 
     #[test]

@@ -41,6 +41,16 @@ struct Config {
     args: Vec<String>,
 }
 
+/// BENCHMARKS.md at the workspace root (two levels above this crate).
+fn default_out() -> String {
+    let crate_dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = crate_dir
+        .parent()
+        .and_then(|p| p.parent())
+        .unwrap_or(crate_dir);
+    root.join("BENCHMARKS.md").display().to_string()
+}
+
 impl Config {
     fn wants(&self, dist: &str) -> bool {
         self.dists
@@ -57,7 +67,7 @@ fn parse(args: &[String]) -> Result<Config, String> {
         max_n: None,
         dists: None,
         limit: Duration::ZERO,
-        out: concat!(env!("CARGO_MANIFEST_DIR"), "/../../BENCHMARKS.md").to_string(),
+        out: default_out(),
         args: args.to_vec(),
     };
     let mut limit = None;

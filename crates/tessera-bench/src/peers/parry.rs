@@ -15,8 +15,9 @@ impl HullPeer<2> for Parry2 {
     fn kind(&self) -> Kind {
         Kind::Peer
     }
-    fn may_hang(&self, _dist: &str) -> bool {
-        false
+    fn may_hang(&self, dist: &str) -> bool {
+        // Grows faster than n log n when every point is on the hull.
+        dist == "circle"
     }
     fn prepare<'a>(&'a self, points: &'a [[f64; 2]]) -> Run<'a> {
         use parry2d_f64::math::Vector;
