@@ -246,9 +246,13 @@ fn run_suite<const D: usize>(
         for (k, peer) in peers.iter().enumerate() {
             let outcome = if let Some(why) = &given_up[k] {
                 Outcome::Skipped(why.clone())
-            } else if let Some(est) = timing::predict(&history[k], n).filter(|&t| t > cfg.limit) {
+            } else if let Some(est) =
+                // Predictions from small, noisy timings are rough: skip only clear cases and
+                // leave the rest to the child-process timeout or to one long in-process run.
+                timing::predict(&history[k], n).filter(|&t| t > cfg.limit * 2)
+            {
                 Outcome::Skipped(format!(
-                    "skipped (est {:.0} s > {:.0} s limit)",
+                    "skipped (est {:.0} s > 2 × {:.0} s limit)",
                     est.as_secs_f64(),
                     cfg.limit.as_secs_f64()
                 ))
