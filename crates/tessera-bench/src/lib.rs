@@ -21,7 +21,14 @@
 //! }
 //! ```
 
+#[cfg(not(feature = "merged-api"))]
 mod dist;
+#[cfg(not(feature = "merged-api"))]
+use dist as dist2;
+#[cfg(not(feature = "merged-api"))]
+use dist as dist3;
+#[cfg(feature = "merged-api")]
+use tessera::testing::{gen2 as dist2, gen3 as dist3};
 pub mod markdown;
 pub mod peers;
 pub mod timing;
@@ -116,11 +123,11 @@ impl Dist2 {
     /// ```
     pub fn points(self, n: usize, seed: u64) -> Vec<[f64; 2]> {
         match self {
-            Dist2::Uniform => dist::uniform(n, seed),
-            Dist2::Gaussian => dist::gaussian(n, seed),
-            Dist2::Disk => dist::disk(n, seed),
-            Dist2::Circle => dist::circle(n, seed),
-            Dist2::Grid => dist::grid(n, seed),
+            Dist2::Uniform => dist2::uniform(n, seed),
+            Dist2::Gaussian => dist2::gaussian(n, seed),
+            Dist2::Disk => dist2::disk(n, seed),
+            Dist2::Circle => dist2::circle(n, seed),
+            Dist2::Grid => dist2::grid(n, seed),
         }
     }
 }
@@ -159,8 +166,8 @@ impl Dist3 {
     /// ```
     pub fn points(self, n: usize, seed: u64) -> Vec<[f64; 3]> {
         match self {
-            Dist3::Cube => dist::cube(n, seed),
-            Dist3::Sphere => dist::sphere(n, seed),
+            Dist3::Cube => dist3::cube(n, seed),
+            Dist3::Sphere => dist3::sphere(n, seed),
         }
     }
 }

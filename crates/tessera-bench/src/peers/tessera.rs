@@ -69,20 +69,53 @@ impl HullPeer<2> for Hull2 {
     }
 }
 
-/// `tessera::hull3d::convex_hull`.
-struct Hull3;
+/// One way to call tessera's 3D hull.
+struct Hull3 {
+    id: &'static str,
+    name: &'static str,
+    call: fn(&[[f64; 3]]) -> Result<tessera::hull3d::Hull3, tessera::Error>,
+}
 
-/// The 3D hull. When `hull3d` grows an `Algorithm` enum, each variant gets an entry here.
+/// The 3D hull: `convex_hull` first (the report's baseline), then every
+/// `hull3d::Algorithm` variant when the `merged-api` feature says they exist.
 pub(super) fn hull3_peers() -> Vec<Box<Hull3Peer>> {
-    vec![Box::new(Hull3)]
+    let mut out: Vec<Box<Hull3Peer>> = vec![Box::new(Hull3 {
+        id: "tessera",
+        name: "tessera hull3d (Auto)",
+        call: tessera::hull3d::convex_hull,
+    })];
+    out.extend(hull3_variants());
+    out
+}
+
+#[cfg(feature = "merged-api")]
+fn hull3_variants() -> Vec<Box<Hull3Peer>> {
+    use tessera::hull3d::{convex_hull_with, Algorithm};
+    vec![
+        Box::new(Hull3 {
+            id: "tessera-incremental",
+            name: "tessera hull3d Incremental",
+            call: |p| convex_hull_with(p, Algorithm::Incremental),
+        }),
+        Box::new(Hull3 {
+            id: "tessera-divide-conquer",
+            name: "tessera hull3d DivideConquer",
+            call: |p| convex_hull_with(p, Algorithm::DivideConquer),
+        }),
+    ]
+}
+
+#[cfg(not(feature = "merged-api"))]
+fn hull3_variants() -> Vec<Box<Hull3Peer>> {
+    Vec::new()
 }
 
 impl HullPeer<3> for Hull3 {
     fn id(&self) -> &'static str {
-        "tessera"
+        self.id
     }
     fn name(&self) -> &'static str {
-        "tessera hull3d"
+        self.name
     }
     fn kind(&self) -> Kind {
         Kind::Tessera
@@ -92,7 +125,7 @@ impl HullPeer<3> for Hull3 {
     }
     fn prepare<'a>(&'a self, points: &'a [[f64; 3]]) -> Run<'a> {
         Box::new(move || {
-            super::guarded(self.name(), || tessera::hull3d::convex_hull(points))?
+            super::guarded(self.name, || (self.call)(points))?
                 .map(|h| h.vertices().len())
                 .map_err(|e| e.to_string())
         })
