@@ -2,7 +2,7 @@
 //! hulls with O(log m) tangent queries, squaring m until the wrap closes within m steps.
 
 use super::common::{self, same};
-use super::tmp_predicates::{cmp_dist2, cross_sign};
+use crate::predicates::{cmp_dist2, cross_sign};
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
 use std::cmp::Ordering;

@@ -2,7 +2,7 @@
 //! other point lie to the left. O(nh).
 
 use super::common::{self, same};
-use super::tmp_predicates::cmp_dist2;
+use crate::predicates::cmp_dist2;
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
 use std::cmp::Ordering;

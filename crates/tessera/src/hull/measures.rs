@@ -7,9 +7,9 @@
 //! returned lengths, areas and rectangle corners are floating-point constructions.
 
 use super::common::{self, cmp_xy, locate_by, Loc};
-use super::tmp_predicates::{cmp_dist2, cmp_line_distance, dot_sign};
 use super::{convex_hull, Algorithm};
 use crate::point::dist2;
+use crate::predicates::{cmp_dist2, cmp_line_distance, dot_sign};
 use crate::{Error, Point2};
 use std::cmp::Ordering;
 

@@ -63,7 +63,6 @@ pub mod measures;
 pub mod melkman;
 pub mod monotone;
 pub mod quickhull;
-pub(crate) mod tmp_predicates;
 
 /// Which 2D convex hull algorithm to run. Every algorithm returns exactly the same hull.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

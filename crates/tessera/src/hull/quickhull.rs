@@ -2,7 +2,7 @@
 //! take the point farthest outside each chord and discard what falls inside the triangle.
 
 use super::common::{self, cmp_xy, same};
-use super::tmp_predicates::{cmp_line_distance, dot_sign};
+use crate::predicates::{cmp_line_distance, dot_sign};
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
 use std::cmp::Ordering;

@@ -9,7 +9,7 @@
 //! assert_eq!(oracle2::hull(&pts, true), vec![0, 2, 1, 3]);
 //! ```
 
-use crate::hull::tmp_predicates::cmp_dist2;
+use crate::predicates::cmp_dist2;
 use crate::predicates::{orient2d, Orientation};
 use std::cmp::Ordering;
 
