@@ -60,7 +60,7 @@ pub struct IoArgs {
 /// Output formats.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum OutputFormat {
-    /// The json described in INTERFACE.md (indices into the input).
+    /// One line of json: the result as indices into the input (the default).
     Json,
     /// A GeoJSON FeatureCollection: the hull polygon and the points.
     Geojson,
