@@ -117,7 +117,6 @@ pub fn run(config: Config) -> Result<()> {
     Ok(())
 }
 
-#[cfg(feature = "merged-api")]
 fn measures(
     points: &[[f64; 2]],
     hull: &[u32],
@@ -128,13 +127,4 @@ fn measures(
         Some(m.to_json()),
         format!("; {}", m.summary()),
     )
-}
-
-#[cfg(not(feature = "merged-api"))]
-fn measures(
-    _points: &[[f64; 2]],
-    _hull: &[u32],
-) -> (Vec<svg::Overlay>, Option<serde_json::Value>, String) {
-    // Without the measures API the picture shows the points and the hull only.
-    (Vec::new(), None, String::new())
 }

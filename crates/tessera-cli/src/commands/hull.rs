@@ -175,14 +175,6 @@ impl Config {
                     "for a 3D hull use json, svg, off, obj or ply",
                 ));
             }
-            if !cfg!(feature = "merged-api")
-                && (args.facets || args.algorithm != AlgorithmArg::Auto)
-            {
-                return Err(CliError::usage(
-                    "--facets and --algorithm with --3d need a build with the 3D hull API",
-                    "rebuild with `--features merged-api` (on by default once the 3D hull is merged)",
-                ));
-            }
             Kind::Space {
                 algorithm: args.algorithm,
                 facets: args.facets,
@@ -198,12 +190,6 @@ impl Config {
                 return Err(CliError::usage(
                     "--facets needs --3d",
                     "add --3d or drop --facets",
-                ));
-            }
-            if args.measures && !cfg!(feature = "merged-api") {
-                return Err(CliError::usage(
-                    "--measures needs a build with the hull measures",
-                    "rebuild with `--features merged-api` (on by default once the measures are merged)",
                 ));
             }
             Kind::Plane {
@@ -292,7 +278,6 @@ struct Extras {
     overlays: Vec<svg::Overlay>,
 }
 
-#[cfg(feature = "merged-api")]
 fn measures_extras(points: &[[f64; 2]], hull: &[u32]) -> Extras {
     let m = super::measures::compute(points, hull);
     Extras {
@@ -300,12 +285,6 @@ fn measures_extras(points: &[[f64; 2]], hull: &[u32]) -> Extras {
         features: m.features(points),
         overlays: m.overlays(points),
     }
-}
-
-#[cfg(not(feature = "merged-api"))]
-fn measures_extras(_points: &[[f64; 2]], _hull: &[u32]) -> Extras {
-    // Config::resolve refuses --measures in a build without the measures.
-    Extras::default()
 }
 
 fn run_2d(
@@ -405,7 +384,6 @@ fn mesh_format(f: OutputFormat) -> mesh::MeshFormat {
 /// A 3D hull and, when asked for, its merged coplanar facets.
 type Hull3Result = std::result::Result<(Hull3, Option<Vec<Vec<u32>>>), tessera::Error>;
 
-#[cfg(feature = "merged-api")]
 fn hull_3d(points: &[[f64; 3]], algorithm: AlgorithmArg, facets: bool) -> Hull3Result {
     use tessera::hull3d::Algorithm as A3;
     let a = match algorithm {
@@ -416,12 +394,6 @@ fn hull_3d(points: &[[f64; 3]], algorithm: AlgorithmArg, facets: bool) -> Hull3R
     let hull = tessera::hull3d::convex_hull_with(points, a)?;
     let f = facets.then(|| hull.facets(points));
     Ok((hull, f))
-}
-
-#[cfg(not(feature = "merged-api"))]
-fn hull_3d(points: &[[f64; 3]], _algorithm: AlgorithmArg, _facets: bool) -> Hull3Result {
-    // Config::resolve allows only `auto` without facets in this build.
-    Ok((tessera::hull3d::convex_hull(points)?, None))
 }
 
 fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: bool) -> Result<()> {

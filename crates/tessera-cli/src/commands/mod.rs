@@ -2,7 +2,6 @@
 
 pub mod demo;
 pub mod hull;
-#[cfg(feature = "merged-api")]
 pub mod measures;
 
 use crate::cli::{Cli, Command};

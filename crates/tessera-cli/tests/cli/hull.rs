@@ -124,7 +124,6 @@ fn big_input_gives_a_usable_picture() {
     assert!(svg.len() < 2_000_000, "{} bytes", svg.len());
 }
 
-#[cfg(feature = "merged-api")]
 #[test]
 fn measures_in_json_geojson_and_svg() {
     let env = TestEnv::new();
@@ -146,13 +145,8 @@ fn measures_in_json_geojson_and_svg() {
     assert!(r.stdout.contains("diameter 5") && r.stdout.contains("min-area rectangle"));
 }
 
-/// The skeleton's predicates (Shewchuk's via `robust`) under/overflow near 1e-300 and 1e300;
-/// the predicates merge makes them exact there, together with the `merged-api` switch.
+/// Plain adaptive predicates under/overflow near 1e-300 and 1e300; ours stay exact.
 #[test]
-#[cfg_attr(
-    not(feature = "merged-api"),
-    ignore = "needs the predicates merge (--features merged-api)"
-)]
 fn extreme_scales() {
     let env = TestEnv::new();
     env.write("tiny.txt", "1e-300 1e-300\n2e-300 1e-300\n1e-300 2e-300\n");

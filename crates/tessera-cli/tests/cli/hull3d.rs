@@ -1,6 +1,4 @@
-//! `tessera hull --3d`. The 3D hull arrives with the hull3d merge; until then (a build without
-//! the `merged-api` feature) these tests are ignored. Run them with
-//! `cargo test --release -p tessera-cli --features merged-api --test cli hull3d`.
+//! `tessera hull --3d`.
 
 use crate::harness::{binary_ply, shared_data, vertices, TestEnv};
 
@@ -17,10 +15,6 @@ const CUBE_PLUS_CENTRE: [[f32; 3]; 9] = [
 ];
 
 #[test]
-#[cfg_attr(
-    not(feature = "merged-api"),
-    ignore = "needs the hull3d merge (--features merged-api)"
-)]
 fn cube_every_format() {
     let env = TestEnv::new();
     env.write("cube.ply", binary_ply(&CUBE_PLUS_CENTRE, &[], false));
@@ -50,10 +44,6 @@ fn cube_every_format() {
 }
 
 #[test]
-#[cfg_attr(
-    not(feature = "merged-api"),
-    ignore = "needs the hull3d merge (--features merged-api)"
-)]
 fn qhull_sphere_1000() {
     let Some(path) = shared_data("qhull-rbox/sphere_1000_3d.txt") else {
         return;
