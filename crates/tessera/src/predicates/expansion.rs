@@ -2,7 +2,8 @@
 //! non-overlapping sequences of `f64` components ordered by increasing magnitude.
 //!
 //! This is the middle stage of the derived predicates (the four classic ones use the `robust`
-//! crate's adaptive code for the same stage). It is exact only inside the exponent window of
+//! crate's adaptive code for the same stage), and the home of the checked-`f64` evaluation that
+//! all predicates try first inside the window. It is exact only inside the exponent window of
 //! `super::window`; every entry point here first moves its inputs there, or hands them to the
 //! big-number stage.
 

@@ -19,37 +19,44 @@
 //!   [`cmp_line_distance`], [`cmp_plane_distance`]) are exact in the same sense; each states
 //!   its polynomial.
 //!
-//! # The three stages
+//! # The stages
 //!
-//! 1. **Filter** (inlined at the call site): the determinant in plain `f64` plus Shewchuk's
-//!    permanent-based error bound, enlarged by a tiny absolute term that covers the rounding of
-//!    products in the subnormal range. When the computed value clears the bound its sign is
-//!    the exact sign. Overflow makes the value or the bound infinite or NaN, and every
-//!    comparison with those fails, so overflowing calls fall through instead of answering.
-//! 2. **Expansions** (out of line, `#[cold]`): the bits of every coordinate are inspected; if the
-//!    binary exponents of the call fit in a window where no exact product can overflow and no
-//!    non-zero intermediate can become subnormal, the coordinates are multiplied by one power of
-//!    two (exact, and it scales the determinant by a positive factor) to move them into the
-//!    window, and Shewchuk's adaptive expansion arithmetic computes the exact sign. The four
-//!    classic predicates use the [`robust`](https://docs.rs/robust) crate's adaptive stages,
-//!    the derived ones this module's own expansion code.
-//! 3. **Big numbers**: otherwise (the call spans more than about `1900 / degree` binary orders of
-//!    magnitude) the determinant is evaluated in exact dyadic arithmetic (big-integer mantissa
-//!    times a power of two, see [`exact`]), which cannot round, overflow or underflow.
+//! 1. **Filter** (inlined at the call site, about a dozen to sixty flops, no branches besides the
+//!    final comparisons): the determinant in plain `f64` plus Shewchuk's permanent-based error
+//!    bound, enlarged by a tiny absolute term that covers the rounding of products in the
+//!    subnormal range. When the computed value clears the bound its sign is the exact sign.
+//!    Overflow makes the value or the bound infinite or NaN, and every comparison with those is
+//!    false, so overflowing calls fall through instead of answering.
+//! 2. **Window** (out of line): the exponent fields of all coordinates are scanned. If they fit in
+//!    a window where no exact intermediate can overflow and no non-zero one can become subnormal,
+//!    the coordinates are multiplied by one power of two (exact, and it scales the determinant by
+//!    a positive factor) to move them into it. Inside the window, in order:
+//!    * **checked `f64`**: the same circuit with error-free transformations (two-sum, Dekker's
+//!      two-product) that verify every operation was exact; on integer grids and other exactly
+//!      degenerate data (where the filter fails most) this settles the sign in a few dozen flops;
+//!    * **expansions**: Shewchuk's adaptive expansion arithmetic — the
+//!      [`robust`](https://docs.rs/robust) crate's adaptive stages for the four classic
+//!      predicates, this module's own stack-allocated expansions for the derived ones.
+//! 3. **Big numbers**: otherwise (the call spans more than about `1800 / degree` binary orders of
+//!    magnitude, e.g. `1e-300` next to `1e300`) the determinant is evaluated in exact dyadic
+//!    arithmetic (big-integer mantissa times a power of two, see [`exact`]), which cannot round,
+//!    overflow or underflow.
 //!
 //! # Why the answer is exact for every finite input
 //!
 //! The filter's bound is Shewchuk's a-priori bound on the rounding error of the `f64`
-//! evaluation, valid when no operation underflows; products that do underflow add an absolute
-//! error of at most 2⁻¹⁰⁷⁵ each, multiplied by the magnitude of what they are later multiplied
-//! with, and the added absolute term bounds that sum from above. The middle stage's window
-//! guarantees the hypotheses of Shewchuk's expansion arithmetic: all inputs are integer multiples
-//! of 2^q where 2^q is the lowest set bit among them, so every intermediate of degree j is a
-//! multiple of 2^(jq), and the window keeps degree·q above the normal range
-//! (no subnormal can appear) while the largest magnitudes stay far below `f64::MAX`
-//! (no overflow, even after Dekker's splitting). Outside the window the big-number stage is
-//! exact by construction. The tests compare every predicate with an independent
-//! `num-bigint` evaluation on hundreds of thousands of near-degenerate cases.
+//! evaluation, valid when no operation underflows; a product that does underflow adds an
+//! absolute error of at most 2⁻¹⁰⁷⁵, later multiplied by at most the magnitude of its cofactor
+//! in the circuit, and the added absolute term bounds the sum of those from above (the tests
+//! fail if it is dropped or if its cofactor factor is dropped). The window guarantees the
+//! hypotheses of error-free transformations and of Shewchuk's expansion arithmetic: all inputs
+//! are integer multiples of 2^q, the smallest ulp among them, so every intermediate of degree
+//! j is a multiple of 2^(jq); the window keeps degree·q far above the subnormal range (so no
+//! non-zero intermediate, and not even the adaptive error bounds, can underflow) and the
+//! largest magnitudes far below `f64::MAX` (no overflow, even after Dekker's splitting).
+//! Outside the window the big-number stage is exact by construction. The tests compare every
+//! predicate with an independent `num-bigint` evaluation on 10⁵ near-degenerate cases each
+//! (10⁶ in the ignored long run) and with Shewchuk's 4 × 1000 hard fixtures.
 //!
 //! Non-finite inputs (NaN, infinities) give an unspecified answer but never panic;
 //! [`crate::input::check_points`] rejects them at the library boundary.
@@ -144,6 +151,10 @@ const ABS_FLOOR: f64 = 1.0 / (1u128 << 120) as f64;
 /// assert_eq!(orient2d([0.0, 0.0], [1.0, 1.0], [3.0, 3.0]), Orientation::Collinear);
 /// // Exact at extreme scales too.
 /// assert_eq!(orient2d([1e-300, 1e-300], [3e-300, 3e-300], [2e-300, 2e-300]), Orientation::Collinear);
+/// // Both products are near 1e-320 and round to the same subnormal in plain floating point
+/// // (plain adaptive predicates report "collinear" here); the exact answer is a left turn.
+/// let (x, up) = (1e-160, f64::from_bits(1e-160f64.to_bits() + 1));
+/// assert_eq!(orient2d([0.0, 0.0], [x, x], [x, up]), Orientation::Ccw);
 /// ```
 #[inline]
 pub fn orient2d(a: Point2, b: Point2, c: Point2) -> Orientation {
@@ -182,8 +193,9 @@ fn orient2d_slow(a: Point2, b: Point2, c: Point2) -> Orientation {
 ///
 /// The sign of the determinant with rows `[p − d, |p − d|²]` for p = a, b, c: positive
 /// ([`CircleSide::Inside`]) when `a, b, c` are counter-clockwise and `d` is inside; the roles
-/// of inside and outside swap when `a, b, c` are clockwise, and collinear `a, b, c` give the
-/// orientation of `a, b, d`-style degenerate "circles" (a line), never a panic. O(1).
+/// of inside and outside swap when `a, b, c` are clockwise. For collinear `a, b, c` the circle
+/// degenerates to their line and the result is still the exact sign of the determinant
+/// ([`CircleSide::On`] when `d` is on that line too). O(1).
 ///
 /// ```
 /// use tessera::predicates::{incircle, CircleSide};
@@ -306,8 +318,8 @@ fn orient3d_slow(a: Point3, b: Point3, c: Point3, d: Point3) -> PlaneSide {
 ///
 /// The sign of the determinant with rows `[p − e, |p − e|²]` for p = a, b, c, d: positive
 /// ([`SphereSide::Inside`]) when `orient3d(a, b, c, d)` is [`PlaneSide::Below`] and `e` is
-/// inside; the roles swap for the opposite orientation, and coplanar `a, b, c, d` give the
-/// side of a degenerate "sphere" (a plane), never a panic. O(1).
+/// inside; the roles swap for the opposite orientation. For coplanar `a, b, c, d` the sphere
+/// degenerates to their plane and the result is still the exact sign of the determinant. O(1).
 ///
 /// ```
 /// use tessera::predicates::{insphere, SphereSide};

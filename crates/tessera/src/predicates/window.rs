@@ -8,9 +8,11 @@
 //! rounded value or splitting half derived from such intermediates, is a multiple of 2^(jq), so
 //! it is either zero or at least 2^(jq); and its magnitude is below a small constant times
 //! 2^(j(t+2)). For a predicate of degree k it is therefore enough that
-//! `k·q ≥ -960` (everything non-zero stays above 2^-960, far inside the normal range) and
+//! `k·q ≥ -900` (everything non-zero stays above 2^-900, and even the adaptive stages' smallest
+//! error bounds, about 2^-110 times a non-zero permanent, stay above 2^-1010, in the normal
+//! range where they are computed with relative rounding error only) and
 //! `k·(t+2) ≤ 940` (magnitudes stay below 2^940, leaving 2^80 for the error-bound constants,
-//! permanents and Dekker's 2^27 splitter). Multiplying all coordinates by 2^s is exact in that
+//! permanents of up to a hundred terms and Dekker's 2^27 splitter). Multiplying all coordinates by 2^s is exact in that
 //! range and multiplies the determinant by 2^(ks) > 0, so the sign is unchanged.
 
 use crate::point::{Point2, Point3};
@@ -26,7 +28,7 @@ pub(crate) enum Window {
     Outside,
 }
 
-const LOW_LIMIT: i32 = -960;
+const LOW_LIMIT: i32 = -900;
 const HIGH_LIMIT: i32 = 940;
 
 impl Window {
