@@ -499,6 +499,57 @@ pub(super) fn orient3d_checked(a: Point3, b: Point3, c: Point3, d: Point3) -> Op
     k.sign(det)
 }
 
+/// See [`orient2d_checked`]; rows `[p − e, |p − e|²]`, in the order of Shewchuk's `insphere`.
+pub(super) fn insphere_checked(
+    a: Point3,
+    b: Point3,
+    c: Point3,
+    d: Point3,
+    e: Point3,
+) -> Option<Ordering> {
+    let mut k = Checked::new();
+    let mut row = |p: Point3| [k.sub(p[0], e[0]), k.sub(p[1], e[1]), k.sub(p[2], e[2])];
+    let (pa, pb, pc, pd) = (row(a), row(b), row(c), row(d));
+    // 2x2 minors of the x, y columns: m(p, q) = p_x q_y − q_x p_y.
+    let mut m = |p: [f64; 3], q: [f64; 3]| {
+        let (l, r) = (k.mul(p[0], q[1]), k.mul(q[0], p[1]));
+        k.sub(l, r)
+    };
+    let (ab, bc, cd, da, ac, bd) = (
+        m(pa, pb),
+        m(pb, pc),
+        m(pc, pd),
+        m(pd, pa),
+        m(pa, pc),
+        m(pb, pd),
+    );
+    // 3x3 minors: z_p·m(q, r) − z_q·m(p, r) + z_r·m(p, q), as in Shewchuk's abc, bcd, cda, dab.
+    let mut m3 = |z0: f64, m0: f64, z1: f64, m1: f64, z2: f64, m2: f64, minus: bool| {
+        let (t0, t1, t2) = (k.mul(z0, m0), k.mul(z1, m1), k.mul(z2, m2));
+        let s = if minus { k.sub(t0, t1) } else { k.add(t0, t1) };
+        k.add(s, t2)
+    };
+    let abc = m3(pa[2], bc, pb[2], ac, pc[2], ab, true);
+    let bcd = m3(pb[2], cd, pc[2], bd, pd[2], bc, true);
+    let cda = m3(pc[2], da, pd[2], ac, pa[2], cd, false);
+    let dab = m3(pd[2], ab, pa[2], bd, pb[2], da, false);
+    let mut lift = |p: [f64; 3]| {
+        let (x, y, z) = (k.mul(p[0], p[0]), k.mul(p[1], p[1]), k.mul(p[2], p[2]));
+        let xy = k.add(x, y);
+        k.add(xy, z)
+    };
+    let (la, lb, lc, ld) = (lift(pa), lift(pb), lift(pc), lift(pd));
+    let (t1, t2, t3, t4) = (
+        k.mul(ld, abc),
+        k.mul(lc, dab),
+        k.mul(lb, cda),
+        k.mul(la, bcd),
+    );
+    let (l, r) = (k.sub(t1, t2), k.sub(t3, t4));
+    let det = k.add(l, r);
+    k.sign(det)
+}
+
 /// `det[b − a; c − a; q − p]` (see `cmp_plane_distance`) in checked arithmetic.
 fn plane_distance_checked(
     a: Point3,

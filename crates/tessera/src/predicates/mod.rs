@@ -402,8 +402,16 @@ fn insphere_slow(a: Point3, b: Point3, c: Point3, d: Point3, e: Point3) -> Spher
         Window::AllZero => SphereSide::On,
         Window::Shift(s) => {
             let [a, b, c, d, e] = [a, b, c, d, e].map(|p| window::scale3(p, s));
-            let v = robust::insphere(coord3(a), coord3(b), coord3(c), coord3(d), coord3(e));
-            to_sphere(sign(v))
+            let o = expansion::insphere_checked(a, b, c, d, e).unwrap_or_else(|| {
+                sign(robust::insphere(
+                    coord3(a),
+                    coord3(b),
+                    coord3(c),
+                    coord3(d),
+                    coord3(e),
+                ))
+            });
+            to_sphere(o)
         }
         Window::Outside => exact::insphere(a, b, c, d, e),
     }

@@ -2,7 +2,8 @@
 //! thousands of near-degenerate cases, Shewchuk's hard fixtures, symmetry properties, and the
 //! underflow/overflow cases where plain adaptive predicates fail.
 //!
-//! Always on: 10⁵ cases per predicate (about 10 s in release on the 2-core machine). The
+//! Always on: 10⁵ cases per predicate (about 12 s in release on the 2-core machine; 10⁴ in
+//! debug builds). The
 //! 10⁶-per-predicate run and the speed table are `#[ignore]`d; run them with
 //! `cargo test --release -p tessera --test all predicates -- --ignored --nocapture`.
 
@@ -608,7 +609,12 @@ fn plane_distance_all(n: usize, seed: u64) {
     );
 }
 
-const QUICK: usize = 100_000;
+// Debug builds (plain `cargo test`) run a tenth of the cases: num-bigint is slow unoptimised.
+const QUICK: usize = if cfg!(debug_assertions) {
+    10_000
+} else {
+    100_000
+};
 const FULL: usize = 1_000_000;
 
 #[test]
