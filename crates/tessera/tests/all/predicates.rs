@@ -2,7 +2,7 @@
 //! thousands of near-degenerate cases, Shewchuk's hard fixtures, symmetry properties, and the
 //! underflow/overflow cases where plain adaptive predicates fail.
 //!
-//! Always on: 10⁵ cases per predicate (about 12 s in release on the 2-core machine; 10⁴ in
+//! Always on: 10⁵ cases per predicate (about 12 s in release on the 2-core machine; 4·10³ in
 //! debug builds). The
 //! 10⁶-per-predicate run and the speed table are `#[ignore]`d; run them with
 //! `cargo test --release -p tessera --test all predicates -- --ignored --nocapture`.
@@ -827,7 +827,12 @@ fn scaled_exactly<const D: usize, const N: usize>(
 #[test]
 fn antisymmetry_and_scaling() {
     let mut g = Gen::new(77);
-    for _ in 0..20_000 {
+    let rounds = if cfg!(debug_assertions) {
+        3_000
+    } else {
+        20_000
+    };
+    for _ in 0..rounds {
         let [a, b, c] = case_orient2d(&mut g);
         if finite(&[a, b, c]) {
             let o = o2(pr::orient2d(a, b, c));
