@@ -58,6 +58,15 @@
 //! predicate with an independent `num-bigint` evaluation on 10⁵ near-degenerate cases each
 //! (10⁶ in the ignored long run) and with Shewchuk's 4 × 1000 hard fixtures.
 //!
+//! # Cost
+//!
+//! Measured on the shared 2-core development machine (fastest of ten batches; see the ignored
+//! `predicates_speed` test): random inputs take 2 ns (orient2d), 7 ns (incircle, orient3d),
+//! 2–6 ns (derived signs), about as fast as the `robust` crate's first stage; exactly
+//! degenerate integer data take 13 ns (collinear orient2d), about 100 ns (cocircular incircle,
+//! coplanar orient3d) and 230 ns (cospherical insphere), two to four times faster than
+//! `robust` there; calls mixing 1e-300 with 1e300 take 1 µs (orient2d) to 20 µs (incircle).
+//!
 //! Non-finite inputs (NaN, infinities) give an unspecified answer but never panic;
 //! [`crate::input::check_points`] rejects them at the library boundary.
 
