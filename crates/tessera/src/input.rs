@@ -44,27 +44,47 @@ fn key(c: f64) -> u64 {
 }
 
 /// Exact duplicate points, as pairs `[dropped, kept]`: `kept` is the smallest index with the
-/// same coordinates and `dropped` every later copy. Sorted by `dropped`. O(n log n).
+/// same coordinates and `dropped` every later copy. Sorted by `dropped`. O(n) expected time
+/// (one pass with an open-addressing table of `u32` indices), no sorting.
 ///
 /// ```
 /// let pts = [[0.0, 0.0], [1.0, 1.0], [0.0, 0.0], [-0.0, 0.0]];
 /// assert_eq!(tessera::input::duplicates(&pts), vec![[2, 0], [3, 0]]);
 /// ```
 pub fn duplicates<const D: usize>(points: &[[f64; D]]) -> Vec<[u32; 2]> {
-    let mut order: Vec<u32> = (0..points.len() as u32).collect();
-    let keys = |i: u32| points[i as usize].map(key);
-    order.sort_unstable_by_key(|&i| (keys(i), i));
+    const EMPTY: u32 = u32::MAX;
+    let keys = |i: usize| points[i].map(key);
+    let capacity = (points.len() * 2).next_power_of_two().max(16);
+    let mask = capacity - 1;
+    let mut table = vec![EMPTY; capacity];
     let mut out = Vec::new();
-    let mut start = 0;
-    while start < order.len() {
-        let k = keys(order[start]);
-        let mut end = start + 1;
-        while end < order.len() && keys(order[end]) == k {
-            out.push([order[end], order[start]]);
-            end += 1;
+    for i in 0..points.len() {
+        let k = keys(i);
+        let mut slot = hash(&k) & mask;
+        loop {
+            let t = table[slot];
+            if t == EMPTY {
+                // Indices arrive in increasing order, so the table keeps the first copy.
+                table[slot] = i as u32;
+                break;
+            }
+            if keys(t as usize) == k {
+                out.push([i as u32, t]);
+                break;
+            }
+            slot = (slot + 1) & mask;
         }
-        start = end;
     }
-    out.sort_unstable();
     out
+}
+
+/// A multiplicative hash of the coordinate bits, strong enough for grids and repeated values.
+#[inline]
+fn hash<const D: usize>(k: &[u64; D]) -> usize {
+    let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
+    for &c in k {
+        h = (h ^ c).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        h ^= h >> 29;
+    }
+    (h.wrapping_mul(0x94d0_49bb_1331_11eb) >> 16) as usize
 }

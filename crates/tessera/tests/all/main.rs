@@ -2,4 +2,5 @@
 
 mod hull;
 mod hull3d;
+mod input;
 mod predicates;
