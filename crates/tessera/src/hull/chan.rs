@@ -10,7 +10,7 @@ use std::cmp::Ordering;
 /// The convex hull by Chan's algorithm, in the normal form of
 /// [`convex_hull`](super::convex_hull).
 ///
-/// For m = 4, 16, 256, 65536, … (m = 2^(2^t)) the points are cut into groups of m, each group
+/// For m = 16, 256, 65536, … (m = 2^(2^t)) the points are cut into groups of m, each group
 /// hulled by monotone chain, and a gift wrap of at most m steps is run from the lowest point,
 /// each step asking every group hull for its tangent vertex by binary search. The tangent
 /// search is exact: it first finds one edge visible from the query point and one that is not
@@ -34,7 +34,8 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     common::check(points)?;
     let n = points.len();
     let start = common::lowest(points);
-    let mut t = 1u32;
+    // Chan's schedule m = 2^(2^t), started at t = 2 (m = 16): smaller groups only cost.
+    let mut t = 2u32;
     loop {
         let m = if t >= 6 {
             n
@@ -59,8 +60,7 @@ fn attempt(points: &[Point2], start: u32, m: usize) -> Option<Vec<u32>> {
     for s in (0..n).step_by(m) {
         buf.clear();
         buf.extend(s as u32..(s + m).min(n) as u32);
-        common::sort_dedup_xy(points, &mut buf);
-        verts.extend(common::monotone_chain(points, &buf, false));
+        group_hull(points, &mut buf, &mut verts);
         offs.push(verts.len());
     }
     let mut hull = vec![start];
@@ -101,6 +101,37 @@ fn attempt(points: &[Point2], start: u32, m: usize) -> Option<Vec<u32>> {
         }
     }
     None
+}
+
+/// Appends the strict hull of the group `buf` (CCW, any start) to `out`: monotone chain over
+/// a scratch buffer, without allocating per group.
+fn group_hull(points: &[Point2], buf: &mut Vec<u32>, out: &mut Vec<u32>) {
+    let pt = |i: u32| points[i as usize];
+    buf.sort_unstable_by(|&i, &j| common::cmp_xy(pt(i), pt(j)).then(i.cmp(&j)));
+    buf.dedup_by(|a, b| same(pt(*a), pt(*b)));
+    let base = out.len();
+    if buf.len() <= 2 {
+        out.extend_from_slice(buf);
+        return;
+    }
+    let turn_ok = |out: &Vec<u32>, i: u32, floor: usize| {
+        out.len() < floor + 2
+            || orient2d(pt(out[out.len() - 2]), pt(out[out.len() - 1]), pt(i)) == Orientation::Ccw
+    };
+    for &i in buf.iter() {
+        while !turn_ok(out, i, base) {
+            out.pop();
+        }
+        out.push(i);
+    }
+    let lower_end = out.len() - 1;
+    for &i in buf.iter().rev().skip(1) {
+        while !turn_ok(out, i, lower_end) {
+            out.pop();
+        }
+        out.push(i);
+    }
+    out.pop(); // the first point again
 }
 
 /// The vertex `q` of the strictly convex CCW polygon `g` with every vertex left of or on

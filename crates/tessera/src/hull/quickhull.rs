@@ -45,32 +45,34 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
         return Ok(vec![a]);
     }
     let (pa, pb) = (pt(a), pt(b));
-    let mut below = Vec::new();
-    let mut above = Vec::new();
+    // The working sets carry their coordinates, so every later pass streams through memory.
+    let mut below: Vec<(Point2, u32)> = Vec::new();
+    let mut above: Vec<(Point2, u32)> = Vec::new();
     for (i, &p) in points.iter().enumerate() {
         match orient2d(pa, pb, p) {
-            Orientation::Cw => below.push(i as u32),
-            Orientation::Ccw => above.push(i as u32),
+            Orientation::Cw => below.push((p, i as u32)),
+            Orientation::Ccw => above.push((p, i as u32)),
             Orientation::Collinear => {}
         }
     }
     let mut out = vec![a];
-    chain(points, a, b, below, &mut out);
+    chain((pa, a), (pb, b), below, &mut out);
     out.push(b);
-    chain(points, b, a, above, &mut out);
+    chain((pb, b), (pa, a), above, &mut out);
     Ok(common::finish(points, out, keep_collinear))
 }
 
+type Item = (Point2, u32);
+
 enum Task {
     /// Hull vertices strictly right of `u → v` from `buf[lo..hi]`, in order from `u` to `v`.
-    Solve(u32, u32, usize, usize),
+    Solve(Item, Item, usize, usize),
     Emit(u32),
 }
 
 /// Appends to `out` the hull vertices strictly between `u` and `v` (walking CCW), given all
 /// points strictly right of `u → v`.
-fn chain(points: &[Point2], u: u32, v: u32, mut buf: Vec<u32>, out: &mut Vec<u32>) {
-    let pt = |i: u32| points[i as usize];
+fn chain(u: Item, v: Item, mut buf: Vec<Item>, out: &mut Vec<u32>) {
     let mut stack = vec![Task::Solve(u, v, 0, buf.len())];
     while let Some(task) = stack.pop() {
         let (u, v, lo, hi) = match task {
@@ -83,29 +85,29 @@ fn chain(points: &[Point2], u: u32, v: u32, mut buf: Vec<u32>, out: &mut Vec<u32
         if lo == hi {
             continue;
         }
-        let (pu, pv) = (pt(u), pt(v));
+        let (pu, pv) = (u.0, v.0);
         let mut c = buf[lo];
         for &r in &buf[lo + 1..hi] {
-            let better = match cmp_line_distance(pu, pv, pt(r), pt(c)) {
+            let better = match cmp_line_distance(pu, pv, r.0, c.0) {
                 Ordering::Less => true, // farther to the right
                 Ordering::Greater => false,
-                Ordering::Equal => match dot_sign(pu, pv, pt(c), pt(r)) {
+                Ordering::Equal => match dot_sign(pu, pv, c.0, r.0) {
                     Ordering::Greater => true,
                     Ordering::Less => false,
-                    Ordering::Equal => r < c,
+                    Ordering::Equal => r.1 < c.1,
                 },
             };
             if better {
                 c = r;
             }
         }
-        let pc = pt(c);
+        let pc = c.0;
         // Three-way partition: right of u→c to the front, right of c→v to the back; points
         // in the triangle (u, c, v) or on its sides are dropped. No point is right of both,
         // as c is the farthest.
         let (mut l, mut i, mut h) = (lo, lo, hi);
         while i < h {
-            let p = pt(buf[i]);
+            let p = buf[i].0;
             if orient2d(pu, pc, p) == Orientation::Cw {
                 buf.swap(l, i);
                 l += 1;
@@ -118,7 +120,7 @@ fn chain(points: &[Point2], u: u32, v: u32, mut buf: Vec<u32>, out: &mut Vec<u32
             }
         }
         stack.push(Task::Solve(c, v, h, hi));
-        stack.push(Task::Emit(c));
+        stack.push(Task::Emit(c.1));
         stack.push(Task::Solve(u, c, lo, l));
     }
 }

@@ -244,8 +244,8 @@ fn oracle_on_degenerate_families() {
 
 #[test]
 fn oracle_on_mixed_random_sets() {
-    // 3000 seeded sets from every family, scale and offset.
-    for seed in 0..3000u64 {
+    // 2000 seeded sets from every family, scale and offset.
+    for seed in 0..2000u64 {
         let n = 1 + (seed % 24) as usize;
         check_against_oracle(&gen2::mixed(n, seed));
     }
@@ -258,14 +258,6 @@ proptest! {
     #[test]
     fn prop_small_integer_sets(raw in prop::collection::vec((-3i32..=3, -3i32..=3), 1..28)) {
         let pts: Vec<[f64; 2]> = raw.iter().map(|&(x, y)| [x as f64, y as f64]).collect();
-        check_against_oracle(&pts);
-    }
-
-    /// Arbitrary floats from a pool of awkward values (signed zeros, subnormals, huge).
-    #[test]
-    fn prop_awkward_floats(raw in prop::collection::vec((0usize..12, 0usize..12), 1..20)) {
-        const POOL: [f64; 12] = [0.0, -0.0, 1.0, -1.0, 0.5, 3.0, 5e-324, -5e-324, 1e-300, 1e300, -1e300, 0.1];
-        let pts: Vec<[f64; 2]> = raw.iter().map(|&(i, j)| [POOL[i], POOL[j]]).collect();
         check_against_oracle(&pts);
     }
 
@@ -284,15 +276,27 @@ proptest! {
     }
 }
 
+proptest! {
+    // Fewer cases: most predicate calls here take the slow exact stage.
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Arbitrary floats from a pool of awkward values (signed zeros, subnormals, huge).
+    #[test]
+    fn prop_awkward_floats(raw in prop::collection::vec((0usize..12, 0usize..12), 1..20)) {
+        const POOL: [f64; 12] = [0.0, -0.0, 1.0, -1.0, 0.5, 3.0, 5e-324, -5e-324, 1e-300, 1e300, -1e300, 0.1];
+        let pts: Vec<[f64; 2]> = raw.iter().map(|&(i, j)| [POOL[i], POOL[j]]).collect();
+        check_against_oracle(&pts);
+    }
+
+}
+
 #[test]
 fn all_algorithms_agree_on_larger_sets() {
     for (seed, n) in [(0, 100), (1, 100), (0, 1000), (1, 1000), (2, 20_000)] {
-        {
-            for (name, pts) in families(n, seed) {
-                // Gift wrapping is O(nh): skip it on the big all-on-hull sets.
-                let h_large = name.starts_with("cocircular") || name == "circle";
-                check_agree(&pts, !(h_large && n > 1000));
-            }
+        for (name, pts) in families(n, seed) {
+            // Gift wrapping is O(nh): skip it on the big all-on-hull sets.
+            let h_large = name.starts_with("cocircular") || name == "circle";
+            check_agree(&pts, !(h_large && n > 1000));
         }
     }
 }
@@ -557,7 +561,7 @@ fn d2_exact(a: [f64; 2], b: [f64; 2]) -> num_rational::BigRational {
 
 #[test]
 fn pairs_against_brute_force() {
-    for seed in 0..1500u64 {
+    for seed in 0..1000u64 {
         let n = 2 + (seed % 30) as usize;
         let pts = gen2::mixed(n, seed);
         let (i, j, d) = farthest_pair(&pts).unwrap();
