@@ -63,37 +63,42 @@ fn attempt(points: &[Point2], start: u32, m: usize) -> Option<Vec<u32>> {
         group_hull(points, &mut buf, &mut verts);
         offs.push(verts.len());
     }
+    // Every wrap step visits every group hull: keep their coordinates together.
+    let vpts: Vec<Point2> = verts.iter().map(|&i| pt(i)).collect();
     let mut hull = vec![start];
     let mut cur = start;
     for _ in 0..m {
         let p = pt(cur);
-        let mut best: Option<u32> = None;
+        // The best candidate so far, with its coordinates (read from the compact copy).
+        let mut best: Option<(u32, Point2)> = None;
         for g in offs.windows(2) {
-            let Some(q) = tangent(points, &verts[g[0]..g[1]], p) else {
+            let (gp, gi) = (&vpts[g[0]..g[1]], &verts[g[0]..g[1]]);
+            let Some(k) = tangent(gp, p) else {
                 continue;
             };
+            let (q, qp) = (gi[k], gp[k]);
             best = Some(match best {
-                None => q,
-                Some(b) => {
-                    let replace = match orient2d(p, pt(b), pt(q)) {
+                None => (q, qp),
+                Some((b, bp)) => {
+                    let replace = match orient2d(p, bp, qp) {
                         Orientation::Cw => true,
                         Orientation::Ccw => false,
-                        Orientation::Collinear => match cmp_dist2(p, pt(q), p, pt(b)) {
+                        Orientation::Collinear => match cmp_dist2(p, qp, p, bp) {
                             Ordering::Greater => true,
                             Ordering::Less => false,
                             Ordering::Equal => q < b,
                         },
                     };
                     if replace {
-                        q
+                        (q, qp)
                     } else {
-                        b
+                        (b, bp)
                     }
                 }
             });
         }
         match best {
-            Some(next) if !same(pt(next), pt(start)) => {
+            Some((next, np)) if !same(np, pt(start)) => {
                 hull.push(next);
                 cur = next;
             }
@@ -134,29 +139,39 @@ fn group_hull(points: &[Point2], buf: &mut Vec<u32>, out: &mut Vec<u32>) {
     out.pop(); // the first point again
 }
 
-/// The vertex `q` of the strictly convex CCW polygon `g` with every vertex left of or on
-/// `p → q`, the farthest from `p` among those on that line. `p` is a strict vertex of the
-/// whole hull, so it is outside `g` or equal to one of its vertices (then the answer is the
-/// next vertex). `None` when `g` is the single point `p`.
-fn tangent(points: &[Point2], g: &[u32], p: Point2) -> Option<u32> {
-    let k = g.len();
-    let c = |i: usize| points[g[i % k] as usize];
+/// The position in `gp` (a strictly convex CCW polygon) of the vertex `q` with every vertex
+/// left of or on `p → q`, the farthest from `p` among those on that line. `p` is a strict
+/// vertex of the whole hull, so it is outside `gp` or equal to one of its vertices (then the
+/// answer is the next vertex). `None` when `gp` is the single point `p`.
+fn tangent(gp: &[Point2], p: Point2) -> Option<usize> {
+    let k = gp.len();
+    // Positions passed here are below 2k: a subtraction instead of a division.
+    let wrap = |i: usize| {
+        if i < k {
+            i
+        } else if i < 2 * k {
+            i - k
+        } else {
+            i % k
+        }
+    };
+    let c = |i: usize| gp[wrap(i)];
     match k {
         0 => return None,
-        1 => return if same(c(0), p) { None } else { Some(g[0]) },
+        1 => return if same(c(0), p) { None } else { Some(0) },
         2 => {
             if same(c(0), p) {
-                return Some(g[1]);
+                return Some(1);
             }
             if same(c(1), p) {
-                return Some(g[0]);
+                return Some(0);
             }
             return Some(match orient2d(p, c(0), c(1)) {
-                Orientation::Ccw => g[0],
-                Orientation::Cw => g[1],
+                Orientation::Ccw => 0,
+                Orientation::Cw => 1,
                 Orientation::Collinear => match cmp_dist2(p, c(0), p, c(1)) {
-                    Ordering::Less => g[1],
-                    _ => g[0],
+                    Ordering::Less => 1,
+                    _ => 0,
                 },
             });
         }
@@ -166,14 +181,14 @@ fn tangent(points: &[Point2], g: &[u32], p: Point2) -> Option<u32> {
     // The head t of the last visible edge, moved past a following edge collinear with p.
     let adjust = |t: usize| {
         if orient2d(c(t), c(t + 1), p) == Orientation::Collinear {
-            g[(t + 1) % k]
+            wrap(wrap(t) + 1)
         } else {
-            g[t % k]
+            wrap(t)
         }
     };
     let c0 = c(0);
     if same(c0, p) {
-        return Some(g[1]);
+        return Some(1);
     }
     let a = orient2d(c0, c(1), p);
     let b = orient2d(c0, c(k - 1), p);
@@ -201,12 +216,12 @@ fn tangent(points: &[Point2], g: &[u32], p: Point2) -> Option<u32> {
             if a == Orientation::Collinear {
                 // On the line of e0 beyond c1 (p is never inside an edge).
                 if same(c(1), p) {
-                    return Some(g[2 % k]);
+                    return Some(2 % k);
                 }
                 (1, 0)
             } else if b == Orientation::Collinear {
                 if same(c(k - 1), p) {
-                    return Some(g[0]);
+                    return Some(0);
                 }
                 (k - 2, k - 1)
             } else {
@@ -222,7 +237,7 @@ fn tangent(points: &[Point2], g: &[u32], p: Point2) -> Option<u32> {
                     }
                 }
                 if same(c(lo), p) {
-                    return Some(g[(lo + 1) % k]);
+                    return Some((lo + 1) % k);
                 }
                 (lo, 0)
             }

@@ -131,6 +131,15 @@ pub fn width(points: &[Point2]) -> Result<f64, Error> {
 }
 
 /// A rectangle given by its corners, counter-clockwise, and its area (constructions).
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// let r = tessera::hull::measures::min_area_rect(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]])?;
+/// assert_eq!(r.area, 2.0);
+/// assert_eq!(r.corners, [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]);
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rect {
     /// The four corners, counter-clockwise.
@@ -374,7 +383,13 @@ pub fn perimeter(points: &[Point2], polygon: &[u32]) -> f64 {
     (0..n).map(|k| dist2(vs[k], vs[(k + 1) % n])).sum()
 }
 
-/// Where a point lies relative to a convex polygon.
+/// Where a point lies relative to a convex polygon, as [`locate_in_convex`] reports it.
+///
+/// ```
+/// use tessera::hull::measures::{locate_in_convex, Containment};
+/// let tri = [[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]];
+/// assert_eq!(locate_in_convex(&tri, &[0, 1, 2], [1.0, 1.0]), Containment::Boundary);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Containment {
     /// Strictly inside.

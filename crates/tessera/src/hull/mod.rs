@@ -66,6 +66,17 @@ pub mod quickhull;
 pub(crate) mod tmp_predicates;
 
 /// Which 2D convex hull algorithm to run. Every algorithm returns exactly the same hull.
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::{convex_hull, Algorithm};
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.2, 0.2], [0.0, 0.0]];
+/// for alg in [Algorithm::GiftWrap, Algorithm::Chan, Algorithm::Melkman, Algorithm::Auto] {
+///     assert_eq!(convex_hull(&pts, alg)?, vec![0, 1, 2]);
+/// }
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Algorithm {
@@ -90,7 +101,13 @@ pub enum Algorithm {
     Auto,
 }
 
-/// Options for [`convex_hull_with`].
+/// Options for [`convex_hull_with`]. The default is `Auto` without collinear points.
+///
+/// ```
+/// use tessera::hull::{Algorithm, HullOptions};
+/// let o = HullOptions { keep_collinear: true, ..HullOptions::default() };
+/// assert_eq!(o.algorithm, Algorithm::Auto);
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct HullOptions {
     /// The algorithm.

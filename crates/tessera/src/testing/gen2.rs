@@ -10,18 +10,33 @@
 use super::rng::Rng;
 
 /// Uniform in the unit square `[0, 1)²`.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert!(gen2::uniform(50, 1).iter().all(|p| (0.0..1.0).contains(&p[0])));
+/// ```
 pub fn uniform(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     (0..n).map(|_| [r.f64(), r.f64()]).collect()
 }
 
 /// Standard normal in both coordinates.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::gaussian(50, 1).len(), 50);
+/// ```
 pub fn gaussian(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     (0..n).map(|_| [r.gaussian(), r.gaussian()]).collect()
 }
 
 /// Uniform in the unit disk (rejection sampling).
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert!(gen2::disk(50, 1).iter().all(|p| p[0] * p[0] + p[1] * p[1] < 1.0));
+/// ```
 pub fn disk(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     let mut out = Vec::with_capacity(n);
@@ -36,6 +51,11 @@ pub fn disk(n: usize, seed: u64) -> Vec<[f64; 2]> {
 
 /// Points at random angles on the unit circle, rounded to `f64` (so only nearly cocircular:
 /// some are slightly inside the hull of the others, which exact code must notice).
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert!(gen2::circle(50, 1).iter().all(|p| (p[0].hypot(p[1]) - 1.0).abs() < 1e-15));
+/// ```
 pub fn circle(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     (0..n)
@@ -48,6 +68,11 @@ pub fn circle(n: usize, seed: u64) -> Vec<[f64; 2]> {
 
 /// All integer points on the circle x² + y² = r², in counter-clockwise order from (r, 0).
 /// For r = 5·13·17·29·37 = 1185665 there are 972; every one is a hull vertex, exactly.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::lattice_circle(5).len(), 12);
+/// ```
 pub fn lattice_circle(r: i64) -> Vec<[f64; 2]> {
     let r2 = r as i128 * r as i128;
     let mut quarter = Vec::new();
@@ -82,6 +107,11 @@ pub fn lattice_circle(r: i64) -> Vec<[f64; 2]> {
 
 /// `n` points drawn (with repeats once `n` exceeds 972) from [`lattice_circle`]`(1185665)`:
 /// exactly cocircular, in random order.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert!(gen2::cocircular(20, 1).iter().all(|p| p[0] * p[0] + p[1] * p[1] == 1185665f64 * 1185665.0));
+/// ```
 pub fn cocircular(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let all = lattice_circle(5 * 13 * 17 * 29 * 37);
     let mut r = Rng::new(seed);
@@ -91,6 +121,11 @@ pub fn cocircular(n: usize, seed: u64) -> Vec<[f64; 2]> {
 }
 
 /// The first `n` points of the integer grid with side ⌈√n⌉, in random order.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert!(gen2::grid(10, 1).iter().all(|p| p[0].fract() == 0.0 && p[1] < 4.0));
+/// ```
 pub fn grid(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let side = ((n as f64).sqrt().ceil() as usize).max(1);
     let mut out: Vec<[f64; 2]> = (0..n)
@@ -101,6 +136,11 @@ pub fn grid(n: usize, seed: u64) -> Vec<[f64; 2]> {
 }
 
 /// Exactly collinear points `p + t·d` with small integer `p`, `d` and `t` (some repeated).
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::collinear(30, 2).len(), 30);
+/// ```
 pub fn collinear(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     let p = [r.below(21) as f64 - 10.0, r.below(21) as f64 - 10.0];
@@ -117,6 +157,12 @@ pub fn collinear(n: usize, seed: u64) -> Vec<[f64; 2]> {
 }
 
 /// `n` copies of one point.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// let p = gen2::all_equal(5, 1);
+/// assert!(p.iter().all(|q| *q == p[0]));
+/// ```
 pub fn all_equal(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     let p = [r.range(-5.0, 5.0), r.range(-5.0, 5.0)];
@@ -125,6 +171,11 @@ pub fn all_equal(n: usize, seed: u64) -> Vec<[f64; 2]> {
 
 /// Many points on the edges of an integer square and a triangle on top of it, plus a few
 /// interior points: collinear boundary points on every edge.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::on_hull_edges(40, 1).len(), 40);
+/// ```
 pub fn on_hull_edges(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     let k = 8u64;
@@ -145,6 +196,11 @@ pub fn on_hull_edges(n: usize, seed: u64) -> Vec<[f64; 2]> {
 }
 
 /// Uniform points, each repeated 1–4 times, in random order, with some `-0.0` coordinates.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::duplicates(40, 1).len(), 40);
+/// ```
 pub fn duplicates(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     let mut out = Vec::with_capacity(n);
@@ -163,6 +219,11 @@ pub fn duplicates(n: usize, seed: u64) -> Vec<[f64; 2]> {
 
 /// `pts` scaled by `scale` and shifted by `offset` (each coordinate rounded): for sweeps over
 /// 1e-300 … 1e300 and large offsets such as 1e15.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::scaled(&[[1.0, 2.0]], 2.0, 1.0), vec![[3.0, 5.0]]);
+/// ```
 pub fn scaled(pts: &[[f64; 2]], scale: f64, offset: f64) -> Vec<[f64; 2]> {
     pts.iter()
         .map(|p| [p[0] * scale + offset, p[1] * scale + offset])
@@ -171,6 +232,11 @@ pub fn scaled(pts: &[[f64; 2]], scale: f64, offset: f64) -> Vec<[f64; 2]> {
 
 /// A small random set mixing every family above (for property tests): uniform, grid,
 /// collinear, duplicates, on-edge, cocircular, scaled by 1e-300 or 1e300 or offset by 1e15.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::mixed(12, 3).len(), 12);
+/// ```
 pub fn mixed(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
     let base = match r.below(8) {

@@ -65,6 +65,11 @@ fn distinct(points: &[[f64; 2]]) -> Vec<u32> {
 /// points (a fan from one of them covers their hull: O(n²) per point, O(n³) in all); the
 /// vertices are then sorted around the lowest one. With `keep_collinear`, the points on hull
 /// edges are added in order along each edge. Empty input gives an empty vector.
+///
+/// ```
+/// use tessera::testing::oracle2;
+/// assert_eq!(oracle2::hull(&[[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]], false), vec![0, 1]);
+/// ```
 pub fn hull(points: &[[f64; 2]], keep_collinear: bool) -> Vec<u32> {
     let d = distinct(points);
     let pt = |i: u32| points[i as usize];
@@ -124,12 +129,22 @@ pub fn hull(points: &[[f64; 2]], keep_collinear: bool) -> Vec<u32> {
 
 /// A farthest pair `(i, j)`, `i < j`, by trying all pairs (exact comparisons). `None` for
 /// fewer than two points.
+///
+/// ```
+/// use tessera::testing::oracle2;
+/// assert_eq!(oracle2::farthest_pair(&[[0.0, 0.0], [1.0, 0.0], [5.0, 0.0]]), Some((0, 2)));
+/// ```
 pub fn farthest_pair(points: &[[f64; 2]]) -> Option<(u32, u32)> {
     best_pair(points, Ordering::Greater)
 }
 
 /// A closest pair `(i, j)`, `i < j`, by trying all pairs (exact comparisons). `None` for
 /// fewer than two points.
+///
+/// ```
+/// use tessera::testing::oracle2;
+/// assert_eq!(oracle2::closest_pair(&[[0.0, 0.0], [4.0, 0.0], [5.0, 0.0]]), Some((1, 2)));
+/// ```
 pub fn closest_pair(points: &[[f64; 2]]) -> Option<(u32, u32)> {
     best_pair(points, Ordering::Less)
 }
