@@ -144,7 +144,8 @@ fn compact_hull(points: &[Point2], ids: &[u32], keep_collinear: bool) -> Vec<u32
 
 /// The indices of the points not strictly inside `poly`, in increasing order; `None` if a
 /// point has a NaN or infinite coordinate. Most points are decided by two axis-aligned
-/// rectangles inside the polygon (a cross: eight comparisons), the rest exactly.
+/// rectangles inside the polygon (a staircase of up to four: sixteen comparisons), the rest
+/// exactly.
 fn survivors(points: &[Point2], pp: &[Point2]) -> Option<Vec<u32>> {
     if pp.len() < 3 {
         return points
@@ -161,16 +162,20 @@ fn survivors(points: &[Point2], pp: &[Point2]) -> Option<Vec<u32>> {
         }
     };
     // An empty rectangle (lower bound above upper bound) contains nothing.
-    const EMPTY: [f64; 4] = [1.0, 1.0, 0.0, 0.0];
-    let (r, t) = inscribed_cross(pp).unwrap_or((EMPTY, EMPTY));
+    // Padded with empty rectangles (lower bound above upper bound: contain nothing).
+    let mut rs = [[1.0, 1.0, 0.0, 0.0]; RECTS];
+    for (slot, r) in rs.iter_mut().zip(inscribed_rects(pp)) {
+        *slot = r;
+    }
+    let inr =
+        |r: &[f64; 4], q: Point2| (q[0] > r[0]) & (q[0] < r[2]) & (q[1] > r[1]) & (q[1] < r[3]);
     let mut out = Vec::with_capacity(1024);
     let mut all_finite = true;
     for (i, &q) in points.iter().enumerate() {
         // Strictly inside a rectangle: certainly strictly inside the polygon. NaN fails
         // every comparison, so it always reaches the explicit check.
-        let in_r = (q[0] > r[0]) & (q[0] < r[2]) & (q[1] > r[1]) & (q[1] < r[3]);
-        let in_t = (q[0] > t[0]) & (q[0] < t[2]) & (q[1] > t[1]) & (q[1] < t[3]);
-        if in_r | in_t {
+        // The first rectangle is the largest: most points stop there.
+        if inr(&rs[0], q) || (inr(&rs[1], q) | inr(&rs[2], q) | inr(&rs[3], q)) {
             continue;
         }
         if !finite(q) {
@@ -189,12 +194,13 @@ fn is_strictly_convex(pp: &[Point2]) -> bool {
     (0..n).all(|k| orient2d(pp[k], pp[(k + 1) % n], pp[(k + 2) % n]) == Orientation::Ccw)
 }
 
-/// Two axis-aligned rectangles `[x0, y0, x1, y1]` (a wide one and a tall one) whose
-/// corners are left of or on every edge of `pp`, checked exactly, so their open interiors
-/// are strictly inside. Both are the bounding box of `pp` shrunk about the vertex centroid,
-/// by fractions `(a, b)` of the extents in x and y: for a ladder of `a` the largest `b` is
-/// found by bisection (and vice versa), and the pair covering the largest union is kept.
-fn inscribed_cross(pp: &[Point2]) -> Option<([f64; 4], [f64; 4])> {
+/// Up to [`RECTS`] axis-aligned rectangles `[x0, y0, x1, y1]` whose corners are left of or
+/// on every edge of `pp`, checked exactly, so their open interiors are strictly inside. Each
+/// is the bounding box of `pp` shrunk about the vertex centroid by fractions `(a, b)` of the
+/// extents in x and y: for a ladder of `a` the largest `b` is found by bisection (and vice
+/// versa), and rectangles are picked greedily to cover the largest union (a staircase:
+/// one rectangle for a square, several for a disk). Empty if none fits.
+fn inscribed_rects(pp: &[Point2]) -> Vec<[f64; 4]> {
     let n = pp.len();
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     let mut c = [0.0f64; 2];
@@ -250,16 +256,38 @@ fn inscribed_cross(pp: &[Point2]) -> Option<([f64; 4], [f64; 4])> {
         cands.push((widest(f, false), f));
     }
     cands.retain(|&(a, b)| a > 0.0 && b > 0.0 && fits(rect(a, b)));
-    // Areas in units of the bounding box: the union of two centred rectangles.
-    type Pair = ((f64, f64), (f64, f64), f64);
-    let mut best: Option<Pair> = None;
-    for &p in &cands {
-        for &q in &cands {
-            let union = p.0 * p.1 + q.0 * q.1 - p.0.min(q.0) * p.1.min(q.1);
-            if best.map_or(true, |b| union > b.2) {
-                best = Some((p, q, union));
+    // Greedy cover: add the candidate that most enlarges the union, in bounding-box units.
+    let union = |set: &[(f64, f64)]| {
+        let mut v = set.to_vec();
+        v.sort_by(|p, q| q.0.total_cmp(&p.0));
+        let (mut area, mut top) = (0.0, 0.0f64);
+        for (a, b) in v {
+            if b > top {
+                area += a * (b - top);
+                top = b;
             }
         }
+        area
+    };
+    let mut chosen: Vec<(f64, f64)> = Vec::new();
+    for _ in 0..RECTS {
+        let base = union(&chosen);
+        let mut best: Option<((f64, f64), f64)> = None;
+        for &c in &cands {
+            chosen.push(c);
+            let gain = union(&chosen) - base;
+            chosen.pop();
+            if gain > 1e-4 && best.map_or(true, |b| gain > b.1) {
+                best = Some((c, gain));
+            }
+        }
+        match best {
+            Some((c, _)) => chosen.push(c),
+            None => break,
+        }
     }
-    best.map(|(p, q, _)| (rect(p.0, p.1), rect(q.0, q.1)))
+    chosen.iter().map(|&(a, b)| rect(a, b)).collect()
 }
+
+/// At most this many rectangles in the fast inside test.
+const RECTS: usize = 4;
