@@ -39,7 +39,8 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
 }
 
 /// The hull used by `Auto`: below a size threshold plain monotone chain; above, the filter
-/// with the hull of a strided sample as the inner polygon. The finiteness check is fused
+/// with the hull of a strided sample as the inner polygon (unless that sample is mostly hull
+/// vertices, as on a circle, where the filter would keep nearly everything). The finiteness check is fused
 /// into the filter pass, so the input is read once.
 pub(crate) fn auto(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> {
     let n = points.len();
@@ -56,6 +57,11 @@ pub(crate) fn auto(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, 
         input::check_points(points)?;
     }
     let poly = compact_hull(&sample, &(0..size as u32).collect::<Vec<_>>(), false);
+    if poly.len() * 8 > size {
+        // Most sample points are on the sample's hull (points on a circle): nearly every point
+        // would survive the filter, so sorting everything directly is faster.
+        return super::monotone::hull(points, keep_collinear);
+    }
     let pp: Vec<Point2> = poly.iter().map(|&i| sample[i as usize]).collect();
     match survivors(points, &pp) {
         Some(s) => Ok(compact_hull(points, &s, keep_collinear)),

@@ -31,7 +31,9 @@
 //!
 //! `Auto` sorts small inputs (monotone chain); for 2^15 points or more it takes the hull of a
 //! strided sample as an Akl–Toussaint inner polygon, discards everything strictly inside it
-//! in a single pass, and runs monotone chain on the survivors.
+//! in a single pass (most points by a few comparisons against inscribed rectangles, the
+//! rest by exact `orient2d`), and runs monotone chain on the survivors. When most of the
+//! sample is on its own hull (points on a circle) it sorts everything directly instead.
 //!
 //! ## Sorting by hull
 //!
