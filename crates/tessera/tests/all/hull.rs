@@ -332,6 +332,58 @@ fn scale_sweep() {
     }
 }
 
+#[test]
+fn extreme_magnitudes() {
+    // Coordinate differences overflow f64 and products underflow: decisions stay exact and
+    // nothing panics; the constructed measures may be infinite.
+    let m = f64::MAX;
+    let sets: [Vec<[f64; 2]>; 3] = [
+        vec![
+            [m, 0.0],
+            [-m, 0.0],
+            [0.0, m],
+            [0.0, -m],
+            [m / 2.0, m / 2.0],
+            [0.0, 0.0],
+            [-m, 0.0],
+        ],
+        vec![
+            [5e-324, 0.0],
+            [0.0, 5e-324],
+            [-5e-324, 0.0],
+            [0.0, -5e-324],
+            [0.0, 0.0],
+            [1e-320, 1e-320],
+        ],
+        vec![
+            [m, m],
+            [-m, -m],
+            [1e-300, -1e-300],
+            [-m, m],
+            [5e-324, 5e-324],
+            [m, -m],
+            [0.0, 0.0],
+        ],
+    ];
+    for pts in &sets {
+        check_against_oracle(pts);
+        let _ = farthest_pair(pts).unwrap();
+        let _ = closest_pair(pts).unwrap();
+        let _ = width(pts).unwrap();
+        let _ = min_area_rect(pts).unwrap();
+    }
+    for pts in &sets {
+        let (i, j, _) = farthest_pair(pts).unwrap();
+        let (bi, bj) = oracle2::farthest_pair(pts).unwrap();
+        assert_eq!(
+            d2_exact(pts[i as usize], pts[j as usize]),
+            d2_exact(pts[bi as usize], pts[bj as usize])
+        );
+    }
+    let (i, j, d) = closest_pair(&sets[0]).unwrap();
+    assert_eq!((i, j, d), (1, 6, 0.0));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Real data.
 
