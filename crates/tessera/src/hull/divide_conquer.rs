@@ -36,11 +36,15 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     if idx.len() == 1 {
         return Ok(idx);
     }
-    let (mut lower, mut upper) = solve(points, &idx);
+    // The recursion runs over the sorted points copied together (sequential access).
+    let sorted: Vec<Point2> = idx.iter().map(|&i| points[i as usize]).collect();
+    let order: Vec<u32> = (0..sorted.len() as u32).collect();
+    let (mut lower, mut upper) = solve(&sorted, &order);
     lower.pop();
     upper.pop();
     lower.extend(upper);
-    Ok(common::finish(points, lower, keep_collinear))
+    let h = lower.iter().map(|&k| idx[k as usize]).collect();
+    Ok(common::finish(points, h, keep_collinear))
 }
 
 /// The lower chain (left to right) and the upper chain (right to left) of a sorted block,

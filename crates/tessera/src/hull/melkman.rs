@@ -28,7 +28,11 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     common::check(points)?;
     let mut idx: Vec<u32> = (0..points.len() as u32).collect();
     common::sort_dedup_xy(points, &mut idx);
-    let h = deque_hull(points, &idx);
+    // The deque pass runs over the sorted points copied together (sequential access).
+    let sorted: Vec<Point2> = idx.iter().map(|&i| points[i as usize]).collect();
+    let order: Vec<u32> = (0..sorted.len() as u32).collect();
+    let h = deque_hull(&sorted, &order);
+    let h = h.iter().map(|&k| idx[k as usize]).collect();
     Ok(common::finish(points, h, keep_collinear))
 }
 
