@@ -31,7 +31,9 @@
 //!
 //! `Auto` sorts small inputs (monotone chain); for 2^15 points or more it takes the hull of a
 //! strided sample as an Akl–Toussaint inner polygon, discards everything strictly inside it
-//! in a single pass, and runs monotone chain on the survivors.
+//! in a single pass (most points by a few comparisons against inscribed rectangles, the
+//! rest by exact `orient2d`), and runs monotone chain on the survivors. When most of the
+//! sample is on its own hull (points on a circle) it sorts everything directly instead.
 //!
 //! ## Sorting by hull
 //!
@@ -65,6 +67,17 @@ pub mod monotone;
 pub mod quickhull;
 
 /// Which 2D convex hull algorithm to run. Every algorithm returns exactly the same hull.
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::{convex_hull, Algorithm};
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.2, 0.2], [0.0, 0.0]];
+/// for alg in [Algorithm::GiftWrap, Algorithm::Chan, Algorithm::Melkman, Algorithm::Auto] {
+///     assert_eq!(convex_hull(&pts, alg)?, vec![0, 1, 2]);
+/// }
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Algorithm {
@@ -89,7 +102,13 @@ pub enum Algorithm {
     Auto,
 }
 
-/// Options for [`convex_hull_with`].
+/// Options for [`convex_hull_with`]. The default is `Auto` without collinear points.
+///
+/// ```
+/// use tessera::hull::{Algorithm, HullOptions};
+/// let o = HullOptions { keep_collinear: true, ..HullOptions::default() };
+/// assert_eq!(o.algorithm, Algorithm::Auto);
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct HullOptions {
     /// The algorithm.
