@@ -281,6 +281,15 @@ pub fn render(report: &Report) -> String {
              the harness works, not how fast anything is.\n"
         );
     }
+    if let Some(load) = busy(info) {
+        let _ = writeln!(
+            out,
+            "> **Busy machine**: the load average was {load} on {} cores during this run \
+             (other processes were computing), so the timings are noisy; rerun on a quiet \
+             machine before quoting them.\n",
+            info.cores
+        );
+    }
     let _ = writeln!(out, "## Reproduce\n\n```sh\n{}\n```\n", info.command);
     let _ = writeln!(out, "## Machine\n");
     let _ = writeln!(out, "| | |\n|---|---|");
@@ -345,6 +354,17 @@ pub fn render(report: &Report) -> String {
         render_scaling(&mut out, &suites);
     }
     out
+}
+
+/// The highest one-minute load average seen at the start or end of the run, when it is above
+/// half the core count.
+fn busy(info: &RunInfo) -> Option<f64> {
+    let first = |s: &str| s.split_whitespace().next()?.parse::<f64>().ok();
+    let load = [first(&info.load.0), first(&info.load.1)]
+        .into_iter()
+        .flatten()
+        .fold(f64::NAN, f64::max);
+    (load > info.cores.max(1) as f64 / 2.0).then_some(load)
 }
 
 fn render_suite(out: &mut String, suite: &Suite) {
@@ -835,6 +855,8 @@ mod tests {
         Report {
             info: RunInfo {
                 command: "cargo run --release -p tessera-bench --bin report".into(),
+                cores: 2,
+                load: ("3.5 2.0 1.0".into(), "0.5 0.4 0.3".into()),
                 ..RunInfo::default()
             },
             suites: vec![hull2, circle, cube],
@@ -872,6 +894,7 @@ mod tests {
         assert!(md.contains("(peers' majority)"), "{md}");
         assert!(md.contains("skipped (est 90 s)"));
         assert!(md.contains("cargo run --release -p tessera-bench --bin report"));
+        assert!(md.contains("load average was 3.5 on 2 cores"), "{md}");
         // Scaling: 10 ms for 10^6 points = 10 ns per point.
         assert!(md.contains("| uniform | — | 10.0 | 10.0 | 1.00 |"), "{md}");
         assert!(md.contains("| circle | 1000 | skipped | — | — |"), "{md}");
