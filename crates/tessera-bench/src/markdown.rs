@@ -214,6 +214,7 @@ pub fn size_label(n: usize) -> String {
 /// assert_eq!(ms(Duration::from_micros(1234)), "1.23");
 /// assert_eq!(ms(Duration::from_millis(512)), "512");
 /// assert_eq!(ms(Duration::from_micros(42)), "0.042");
+/// assert_eq!(ms(Duration::from_nanos(312)), "0.00031");
 /// ```
 pub fn ms(d: Duration) -> String {
     let v = d.as_secs_f64() * 1e3;
@@ -223,8 +224,12 @@ pub fn ms(d: Duration) -> String {
         format!("{v:.1}")
     } else if v >= 1.0 {
         format!("{v:.2}")
+    } else if v > 0.0 {
+        // Two significant digits, at least three decimals: 0.042, 0.00031.
+        let decimals = ((-v.log10()).ceil() as usize + 1).clamp(3, 9);
+        format!("{v:.decimals$}")
     } else {
-        format!("{v:.3}")
+        "0".to_string()
     }
 }
 
