@@ -335,7 +335,8 @@ pub fn render(report: &Report) -> String {
          the interior of hull edges). The last column lists every size where a peer \
          disagrees with it — f32 peers and epsilon-based peers drop or add vertices.\n\
          * *skipped (est …)*: the growth seen at smaller sizes predicts a call over twice the \
-         time limit; *timeout*: the call ran in a child process and was stopped at the limit; \
+         time limit; *timeout*: the call ran in a child process and was stopped at the limit \
+         (plus the repetition budget and 10 s for generating the points); \
          peers that may take very long run in a child process.\n\
          * The *floor* row is one pass over the points (bounding box): the memory-bandwidth \
          limit any hull algorithm must pay.\n",
