@@ -214,6 +214,7 @@ pub fn size_label(n: usize) -> String {
 /// assert_eq!(ms(Duration::from_micros(1234)), "1.23");
 /// assert_eq!(ms(Duration::from_millis(512)), "512");
 /// assert_eq!(ms(Duration::from_micros(42)), "0.042");
+/// assert_eq!(ms(Duration::from_nanos(312)), "0.00031");
 /// ```
 pub fn ms(d: Duration) -> String {
     let v = d.as_secs_f64() * 1e3;
@@ -223,8 +224,12 @@ pub fn ms(d: Duration) -> String {
         format!("{v:.1}")
     } else if v >= 1.0 {
         format!("{v:.2}")
+    } else if v > 0.0 {
+        // Two significant digits, at least three decimals: 0.042, 0.00031.
+        let decimals = ((-v.log10()).ceil() as usize + 1).clamp(3, 9);
+        format!("{v:.decimals$}")
     } else {
-        format!("{v:.3}")
+        "0".to_string()
     }
 }
 
@@ -281,6 +286,15 @@ pub fn render(report: &Report) -> String {
              the harness works, not how fast anything is.\n"
         );
     }
+    if let Some(load) = busy(info) {
+        let _ = writeln!(
+            out,
+            "> **Busy machine**: the load average was {load} on {} cores during this run \
+             (other processes were computing), so the timings are noisy; rerun on a quiet \
+             machine before quoting them.\n",
+            info.cores
+        );
+    }
     let _ = writeln!(out, "## Reproduce\n\n```sh\n{}\n```\n", info.command);
     let _ = writeln!(out, "## Machine\n");
     let _ = writeln!(out, "| | |\n|---|---|");
@@ -321,7 +335,8 @@ pub fn render(report: &Report) -> String {
          the interior of hull edges). The last column lists every size where a peer \
          disagrees with it — f32 peers and epsilon-based peers drop or add vertices.\n\
          * *skipped (est …)*: the growth seen at smaller sizes predicts a call over twice the \
-         time limit; *timeout*: the call ran in a child process and was stopped at the limit; \
+         time limit; *timeout*: the call ran in a child process and was stopped at the limit \
+         (plus the repetition budget and 10 s for generating the points); \
          peers that may take very long run in a child process.\n\
          * The *floor* row is one pass over the points (bounding box): the memory-bandwidth \
          limit any hull algorithm must pay.\n",
@@ -345,6 +360,17 @@ pub fn render(report: &Report) -> String {
         render_scaling(&mut out, &suites);
     }
     out
+}
+
+/// The highest one-minute load average seen at the start or end of the run, when it is above
+/// half the core count.
+fn busy(info: &RunInfo) -> Option<f64> {
+    let first = |s: &str| s.split_whitespace().next()?.parse::<f64>().ok();
+    let load = [first(&info.load.0), first(&info.load.1)]
+        .into_iter()
+        .flatten()
+        .fold(f64::NAN, f64::max);
+    (load > info.cores.max(1) as f64 / 2.0).then_some(load)
 }
 
 fn render_suite(out: &mut String, suite: &Suite) {
@@ -835,6 +861,8 @@ mod tests {
         Report {
             info: RunInfo {
                 command: "cargo run --release -p tessera-bench --bin report".into(),
+                cores: 2,
+                load: ("3.5 2.0 1.0".into(), "0.5 0.4 0.3".into()),
                 ..RunInfo::default()
             },
             suites: vec![hull2, circle, cube],
@@ -872,6 +900,7 @@ mod tests {
         assert!(md.contains("(peers' majority)"), "{md}");
         assert!(md.contains("skipped (est 90 s)"));
         assert!(md.contains("cargo run --release -p tessera-bench --bin report"));
+        assert!(md.contains("load average was 3.5 on 2 cores"), "{md}");
         // Scaling: 10 ms for 10^6 points = 10 ns per point.
         assert!(md.contains("| uniform | — | 10.0 | 10.0 | 1.00 |"), "{md}");
         assert!(md.contains("| circle | 1000 | skipped | — | — |"), "{md}");
