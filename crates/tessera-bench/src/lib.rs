@@ -21,13 +21,6 @@
 //! }
 //! ```
 
-#[cfg(not(feature = "merged-api"))]
-mod dist;
-#[cfg(not(feature = "merged-api"))]
-use dist as dist2;
-#[cfg(not(feature = "merged-api"))]
-use dist as dist3;
-#[cfg(feature = "merged-api")]
 use tessera::testing::{gen2 as dist2, gen3 as dist3};
 pub mod markdown;
 pub mod peers;

@@ -449,11 +449,8 @@ fn machine_info(cfg: &Config, policy: &Policy) -> RunInfo {
         .map(|s| s.trim().to_string())
         .filter(|s| !s.is_empty())
         .unwrap_or_else(|| "unknown".into());
-    let mut command = String::from("cargo run --release -p tessera-bench");
-    if cfg!(feature = "merged-api") {
-        command.push_str(" --features merged-api");
-    }
-    command.push_str(" --bin report --");
+    let mut command =
+        String::from("cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report --");
     for a in &cfg.args {
         command.push(' ');
         command.push_str(a);

@@ -77,7 +77,7 @@ struct Hull3 {
 }
 
 /// The 3D hull: `convex_hull` first (the report's baseline), then every
-/// `hull3d::Algorithm` variant when the `merged-api` feature says they exist.
+/// `hull3d::Algorithm` variant.
 pub(super) fn hull3_peers() -> Vec<Box<Hull3Peer>> {
     let mut out: Vec<Box<Hull3Peer>> = vec![Box::new(Hull3 {
         id: "tessera",
@@ -88,7 +88,6 @@ pub(super) fn hull3_peers() -> Vec<Box<Hull3Peer>> {
     out
 }
 
-#[cfg(feature = "merged-api")]
 fn hull3_variants() -> Vec<Box<Hull3Peer>> {
     use tessera::hull3d::{convex_hull_with, Algorithm};
     vec![
@@ -103,11 +102,6 @@ fn hull3_variants() -> Vec<Box<Hull3Peer>> {
             call: |p| convex_hull_with(p, Algorithm::DivideConquer),
         }),
     ]
-}
-
-#[cfg(not(feature = "merged-api"))]
-fn hull3_variants() -> Vec<Box<Hull3Peer>> {
-    Vec::new()
 }
 
 impl HullPeer<3> for Hull3 {
