@@ -374,3 +374,20 @@ fn timings() {
         }
     }
 }
+
+/// Many small general-position sets through both algorithms and the validator (the oracle
+/// test above covers fewer sizes per family).
+#[test]
+fn small_general_position_sets_validate() {
+    for n in [4usize, 5, 6, 7, 8, 9, 12, 15, 16, 17, 31, 64] {
+        for seed in 0..40 {
+            for pts in [gen3::cube(n, seed), gen3::sphere(n, seed + 1000)] {
+                let a = convex_hull_with(&pts, Algorithm::Incremental).unwrap();
+                let b = convex_hull_with(&pts, Algorithm::DivideConquer).unwrap();
+                validate_hull3(&pts, &a).unwrap_or_else(|e| panic!("n={n} seed={seed}: {e}"));
+                validate_hull3(&pts, &b).unwrap_or_else(|e| panic!("n={n} seed={seed}: {e}"));
+                assert_eq!(a.vertices(), b.vertices(), "n={n} seed={seed}");
+            }
+        }
+    }
+}
