@@ -450,15 +450,22 @@ impl<'a> Dc<'a> {
         let (a0, b0) = (a, b);
         let mut band: Vec<[u32; 3]> = Vec::new();
         let limit = 2 * self.fv.len() + 8;
-        let mut cands: Vec<u32> = Vec::new();
+        // The neighbour lists of the two ends are kept while that end stays.
+        let (mut na, mut nb_) = (Vec::new(), Vec::new());
+        let (mut na_of, mut nb_of) = (NONE, NONE);
         loop {
-            cands.clear();
-            self.neighbors_of(a);
-            cands.extend_from_slice(&self.nbuf);
-            self.neighbors_of(b);
-            cands.extend_from_slice(&self.nbuf);
+            if na_of != a {
+                self.neighbors_of(a);
+                std::mem::swap(&mut na, &mut self.nbuf);
+                na_of = a;
+            }
+            if nb_of != b {
+                self.neighbors_of(b);
+                std::mem::swap(&mut nb_, &mut self.nbuf);
+                nb_of = b;
+            }
             let mut c = NONE;
-            for &q in &cands {
+            for &q in na.iter().chain(nb_.iter()) {
                 if c == NONE || (q != c && self.above(b, a, c, q)) {
                     c = q;
                 }
