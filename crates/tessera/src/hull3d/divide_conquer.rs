@@ -44,10 +44,11 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     let local: Vec<Point3> = ids.iter().map(|&i| p(i)).collect();
     let mut subset: Vec<u32> = (0..local.len() as u32).collect();
     let mut dc = Dc::new(&local);
-    loop {
+    // The second pass (on extreme points only) always ends the loop; the third is a guard.
+    for pass in 0..3 {
         let faces = dc.hull_of(&subset)?;
         let extreme = extreme_vertices(&local, &dc, &faces);
-        if extreme.len() == count_vertices(&dc, &faces) {
+        if extreme.len() == count_vertices(&dc, &faces) || pass == 2 {
             let (mut out, neighbors) = dc.compact(&faces);
             for f in out.iter_mut() {
                 *f = f.map(|v| ids[v as usize]);
@@ -64,6 +65,9 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
         subset = extreme;
         dc = Dc::new(&local);
     }
+    Err(Error::Degenerate {
+        what: "internal error: divide-and-conquer kept a non-extreme vertex",
+    })
 }
 
 /// Lexicographic order of coordinates in which `-0.0 == 0.0` (as in the predicates), so that

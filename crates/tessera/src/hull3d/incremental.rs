@@ -37,7 +37,8 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     // lists then hold points that are close in memory as well as in space.
     let (mut faces, mut neighbors) = build_local(points, cand)?;
     let mut dup_candidates = near;
-    loop {
+    // One rebuild suffices (see below); the bound only guards the invariant.
+    for _ in 0..3 {
         let bad = non_extreme_vertices(points, &faces, &neighbors, points.len());
         if bad.is_empty() {
             break;

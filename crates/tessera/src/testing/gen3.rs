@@ -190,6 +190,33 @@ pub fn snapped_sphere(n: usize, q: u32, seed: u64) -> Vec<Point3> {
         .collect()
 }
 
+/// Every integer point on the sphere `x² + y² + z² = r2`: exactly cospherical (all are
+/// extreme) with many exactly coplanar quadruples, in a shuffled order.
+///
+/// ```
+/// let p = tessera::testing::gen3::lattice_sphere(25, 1);
+/// assert!(p.iter().all(|q| q[0] * q[0] + q[1] * q[1] + q[2] * q[2] == 25.0));
+/// assert_eq!(p.len(), 30);
+/// ```
+pub fn lattice_sphere(r2: i64, seed: u64) -> Vec<Point3> {
+    let r = (r2 as f64).sqrt() as i64 + 1;
+    let mut out = Vec::new();
+    for x in -r..=r {
+        for y in -r..=r {
+            for z in -r..=r {
+                if x * x + y * y + z * z == r2 {
+                    out.push([x as f64, y as f64, z as f64]);
+                }
+            }
+        }
+    }
+    let mut rng = Rng::new(seed);
+    for i in (1..out.len()).rev() {
+        out.swap(i, rng.below(i as u64 + 1) as usize);
+    }
+    out
+}
+
 /// Multiplies every coordinate by `s` (a power of two keeps the combinatorics exactly).
 ///
 /// ```

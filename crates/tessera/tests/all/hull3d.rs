@@ -71,6 +71,22 @@ fn families(seed: u64) -> Vec<Vec<Point3>> {
     ]
 }
 
+/// Exactly cospherical integer points: every point is a vertex, many facets are polygons.
+#[test]
+fn lattice_spheres() {
+    for r2 in [3, 9, 11, 25, 50, 75, 101] {
+        let pts = gen3::lattice_sphere(r2, r2 as u64);
+        if pts.len() <= 40 {
+            check_against_oracle(&pts).unwrap();
+        }
+        for algo in ALGOS {
+            let h = convex_hull_with(&pts, algo).unwrap();
+            validate_hull3(&pts, &h).unwrap();
+            assert_eq!(h.vertices().len(), pts.len(), "r2 = {r2}");
+        }
+    }
+}
+
 #[test]
 fn oracle_random_and_degenerate_families() {
     for seed in 0..300 {
@@ -133,6 +149,17 @@ fn larger_families_validate_and_agree() {
         ("many_on_face", gen3::many_on_face(2000, 5)),
         ("duplicates", gen3::duplicates(500, 6)),
         ("snapped_sphere", gen3::snapped_sphere(2000, 8, 7)),
+        (
+            "lattice_sphere",
+            gen3::lattice_sphere(2 * 3 * 5 * 7 * 11, 3),
+        ),
+        ("grid20", gen3::cubic_grid(20)),
+        ("grid_with_dups", {
+            let mut g = gen3::cubic_grid(7);
+            g.extend(gen3::cubic_grid(7));
+            g.reverse();
+            g
+        }),
         ("tiny", gen3::scaled(&gen3::cube(500, 8), 1e-90)),
         ("huge", gen3::scaled(&gen3::sphere(500, 9), 1e90)),
     ];
@@ -361,12 +388,15 @@ fn timings() {
     for &n in &[100_000usize, 1_000_000] {
         for (name, pts) in [("cube", gen3::cube(n, 1)), ("sphere", gen3::sphere(n, 1))] {
             for algo in ALGOS {
+                let c = thread_cpu_seconds();
                 let t = std::time::Instant::now();
                 let h = convex_hull_with(&pts, algo).unwrap();
                 let dt = t.elapsed();
+                let dc = thread_cpu_seconds().zip(c).map(|(b, a)| b - a);
                 println!(
-                    "{name:6} n={n:8} {algo:?}: {:.3} s, {} vertices, {} faces",
+                    "{name:6} n={n:8} {algo:?}: wall {:.3} s, cpu {} s, {} vertices, {} faces",
                     dt.as_secs_f64(),
+                    dc.map_or("?".into(), |x| format!("{x:.2}")),
                     h.vertices().len(),
                     h.faces().len()
                 );
@@ -390,4 +420,14 @@ fn small_general_position_sets_validate() {
             }
         }
     }
+}
+
+/// This thread's user + system CPU time from /proc (Linux), so that timings on a shared
+/// machine are not inflated by other processes; `None` elsewhere. Clock ticks of 1/100 s.
+fn thread_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
 }
