@@ -431,3 +431,43 @@ fn thread_cpu_seconds() -> Option<f64> {
     let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
     Some(ticks / 100.0)
 }
+
+/// The oracle comparison on many more seeds (a few minutes in release). Run by hand:
+/// `cargo test --release -p tessera --test all hull3d::stress_oracle -- --ignored`
+#[test]
+#[ignore]
+fn stress_oracle() {
+    for seed in 300..6000 {
+        for pts in families(seed) {
+            if let Err(e) = check_against_oracle(&pts) {
+                panic!("seed {seed}: {e}");
+            }
+        }
+    }
+}
+
+/// Medium-size degenerate sets (too big for the oracle) through both algorithms, the
+/// validator, and equality of vertex sets and facets. Run by hand:
+/// `cargo test --release -p tessera --test all hull3d::stress_medium -- --ignored`
+#[test]
+#[ignore]
+fn stress_medium() {
+    for seed in 0..400 {
+        let n = 50 + (seed as usize * 37) % 400;
+        let sets = [
+            gen3::small_grid(n, 3 + seed % 5, seed),
+            gen3::many_on_face(n, seed),
+            gen3::snapped_sphere(n, 3 + (seed % 6) as u32, seed),
+            gen3::duplicates(n, seed),
+            gen3::cube(n, seed),
+        ];
+        for pts in &sets {
+            let a = convex_hull_with(pts, Algorithm::Incremental).unwrap();
+            let b = convex_hull_with(pts, Algorithm::DivideConquer).unwrap();
+            validate_hull3(pts, &a).unwrap_or_else(|e| panic!("seed {seed} inc: {e}"));
+            validate_hull3(pts, &b).unwrap_or_else(|e| panic!("seed {seed} dc: {e}"));
+            assert_eq!(a.vertices(), b.vertices(), "seed {seed}");
+            assert_eq!(sorted_facets(&a, pts), sorted_facets(&b, pts), "seed {seed}");
+        }
+    }
+}
