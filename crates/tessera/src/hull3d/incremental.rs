@@ -1,8 +1,8 @@
 //! Randomized incremental 3D hull with one conflict face per outside point.
 //!
-//! Layout: faces are slots in flat arrays (`fv` vertices, `tw` twin half-edges `3g + j`,
-//! `head` first conflict point); points carry `pface` (their conflict face) and `pnext` (the
-//! next point in the same conflict list). Freed face slots are reused, so the arrays stay
+//! Layout: faces are 32-byte slots (vertices, twin half-edges `3g + j`, first conflict
+//! point, visit stamp); points carry a link: their conflict face and the next point in
+//! the same conflict list. Freed face slots are reused, so the arrays stay
 //! about `2 n` long even on a sphere.
 //!
 //! Each outside point is assigned to one face it sees strictly (`orient3d == Above`). To insert
@@ -22,7 +22,7 @@ use super::{flat_error, initial_simplex, non_extreme_vertices, smallest_duplicat
 use crate::predicates::{orient3d, PlaneSide};
 use crate::{Error, Point3};
 
-/// `pface` value of a point that has been inserted.
+/// `Link::face` of a point that has been inserted.
 const DONE: u32 = u32::MAX - 1;
 
 pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
@@ -144,15 +144,29 @@ fn morton_sort(points: &[Point3], ids: &mut [u32]) {
     }
 }
 
+/// One face slot: its vertices, twin half-edges, first conflict point and visit stamp, in
+/// one 32-byte record so that visiting a face touches one cache line.
+#[derive(Clone, Copy)]
+struct Face {
+    v: [u32; 3],
+    tw: [u32; 3],
+    head: u32,
+    mark: u32,
+}
+
+/// A point's conflict face (or `NONE` inside, `DONE` inserted) and the next point in the
+/// same conflict list, side by side.
+#[derive(Clone, Copy)]
+struct Link {
+    next: u32,
+    face: u32,
+}
+
 struct Builder<'a> {
     pts: &'a [Point3],
-    fv: Vec<[u32; 3]>,
-    tw: Vec<[u32; 3]>,
-    head: Vec<u32>,
-    mark: Vec<u32>,
+    faces: Vec<Face>,
     free: Vec<u32>,
-    pnext: Vec<u32>,
-    pface: Vec<u32>,
+    pl: Vec<Link>,
     vnew: Vec<u32>,
     stamp: u32,
     visible: Vec<u32>,
@@ -167,13 +181,15 @@ impl<'a> Builder<'a> {
         let n = pts.len();
         Builder {
             pts,
-            fv: Vec::new(),
-            tw: Vec::new(),
-            head: Vec::new(),
-            mark: Vec::new(),
+            faces: Vec::new(),
             free: Vec::new(),
-            pnext: vec![NONE; n],
-            pface: vec![NONE; n],
+            pl: vec![
+                Link {
+                    next: NONE,
+                    face: NONE
+                };
+                n
+            ],
             vnew: vec![NONE; n],
             stamp: 0,
             visible: Vec::new(),
@@ -186,27 +202,30 @@ impl<'a> Builder<'a> {
 
     #[inline]
     fn above(&self, f: u32, q: u32) -> bool {
-        let [a, b, c] = self.fv[f as usize];
+        let [a, b, c] = self.faces[f as usize].v;
         let p = self.pts;
         orient3d(p[a as usize], p[b as usize], p[c as usize], p[q as usize]) == PlaneSide::Above
     }
 
     fn alloc(&mut self, v: [u32; 3]) -> u32 {
         if let Some(f) = self.free.pop() {
-            self.fv[f as usize] = v;
-            self.head[f as usize] = NONE;
+            let face = &mut self.faces[f as usize];
+            face.v = v;
+            face.head = NONE;
             f
         } else {
-            self.fv.push(v);
-            self.tw.push([NONE; 3]);
-            self.head.push(NONE);
-            self.mark.push(0);
-            (self.fv.len() - 1) as u32
+            self.faces.push(Face {
+                v,
+                tw: [NONE; 3],
+                head: NONE,
+                mark: 0,
+            });
+            (self.faces.len() - 1) as u32
         }
     }
 
     fn live_faces(&self) -> impl Iterator<Item = u32> + '_ {
-        (0..self.fv.len() as u32).filter(|&f| self.fv[f as usize][0] != NONE)
+        (0..self.faces.len() as u32).filter(|&f| self.faces[f as usize].v[0] != NONE)
     }
 
     /// The throw-away filter over `ids`: returns the candidates (seed-hull vertices and the
@@ -248,12 +267,9 @@ impl<'a> Builder<'a> {
         let faces: Vec<u32> = self.live_faces().collect();
         let boxed = self.inscribed_box(&faces, lo, hi);
         let mut near = Vec::new();
-        let mut cand: Vec<u32> = self
-            .fv
+        let mut cand: Vec<u32> = faces
             .iter()
-            .flatten()
-            .copied()
-            .filter(|&v| v != NONE)
+            .flat_map(|&f| self.faces[f as usize].v)
             .collect();
         cand.sort_unstable();
         cand.dedup();
@@ -271,7 +287,7 @@ impl<'a> Builder<'a> {
                 }
             }
             near.push(i);
-            if self.pface[i as usize] == DONE {
+            if self.pl[i as usize].face == DONE {
                 continue;
             }
             if faces.iter().any(|&f| self.above(f, i)) {
@@ -288,17 +304,17 @@ impl<'a> Builder<'a> {
         };
         self.make_tetrahedron([a, b, c, d]);
         for &v in &[a, b, c, d] {
-            self.pface[v as usize] = DONE;
+            self.pl[v as usize].face = DONE;
         }
         for &s in seeds {
-            if self.pface[s as usize] == DONE {
+            if self.pl[s as usize].face == DONE {
                 continue;
             }
             let found = self.live_faces().find(|&f| self.above(f, s));
             if let Some(f) = found {
-                self.pface[s as usize] = f;
-                self.pnext[s as usize] = NONE;
-                self.head[f as usize] = s;
+                self.pl[s as usize].face = f;
+                self.pl[s as usize].next = NONE;
+                self.faces[f as usize].head = s;
                 self.insert(s);
             }
         }
@@ -311,14 +327,14 @@ impl<'a> Builder<'a> {
         let faces: Vec<u32> = self.live_faces().collect();
         let mut order = Vec::with_capacity(ids.len());
         for &i in ids {
-            if self.pface[i as usize] == DONE {
+            if self.pl[i as usize].face == DONE {
                 continue;
             }
             for &f in &faces {
                 if self.above(f, i) {
-                    self.pface[i as usize] = f;
-                    self.pnext[i as usize] = self.head[f as usize];
-                    self.head[f as usize] = i;
+                    self.pl[i as usize].face = f;
+                    self.pl[i as usize].next = self.faces[f as usize].head;
+                    self.faces[f as usize].head = i;
                     order.push(i);
                     break;
                 }
@@ -342,7 +358,7 @@ impl<'a> Builder<'a> {
             *slot = q;
         }
         for &q in &order {
-            let f = self.pface[q as usize];
+            let f = self.pl[q as usize].face;
             if f != NONE && f != DONE {
                 self.insert(q);
             }
@@ -366,7 +382,7 @@ impl<'a> Builder<'a> {
                 let j = (0..3)
                     .find(|&j| faces[g as usize][j] == y && faces[g as usize][(j + 1) % 3] == x)
                     .unwrap_or(0);
-                self.tw[f][k] = 3 * g + j as u32;
+                self.faces[f].tw[k] = 3 * g + j as u32;
             }
         }
     }
@@ -390,7 +406,7 @@ impl<'a> Builder<'a> {
                     if m & 4 == 0 { bl[2] } else { bh[2] },
                 ];
                 faces.iter().all(|&f| {
-                    let [a, b, c] = self.fv[f as usize];
+                    let [a, b, c] = self.faces[f as usize].v;
                     orient3d(pts[a as usize], pts[b as usize], pts[c as usize], q)
                         == PlaneSide::Below
                 })
@@ -409,9 +425,9 @@ impl<'a> Builder<'a> {
     }
 
     fn insert(&mut self, p: u32) {
-        let f0 = self.pface[p as usize];
+        let f0 = self.pl[p as usize].face;
         if self.stamp >= u32::MAX - 4 {
-            self.mark.iter_mut().for_each(|m| *m = 0);
+            self.faces.iter_mut().for_each(|f| f.mark = 0);
             self.stamp = 0;
         }
         self.stamp += 2;
@@ -420,58 +436,58 @@ impl<'a> Builder<'a> {
         self.horizon.clear();
         self.stack.clear();
         self.stack.push(f0);
-        self.mark[f0 as usize] = vis;
+        self.faces[f0 as usize].mark = vis;
         while let Some(f) = self.stack.pop() {
             self.visible.push(f);
             for k in 0..3 {
-                let h = self.tw[f as usize][k];
+                let h = self.faces[f as usize].tw[k];
                 let g = h / 3;
-                let m = self.mark[g as usize];
+                let m = self.faces[g as usize].mark;
                 if m == vis {
                     continue;
                 }
                 if m != inv {
                     if self.above(g, p) {
-                        self.mark[g as usize] = vis;
+                        self.faces[g as usize].mark = vis;
                         self.stack.push(g);
                         continue;
                     }
-                    self.mark[g as usize] = inv;
+                    self.faces[g as usize].mark = inv;
                 }
-                let fv = self.fv[f as usize];
+                let fv = self.faces[f as usize].v;
                 self.horizon.push([fv[k], fv[(k + 1) % 3], h]);
             }
         }
         self.heads.clear();
         for i in 0..self.visible.len() {
             let f = self.visible[i] as usize;
-            if self.head[f] != NONE {
-                self.heads.push(self.head[f]);
+            if self.faces[f].head != NONE {
+                self.heads.push(self.faces[f].head);
             }
-            self.fv[f][0] = NONE;
+            self.faces[f].v[0] = NONE;
             self.free.push(f as u32);
         }
         self.newf.clear();
         for i in 0..self.horizon.len() {
             let [a, b, h] = self.horizon[i];
             let n = self.alloc([a, b, p]);
-            self.tw[n as usize][0] = h;
-            self.tw[(h / 3) as usize][(h % 3) as usize] = 3 * n;
+            self.faces[n as usize].tw[0] = h;
+            self.faces[(h / 3) as usize].tw[(h % 3) as usize] = 3 * n;
             self.vnew[a as usize] = n;
             self.newf.push(n);
         }
         for i in 0..self.newf.len() {
             let n = self.newf[i];
-            let b = self.fv[n as usize][1];
+            let b = self.faces[n as usize].v[1];
             let m = self.vnew[b as usize];
-            self.tw[n as usize][1] = 3 * m + 2;
-            self.tw[m as usize][2] = 3 * n + 1;
+            self.faces[n as usize].tw[1] = 3 * m + 2;
+            self.faces[m as usize].tw[2] = 3 * n + 1;
         }
-        self.pface[p as usize] = DONE;
+        self.pl[p as usize].face = DONE;
         for i in 0..self.heads.len() {
             let mut q = self.heads[i];
             while q != NONE {
-                let nx = self.pnext[q as usize];
+                let nx = self.pl[q as usize].next;
                 if q != p {
                     self.assign(q);
                 }
@@ -485,26 +501,26 @@ impl<'a> Builder<'a> {
         for i in 0..self.newf.len() {
             let n = self.newf[i];
             if self.above(n, q) {
-                self.pface[q as usize] = n;
-                self.pnext[q as usize] = self.head[n as usize];
-                self.head[n as usize] = q;
+                self.pl[q as usize].face = n;
+                self.pl[q as usize].next = self.faces[n as usize].head;
+                self.faces[n as usize].head = q;
                 return;
             }
         }
-        self.pface[q as usize] = NONE;
+        self.pl[q as usize].face = NONE;
     }
 
     /// The live faces compacted, with their adjacency as face ids.
     fn output(&self) -> (Vec<[u32; 3]>, Vec<[u32; 3]>) {
-        let mut id = vec![NONE; self.fv.len()];
+        let mut id = vec![NONE; self.faces.len()];
         let mut faces = Vec::new();
         for f in self.live_faces() {
             id[f as usize] = faces.len() as u32;
-            faces.push(self.fv[f as usize]);
+            faces.push(self.faces[f as usize].v);
         }
         let neighbors = self
             .live_faces()
-            .map(|f| self.tw[f as usize].map(|h| id[(h / 3) as usize]))
+            .map(|f| self.faces[f as usize].tw.map(|h| id[(h / 3) as usize]))
             .collect();
         (faces, neighbors)
     }

@@ -382,12 +382,20 @@ fn pcl_bunny() {
 
 /// Timings of both algorithms on 10^5 / 10^6 cube and sphere points. Run by hand:
 /// `cargo test --release -p tessera --test all hull3d::timings -- --ignored --nocapture`
+/// (`HULL3D_TIMINGS=sphere,Incremental,1000000` selects lines by substrings).
 #[test]
 #[ignore]
 fn timings() {
     for &n in &[100_000usize, 1_000_000] {
         for (name, pts) in [("cube", gen3::cube(n, 1)), ("sphere", gen3::sphere(n, 1))] {
             for algo in ALGOS {
+                // HULL3D_TIMINGS=sphere,Incremental runs only the matching lines.
+                let label = format!("{name},{algo:?},{n}");
+                if let Ok(only) = std::env::var("HULL3D_TIMINGS") {
+                    if !only.split(',').all(|w| label.contains(w)) {
+                        continue;
+                    }
+                }
                 let c = thread_cpu_seconds();
                 let t = std::time::Instant::now();
                 let h = convex_hull_with(&pts, algo).unwrap();
@@ -467,7 +475,11 @@ fn stress_medium() {
             validate_hull3(pts, &a).unwrap_or_else(|e| panic!("seed {seed} inc: {e}"));
             validate_hull3(pts, &b).unwrap_or_else(|e| panic!("seed {seed} dc: {e}"));
             assert_eq!(a.vertices(), b.vertices(), "seed {seed}");
-            assert_eq!(sorted_facets(&a, pts), sorted_facets(&b, pts), "seed {seed}");
+            assert_eq!(
+                sorted_facets(&a, pts),
+                sorted_facets(&b, pts),
+                "seed {seed}"
+            );
         }
     }
 }
