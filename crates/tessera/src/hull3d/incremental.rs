@@ -35,11 +35,10 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     drop(b);
     // Stage 2, on a copy of the candidates relabelled along a Morton curve: the conflict
     // lists then hold points that are close in memory as well as in space.
-    let (mut faces, mut neighbors) = build_local(points, cand)?;
+    let (mut faces, mut neighbors, mut bad) = build_local(points, cand)?;
     let mut dup_candidates = near;
     // One rebuild suffices (see below); the bound only guards the invariant.
     for _ in 0..3 {
-        let bad = non_extreme_vertices(points, &faces, &neighbors, points.len());
         if bad.is_empty() {
             break;
         }
@@ -53,7 +52,7 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
         keep.sort_unstable();
         keep.dedup();
         keep.retain(|&v| !is_bad[v as usize]);
-        (faces, neighbors) = build_local(points, keep)?;
+        (faces, neighbors, bad) = build_local(points, keep)?;
         dup_candidates.clear();
         dup_candidates.extend_from_slice(&all);
     }
@@ -68,11 +67,19 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
         }
         v
     };
+    // Only a point that is not itself a vertex can be a smaller copy of one.
+    let mut is_vertex = vec![false; points.len()];
+    for &v in &vertices {
+        is_vertex[v as usize] = true;
+    }
     smallest_duplicates(
         points,
         &mut faces,
         &mut vertices,
-        dup_candidates.iter().copied(),
+        dup_candidates
+            .iter()
+            .copied()
+            .filter(|&q| !is_vertex[q as usize]),
     );
     Ok(Hull3 {
         faces,
@@ -81,22 +88,28 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     })
 }
 
-/// The hull of `ids` (in the caller's numbering), built on a Morton-ordered copy.
+/// The hull of `ids` (in the caller's numbering), built on a Morton-ordered copy; also
+/// returns its non-extreme vertices (checked on the copy, where memory access is local).
 #[allow(clippy::type_complexity)]
 fn build_local(
     points: &[Point3],
     mut ids: Vec<u32>,
-) -> Result<(Vec<[u32; 3]>, Vec<[u32; 3]>), Error> {
+) -> Result<(Vec<[u32; 3]>, Vec<[u32; 3]>, Vec<u32>), Error> {
     morton_sort(points, &mut ids);
     let local: Vec<Point3> = ids.iter().map(|&i| points[i as usize]).collect();
     let mut b = Builder::new(&local);
     let lids: Vec<u32> = (0..local.len() as u32).collect();
     b.run(&lids)?;
     let (mut faces, neighbors) = b.output();
+    drop(b);
+    let bad = non_extreme_vertices(&local, &faces, &neighbors, local.len())
+        .into_iter()
+        .map(|v| ids[v as usize])
+        .collect();
     for f in faces.iter_mut() {
         *f = f.map(|v| ids[v as usize]);
     }
-    Ok((faces, neighbors))
+    Ok((faces, neighbors, bad))
 }
 
 /// Sorts point ids along a Morton (Z-order) curve of their bounding box. The keys are rounded
