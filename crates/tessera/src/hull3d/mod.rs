@@ -506,7 +506,8 @@ pub(crate) fn non_extreme_vertices(
 }
 
 /// Replaces every vertex by the smallest index with the same coordinates among `candidates`
-/// (the points that could equal a hull vertex), then sorts the vertex list.
+/// (the non-vertex points that could equal a hull vertex), then sorts the vertex list. The
+/// hash map is built over the smaller of the two sets.
 pub(crate) fn smallest_duplicates(
     points: &[Point3],
     faces: &mut [[u32; 3]],
@@ -515,21 +516,37 @@ pub(crate) fn smallest_duplicates(
 ) {
     use std::collections::HashMap;
     let key = |p: Point3| p.map(|c| (c + 0.0).to_bits());
-    let mut best: HashMap<[u64; 3], u32> = vertices
-        .iter()
-        .map(|&v| (key(points[v as usize]), v))
-        .collect();
-    let mut changed = false;
-    for q in candidates {
-        if let Some(b) = best.get_mut(&key(points[q as usize])) {
-            if q < *b {
-                *b = q;
-                changed = true;
+    let candidates: Vec<u32> = candidates.collect();
+    let mut replace: HashMap<u32, u32> = HashMap::new();
+    if candidates.len() < vertices.len() {
+        let mut smallest: HashMap<[u64; 3], u32> = HashMap::new();
+        for &q in &candidates {
+            let e = smallest.entry(key(points[q as usize])).or_insert(q);
+            *e = (*e).min(q);
+        }
+        if !smallest.is_empty() {
+            for &v in vertices.iter() {
+                if let Some(&q) = smallest.get(&key(points[v as usize])) {
+                    if q < v {
+                        replace.insert(v, q);
+                    }
+                }
             }
         }
+    } else {
+        let mut best: HashMap<[u64; 3], (u32, u32)> = vertices
+            .iter()
+            .map(|&v| (key(points[v as usize]), (v, v)))
+            .collect();
+        for &q in &candidates {
+            if let Some(b) = best.get_mut(&key(points[q as usize])) {
+                b.1 = b.1.min(q);
+            }
+        }
+        replace.extend(best.into_values().filter(|&(v, q)| q < v));
     }
-    if changed {
-        let remap = |v: u32| best[&key(points[v as usize])];
+    if !replace.is_empty() {
+        let remap = |v: u32| replace.get(&v).copied().unwrap_or(v);
         for f in faces.iter_mut() {
             *f = f.map(remap);
         }
