@@ -77,7 +77,23 @@ pub struct Hull3 {
 }
 
 /// Which 3D convex hull algorithm to run. Both return the same vertex set; their faces differ
-/// at most in how coplanar facets are triangulated.
+/// at most in how coplanar facets are triangulated, so compare [`Hull3::facets`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull3d::{convex_hull_with, Algorithm};
+/// assert_eq!(Algorithm::default(), Algorithm::Auto);
+/// let mut pts = vec![];
+/// for i in 0..27 {
+///     pts.push([(i % 3) as f64, ((i / 3) % 3) as f64, (i / 9) as f64]);
+/// }
+/// let a = convex_hull_with(&pts, Algorithm::Incremental)?;
+/// let b = convex_hull_with(&pts, Algorithm::DivideConquer)?;
+/// assert_eq!(a.vertices(), &[0, 2, 6, 8, 18, 20, 24, 26]);
+/// assert_eq!(a.vertices(), b.vertices());
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Algorithm {

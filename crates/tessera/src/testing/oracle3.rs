@@ -9,6 +9,14 @@ use crate::Point3;
 use std::collections::{BTreeSet, HashMap};
 
 /// The brute-force answer: extreme points and facets.
+///
+/// ```
+/// use tessera::testing::oracle3::{brute_force_hull3, OracleHull3};
+/// let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// let h: OracleHull3 = brute_force_hull3(&pts).unwrap();
+/// assert_eq!(h.vertices, vec![0, 1, 2, 3]);
+/// assert_eq!(h.facets, vec![vec![0, 1, 2], vec![0, 1, 3], vec![0, 2, 3], vec![1, 2, 3]]);
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct OracleHull3 {
     /// Extreme points (smallest index among duplicates), ascending.
