@@ -118,87 +118,83 @@ fn extreme_vertices(p: &[Point3], dc: &Dc, faces: &[u32]) -> Vec<u32> {
 }
 
 /// Sign of the symbolically perturbed determinant `det [[p_r[c] for c in cols] + [1]]` over
-/// the rows `rows` (local ids = ranks): never zero.
+/// the rows `rows` (local ids = ranks; 3 or 4 rows, `cols` = `[0, 1]` or `[0, 1, 2]`): never
+/// zero.
+///
+/// Perturbation exponents: within the call, the rows sorted by rank descending get positions
+/// q = 0, 1, ...; entry (row, col) is moved by ε^(2^k) with k = 3q + (2 − col), so higher ranks
+/// move most and z more than x. The coefficient of the product of the ε's of a set S of
+/// entries (distinct rows and columns) is the determinant with those rows replaced by the unit
+/// vectors of their columns; its exponent is the bitmask of the k's, and smaller exponents
+/// dominate, so the bitmasks are tried in increasing order until a coefficient is non-zero.
+/// A full set of columns leaves `det [[1]] = 1`, which ends the search by mask 2^(3m) at most.
 fn sos_sign(p: &[Point3], rows: &[u32], cols: &[usize]) -> i8 {
     let s = minor_sign(p, rows, cols);
     if s != 0 {
         return s;
     }
-    // Perturbation exponents: rank order descending gets the biggest perturbations, and
-    // within a point z > y > x. The term of a set S of (row, col) pairs has the exponent
-    // sum of 2^k(row, col); smaller sums dominate, so terms are tried by increasing bitmask.
     let m = rows.len();
-    let mut by_rank: Vec<usize> = (0..m).collect();
-    by_rank.sort_unstable_by(|&i, &j| rows[j].cmp(&rows[i]));
-    let mut q = [0usize; 4];
-    for (pos, &i) in by_rank.iter().enumerate() {
-        q[i] = pos;
+    let mut row_at_q = [0usize; 4];
+    {
+        let mut order = [0usize, 1, 2, 3];
+        order[..m].sort_unstable_by(|&i, &j| rows[j].cmp(&rows[i]));
+        row_at_q[..m].copy_from_slice(&order[..m]);
     }
-    let kbit = |row: usize, col: usize| 1u32 << (3 * q[row] + (2 - col));
-    // All non-empty partial matchings rows -> cols (at most 72 for 4 x 3).
-    let mut terms: Vec<(u32, [u8; 4])> = Vec::new();
-    let mut assign = [u8::MAX; 4];
-    #[allow(clippy::too_many_arguments)]
-    fn rec(
-        row: usize,
-        m: usize,
-        cols: &[usize],
-        used: u8,
-        assign: &mut [u8; 4],
-        key: u32,
-        kbit: &dyn Fn(usize, usize) -> u32,
-        terms: &mut Vec<(u32, [u8; 4])>,
-    ) {
-        if row == m {
-            if key != 0 {
-                terms.push((key, *assign));
+    let ncols = cols.len();
+    'keys: for key in 1u32..(1u32 << (3 * m)) {
+        // Decode the entries of S and check that they form a matching.
+        let mut unit_col = [u8::MAX; 4]; // per row position: the column replaced, if any
+        let mut used_cols = 0u8;
+        let mut bits = key;
+        while bits != 0 {
+            let k = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let (q, c) = (k / 3, 2 - k % 3);
+            if c >= ncols || used_cols & (1 << c) != 0 {
+                continue 'keys;
             }
-            return;
-        }
-        assign[row] = u8::MAX;
-        rec(row + 1, m, cols, used, assign, key, kbit, terms);
-        for (ci, &c) in cols.iter().enumerate() {
-            if used & (1 << ci) == 0 {
-                assign[row] = ci as u8;
-                rec(
-                    row + 1,
-                    m,
-                    cols,
-                    used | (1 << ci),
-                    assign,
-                    key | kbit(row, c),
-                    kbit,
-                    terms,
-                );
-                assign[row] = u8::MAX;
+            let row = row_at_q[q];
+            if unit_col[row] != u8::MAX {
+                continue 'keys;
             }
+            unit_col[row] = c as u8;
+            used_cols |= 1 << c;
         }
-    }
-    rec(0, m, cols, 0, &mut assign, 0, &kbit, &mut terms);
-    terms.sort_unstable_by_key(|t| t.0);
-    for (_, asg) in terms {
-        // Replace each matched row by the unit vector of its column and expand along it:
-        // a factor (-1)^(row position + column position) in the shrinking matrix.
-        let mut rws: Vec<(u32, u8)> = rows.iter().copied().zip(asg[..m].iter().copied()).collect();
-        let mut cls: Vec<usize> = (0..cols.len()).collect();
+        // Expand along each unit row: a factor (-1)^(row position + column position) in the
+        // shrinking matrix (the column of ones stays last and is never removed).
+        let mut rr = [0u32; 4];
+        let mut nr = 0;
+        let mut live_cols = [0usize, 1, 2];
+        let mut nc = ncols;
         let mut sign = 1i8;
-        while let Some(ri) = rws.iter().position(|r| r.1 != u8::MAX) {
-            let ci = rws[ri].1 as usize;
-            let cj = cls.iter().position(|&c| c == ci).unwrap_or(0);
-            if (ri + cj) % 2 == 1 {
+        let mut pos = 0;
+        for (row, &r) in rows.iter().enumerate() {
+            let c = unit_col[row];
+            if c == u8::MAX {
+                rr[nr] = r;
+                nr += 1;
+                pos += 1;
+                continue;
+            }
+            let cj = live_cols[..nc]
+                .iter()
+                .position(|&x| x == c as usize)
+                .unwrap_or(0);
+            if (pos + cj) % 2 == 1 {
                 sign = -sign;
             }
-            rws.remove(ri);
-            cls.remove(cj);
+            live_cols.copy_within(cj + 1..nc, cj);
+            nc -= 1;
         }
-        let rr: Vec<u32> = rws.iter().map(|r| r.0).collect();
-        let cc: Vec<usize> = cls.iter().map(|&c| cols[c]).collect();
-        let s = minor_sign(p, &rr, &cc);
+        let mut cc = [0usize; 3];
+        for (slot, &c) in cc.iter_mut().zip(&live_cols[..nc]) {
+            *slot = cols[c];
+        }
+        let s = minor_sign(p, &rr[..nr], &cc[..nc]);
         if s != 0 {
             return sign * s;
         }
     }
-    // The full matching leaves det [[1]] = 1, so the loop always returns.
     1
 }
 

@@ -386,8 +386,25 @@ fn pcl_bunny() {
 #[test]
 #[ignore]
 fn timings() {
-    for &n in &[100_000usize, 1_000_000] {
-        for (name, pts) in [("cube", gen3::cube(n, 1)), ("sphere", gen3::sphere(n, 1))] {
+    let sizes: [(usize, fn(usize) -> Vec<Point3>); 5] = [
+        (100_000, |n| gen3::cube(n, 1)),
+        (100_000, |n| gen3::sphere(n, 1)),
+        (1_000_000, |n| gen3::cube(n, 1)),
+        (1_000_000, |n| gen3::sphere(n, 1)),
+        (103_823, |_| gen3::cubic_grid(47)),
+    ];
+    let names = ["cube", "sphere", "cube", "sphere", "grid47"];
+    let extra = [
+        ("face", gen3::many_on_face(100_000, 1)),
+        ("snap64", gen3::snapped_sphere(100_000, 64, 1)),
+    ];
+    let all = sizes
+        .iter()
+        .zip(names)
+        .map(|(&(n, g), name)| (n, name, g(n)))
+        .chain(extra.into_iter().map(|(name, p)| (p.len(), name, p)));
+    for (n, name, pts) in all {
+        {
             for algo in ALGOS {
                 // HULL3D_TIMINGS=sphere,Incremental runs only the matching lines.
                 let label = format!("{name},{algo:?},{n}");
