@@ -48,7 +48,7 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     for pass in 0..3 {
         let faces = dc.hull_of(&subset)?;
         let extreme = extreme_vertices(&local, &dc, &faces);
-        if extreme.len() == count_vertices(&dc, &faces) || pass == 2 {
+        if extreme.len() == count_vertices(&dc, &faces) {
             let (mut out, neighbors) = dc.compact(&faces);
             for f in out.iter_mut() {
                 *f = f.map(|v| ids[v as usize]);
@@ -62,6 +62,9 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
             });
         }
         // The extreme points of a set in convex position keep the same hull: rebuild on them.
+        if pass == 2 {
+            break;
+        }
         subset = extreme;
         dc = Dc::new(&local);
     }

@@ -56,6 +56,11 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
         dup_candidates.clear();
         dup_candidates.extend_from_slice(&all);
     }
+    if !bad.is_empty() {
+        return Err(Error::Degenerate {
+            what: "internal error: the incremental hull kept a non-extreme vertex",
+        });
+    }
     let mut vertices: Vec<u32> = {
         let mut seen = vec![false; points.len()];
         let mut v = Vec::new();

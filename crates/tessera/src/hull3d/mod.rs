@@ -100,8 +100,10 @@ pub enum Algorithm {
     /// Randomized incremental construction with conflict lists and a throw-away filter,
     /// O(n log n) expected.
     Incremental,
-    /// Divide and conquer, merging by gift-wrapping a band of supporting triangles,
-    /// O(n log n) for points in general position.
+    /// Divide and conquer (Preparata–Hong), merging by gift-wrapping a band of supporting
+    /// triangles; exact on degenerate input through symbolic perturbation. O(n log n) on
+    /// typical inputs (a merge step scans the neighbours of the bridge ends, so high-degree
+    /// vertices make it slower; quadratic in the worst case).
     DivideConquer,
     /// The fastest for the input (currently [`Algorithm::Incremental`]).
     #[default]
