@@ -386,7 +386,8 @@ fn pcl_bunny() {
 #[test]
 #[ignore]
 fn timings() {
-    let sizes: [(usize, fn(usize) -> Vec<Point3>); 5] = [
+    type Gen = fn(usize) -> Vec<Point3>;
+    let sizes: [(usize, Gen); 5] = [
         (100_000, |n| gen3::cube(n, 1)),
         (100_000, |n| gen3::sphere(n, 1)),
         (1_000_000, |n| gen3::cube(n, 1)),
