@@ -504,10 +504,11 @@ impl<'a> Builder<'a> {
         self.pl[p as usize].face = DONE;
         for i in 0..self.heads.len() {
             let mut q = self.heads[i];
+            let mut start = 0;
             while q != NONE {
                 let nx = self.pl[q as usize].next;
                 if q != p {
-                    self.assign(q);
+                    self.assign(q, &mut start);
                 }
                 q = nx;
             }
@@ -515,10 +516,19 @@ impl<'a> Builder<'a> {
     }
 
     #[inline]
-    fn assign(&mut self, q: u32) {
-        for i in 0..self.newf.len() {
-            let n = self.newf[i];
+    /// Puts q in the conflict list of the first new face it sees, trying first the face that
+    /// took the previous point of the same old list (neighbours in a list are close in space).
+    fn assign(&mut self, q: u32, start: &mut usize) {
+        let len = self.newf.len();
+        for i in 0..len {
+            let at = if *start + i < len {
+                *start + i
+            } else {
+                *start + i - len
+            };
+            let n = self.newf[at];
             if self.above(n, q) {
+                *start = at;
                 self.pl[q as usize].face = n;
                 self.pl[q as usize].next = self.faces[n as usize].head;
                 self.faces[n as usize].head = q;
