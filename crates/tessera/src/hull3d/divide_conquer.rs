@@ -81,10 +81,17 @@ fn lex(a: Point3, b: Point3) -> Ordering {
 }
 
 fn count_vertices(dc: &Dc, faces: &[u32]) -> usize {
-    let mut v: Vec<u32> = faces.iter().flat_map(|&f| dc.fv[f as usize]).collect();
-    v.sort_unstable();
-    v.dedup();
-    v.len()
+    let mut seen = vec![false; dc.p.len()];
+    let mut count = 0;
+    for &f in faces {
+        for v in dc.fv[f as usize] {
+            if !seen[v as usize] {
+                seen[v as usize] = true;
+                count += 1;
+            }
+        }
+    }
+    count
 }
 
 /// The vertices whose non-degenerate incident faces span at least three distinct planes
@@ -322,7 +329,6 @@ impl<'a> Dc<'a> {
                 }
             }
         }
-        out.sort_unstable();
         Ok(out)
     }
 
@@ -540,18 +546,24 @@ impl<'a> Dc<'a> {
         // 4. Band faces, linked to each other and to the kept faces. A side edge whose
         //    reverse is also a side edge lost both of its old faces: the band runs along it
         //    on both sides (a hull vertex chain with no kept face of its half).
+        //    Such an edge shows as a kept twin that is itself hidden (checked before the
+        //    slots are reused); the map is only built when one occurs.
+        let twin_hidden = side.iter().any(|&(_, h)| self.mark[(h / 3) as usize] == st);
+        let side_at: std::collections::HashMap<(u32, u32), (usize, usize)> = if twin_hidden {
+            band.iter()
+                .enumerate()
+                .map(|(i, &[b, a, c])| {
+                    if in_a(c) {
+                        ((a, c), (i, 1))
+                    } else {
+                        ((c, b), (i, 2))
+                    }
+                })
+                .collect()
+        } else {
+            std::collections::HashMap::new()
+        };
         let ids: Vec<u32> = band.iter().map(|&f| self.alloc(f)).collect();
-        let side_at: std::collections::HashMap<(u32, u32), (usize, usize)> = band
-            .iter()
-            .enumerate()
-            .map(|(i, &[b, a, c])| {
-                if in_a(c) {
-                    ((a, c), (i, 1))
-                } else {
-                    ((c, b), (i, 2))
-                }
-            })
-            .collect();
         let nb = band.len();
         for i in 0..nb {
             let n = ids[i];
