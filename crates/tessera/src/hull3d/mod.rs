@@ -56,6 +56,14 @@ use crate::{input, Error, Point3};
 /// "No face / no point" in the compact index arrays.
 pub(crate) const NONE: u32 = u32::MAX;
 
+/// The largest input the 3D hulls accept (half-edge ids of 2n faces stay below `u32::MAX`);
+/// larger inputs are [`Error::TooManyPoints`].
+///
+/// ```
+/// assert!(tessera::hull3d::MAX_POINTS > 500_000_000);
+/// ```
+pub const MAX_POINTS: usize = (u32::MAX / 8) as usize;
+
 /// A 3D convex hull: triangles wound counter-clockwise seen from outside, their adjacency and
 /// the hull vertices.
 ///
@@ -342,7 +350,8 @@ fn third_vertex(g: [u32; 3], f: &[u32; 3]) -> u32 {
 /// Expected O(n log n). See the [module docs](self) for orientation and degenerate behaviour.
 ///
 /// # Errors
-/// [`Error::NonFinite`] / [`Error::TooManyPoints`] from [`input::check_points`];
+/// [`Error::NonFinite`] from [`input::check_points`]; [`Error::TooManyPoints`] past
+/// [`MAX_POINTS`];
 /// [`Error::TooFewPoints`] for fewer than 4 points; [`Error::Degenerate`] when all points are
 /// equal, collinear or coplanar (the hull is flat).
 ///
@@ -379,6 +388,12 @@ pub fn convex_hull(points: &[Point3]) -> Result<Hull3, Error> {
 /// ```
 pub fn convex_hull_with(points: &[Point3], algorithm: Algorithm) -> Result<Hull3, Error> {
     input::check_points(points)?;
+    // Half-edge ids 3f + k of up to 2n faces must fit in u32 below the NONE sentinel.
+    if points.len() > MAX_POINTS {
+        return Err(Error::TooManyPoints {
+            count: points.len(),
+        });
+    }
     if points.len() < 4 {
         return Err(Error::TooFewPoints {
             needed: 4,
