@@ -201,6 +201,13 @@ fn extreme_scales() {
         let pts = gen3::scaled(&gen3::cube(300, seed), 1e-300);
         let h = convex_hull(&pts).unwrap();
         validate_hull3(&pts, &h).unwrap();
+        // Mixed magnitudes in one set: every product of coordinates under- or overflows.
+        let mut rng = tessera::testing::rng::Rng::new(seed);
+        let mags = [0.0, 1e-300, -1e-300, 3e-300, 1e300, -1e300, 2e300, 1.0];
+        let mixed: Vec<Point3> = (0..14)
+            .map(|_| [0, 1, 2].map(|_| mags[rng.below(mags.len() as u64) as usize]))
+            .collect();
+        check_against_oracle(&mixed).unwrap_or_else(|e| panic!("mixed seed {seed}: {e}"));
     }
 }
 
