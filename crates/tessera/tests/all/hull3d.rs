@@ -122,6 +122,23 @@ fn early_vertex_in_middle_of_later_edge() {
     }
 }
 
+/// Found by `prop_random_reals` while the divide-and-conquer merge was being written: the
+/// band ran along both sides of a hull edge whose two old faces were both hidden.
+#[test]
+fn regression_dc_band_on_both_sides_of_an_edge() {
+    let pts: Vec<Point3> = vec![
+        [0.0, -0.6795693944265101, 0.18076712359689406],
+        [0.0, 0.596247951705444, 0.0],
+        [0.6141437714529058, 0.0, 0.0],
+        [0.5020751309487071, 0.0, 0.0],
+        [0.0, 0.0, 0.1313998282285247],
+        [0.5122893447467275, -0.6521302609097599, 0.7236992190204816],
+        [0.0, 0.0, 0.9344606859865365],
+        [-0.6106834874750178, 0.0, 0.3639800624784766],
+    ];
+    check_against_oracle(&pts).unwrap();
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
     #[test]
