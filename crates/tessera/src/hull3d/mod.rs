@@ -56,6 +56,14 @@ use crate::{input, Error, Point3};
 /// "No face / no point" in the compact index arrays.
 pub(crate) const NONE: u32 = u32::MAX;
 
+/// The largest input the 3D hulls accept (half-edge ids of 2n faces stay below `u32::MAX`);
+/// larger inputs are [`Error::TooManyPoints`].
+///
+/// ```
+/// assert!(tessera::hull3d::MAX_POINTS > 500_000_000);
+/// ```
+pub const MAX_POINTS: usize = (u32::MAX / 8) as usize;
+
 /// A 3D convex hull: triangles wound counter-clockwise seen from outside, their adjacency and
 /// the hull vertices.
 ///
@@ -77,15 +85,33 @@ pub struct Hull3 {
 }
 
 /// Which 3D convex hull algorithm to run. Both return the same vertex set; their faces differ
-/// at most in how coplanar facets are triangulated.
+/// at most in how coplanar facets are triangulated, so compare [`Hull3::facets`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull3d::{convex_hull_with, Algorithm};
+/// assert_eq!(Algorithm::default(), Algorithm::Auto);
+/// let mut pts = vec![];
+/// for i in 0..27 {
+///     pts.push([(i % 3) as f64, ((i / 3) % 3) as f64, (i / 9) as f64]);
+/// }
+/// let a = convex_hull_with(&pts, Algorithm::Incremental)?;
+/// let b = convex_hull_with(&pts, Algorithm::DivideConquer)?;
+/// assert_eq!(a.vertices(), &[0, 2, 6, 8, 18, 20, 24, 26]);
+/// assert_eq!(a.vertices(), b.vertices());
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Algorithm {
     /// Randomized incremental construction with conflict lists and a throw-away filter,
     /// O(n log n) expected.
     Incremental,
-    /// Divide and conquer, merging by gift-wrapping a band of supporting triangles,
-    /// O(n log n) for points in general position.
+    /// Divide and conquer (Preparata–Hong), merging by gift-wrapping a band of supporting
+    /// triangles; exact on degenerate input through symbolic perturbation. O(n log n) on
+    /// typical inputs (a merge step scans the neighbours of the bridge ends, so high-degree
+    /// vertices make it slower; quadratic in the worst case).
     DivideConquer,
     /// The fastest for the input (currently [`Algorithm::Incremental`]).
     #[default]
@@ -324,7 +350,8 @@ fn third_vertex(g: [u32; 3], f: &[u32; 3]) -> u32 {
 /// Expected O(n log n). See the [module docs](self) for orientation and degenerate behaviour.
 ///
 /// # Errors
-/// [`Error::NonFinite`] / [`Error::TooManyPoints`] from [`input::check_points`];
+/// [`Error::NonFinite`] from [`input::check_points`]; [`Error::TooManyPoints`] past
+/// [`MAX_POINTS`];
 /// [`Error::TooFewPoints`] for fewer than 4 points; [`Error::Degenerate`] when all points are
 /// equal, collinear or coplanar (the hull is flat).
 ///
@@ -361,6 +388,12 @@ pub fn convex_hull(points: &[Point3]) -> Result<Hull3, Error> {
 /// ```
 pub fn convex_hull_with(points: &[Point3], algorithm: Algorithm) -> Result<Hull3, Error> {
     input::check_points(points)?;
+    // Half-edge ids 3f + k of up to 2n faces must fit in u32 below the NONE sentinel.
+    if points.len() > MAX_POINTS {
+        return Err(Error::TooManyPoints {
+            count: points.len(),
+        });
+    }
     if points.len() < 4 {
         return Err(Error::TooFewPoints {
             needed: 4,
@@ -506,7 +539,8 @@ pub(crate) fn non_extreme_vertices(
 }
 
 /// Replaces every vertex by the smallest index with the same coordinates among `candidates`
-/// (the points that could equal a hull vertex), then sorts the vertex list.
+/// (the non-vertex points that could equal a hull vertex), then sorts the vertex list. The
+/// hash map is built over the smaller of the two sets.
 pub(crate) fn smallest_duplicates(
     points: &[Point3],
     faces: &mut [[u32; 3]],
@@ -515,21 +549,37 @@ pub(crate) fn smallest_duplicates(
 ) {
     use std::collections::HashMap;
     let key = |p: Point3| p.map(|c| (c + 0.0).to_bits());
-    let mut best: HashMap<[u64; 3], u32> = vertices
-        .iter()
-        .map(|&v| (key(points[v as usize]), v))
-        .collect();
-    let mut changed = false;
-    for q in candidates {
-        if let Some(b) = best.get_mut(&key(points[q as usize])) {
-            if q < *b {
-                *b = q;
-                changed = true;
+    let candidates: Vec<u32> = candidates.collect();
+    let mut replace: HashMap<u32, u32> = HashMap::new();
+    if candidates.len() < vertices.len() {
+        let mut smallest: HashMap<[u64; 3], u32> = HashMap::new();
+        for &q in &candidates {
+            let e = smallest.entry(key(points[q as usize])).or_insert(q);
+            *e = (*e).min(q);
+        }
+        if !smallest.is_empty() {
+            for &v in vertices.iter() {
+                if let Some(&q) = smallest.get(&key(points[v as usize])) {
+                    if q < v {
+                        replace.insert(v, q);
+                    }
+                }
             }
         }
+    } else {
+        let mut best: HashMap<[u64; 3], (u32, u32)> = vertices
+            .iter()
+            .map(|&v| (key(points[v as usize]), (v, v)))
+            .collect();
+        for &q in &candidates {
+            if let Some(b) = best.get_mut(&key(points[q as usize])) {
+                b.1 = b.1.min(q);
+            }
+        }
+        replace.extend(best.into_values().filter(|&(v, q)| q < v));
     }
-    if changed {
-        let remap = |v: u32| best[&key(points[v as usize])];
+    if !replace.is_empty() {
+        let remap = |v: u32| replace.get(&v).copied().unwrap_or(v);
         for f in faces.iter_mut() {
             *f = f.map(remap);
         }

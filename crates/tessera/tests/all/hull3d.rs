@@ -71,6 +71,22 @@ fn families(seed: u64) -> Vec<Vec<Point3>> {
     ]
 }
 
+/// Exactly cospherical integer points: every point is a vertex, many facets are polygons.
+#[test]
+fn lattice_spheres() {
+    for r2 in [3, 9, 11, 25, 50, 75, 101] {
+        let pts = gen3::lattice_sphere(r2, r2 as u64);
+        if pts.len() <= 40 {
+            check_against_oracle(&pts).unwrap();
+        }
+        for algo in ALGOS {
+            let h = convex_hull_with(&pts, algo).unwrap();
+            validate_hull3(&pts, &h).unwrap();
+            assert_eq!(h.vertices().len(), pts.len(), "r2 = {r2}");
+        }
+    }
+}
+
 #[test]
 fn oracle_random_and_degenerate_families() {
     for seed in 0..300 {
@@ -106,6 +122,23 @@ fn early_vertex_in_middle_of_later_edge() {
     }
 }
 
+/// Found by `prop_random_reals` while the divide-and-conquer merge was being written: the
+/// band ran along both sides of a hull edge whose two old faces were both hidden.
+#[test]
+fn regression_dc_band_on_both_sides_of_an_edge() {
+    let pts: Vec<Point3> = vec![
+        [0.0, -0.6795693944265101, 0.18076712359689406],
+        [0.0, 0.596247951705444, 0.0],
+        [0.6141437714529058, 0.0, 0.0],
+        [0.5020751309487071, 0.0, 0.0],
+        [0.0, 0.0, 0.1313998282285247],
+        [0.5122893447467275, -0.6521302609097599, 0.7236992190204816],
+        [0.0, 0.0, 0.9344606859865365],
+        [-0.6106834874750178, 0.0, 0.3639800624784766],
+    ];
+    check_against_oracle(&pts).unwrap();
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
     #[test]
@@ -133,6 +166,17 @@ fn larger_families_validate_and_agree() {
         ("many_on_face", gen3::many_on_face(2000, 5)),
         ("duplicates", gen3::duplicates(500, 6)),
         ("snapped_sphere", gen3::snapped_sphere(2000, 8, 7)),
+        (
+            "lattice_sphere",
+            gen3::lattice_sphere(2 * 3 * 5 * 7 * 11, 3),
+        ),
+        ("grid20", gen3::cubic_grid(20)),
+        ("grid_with_dups", {
+            let mut g = gen3::cubic_grid(7);
+            g.extend(gen3::cubic_grid(7));
+            g.reverse();
+            g
+        }),
         ("tiny", gen3::scaled(&gen3::cube(500, 8), 1e-90)),
         ("huge", gen3::scaled(&gen3::sphere(500, 9), 1e90)),
     ];
@@ -151,12 +195,17 @@ fn larger_families_validate_and_agree() {
     assert_eq!(h.volume(&g), 1000.0);
 }
 
-/// Coordinates near 1e-300 and 1e300, where products under- and overflow. Ignored until the
-/// predicates branch (fully exact orient3d) is merged: the preliminary `robust`-based orient3d
-/// calls tiny sets flat. Run: `cargo test --release -p tessera --test all hull3d::extreme_scales -- --ignored`
+/// Coordinates near 1e-300 and 1e300, where products under- and overflow. The preliminary
+/// (`robust`-based) orient3d calls a tiny tetrahedron flat; until the fully exact predicates
+/// are merged this test notices that and skips with a note.
 #[test]
-#[ignore]
 fn extreme_scales() {
+    use tessera::predicates::{orient3d, PlaneSide};
+    let t = 1e-300;
+    if orient3d([0.0; 3], [t, 0.0, 0.0], [0.0, t, 0.0], [0.0, 0.0, t]) == PlaneSide::On {
+        println!("note: orient3d is not exact at 1e-300 yet (preliminary predicates): skipped");
+        return;
+    }
     for seed in 0..50 {
         for s in [1e-300, 1e300, 1e-200] {
             let pts = gen3::scaled(&gen3::small_grid(12, 2, seed), s);
@@ -169,6 +218,13 @@ fn extreme_scales() {
         let pts = gen3::scaled(&gen3::cube(300, seed), 1e-300);
         let h = convex_hull(&pts).unwrap();
         validate_hull3(&pts, &h).unwrap();
+        // Mixed magnitudes in one set: every product of coordinates under- or overflows.
+        let mut rng = tessera::testing::rng::Rng::new(seed);
+        let mags = [0.0, 1e-300, -1e-300, 3e-300, 1e300, -1e300, 2e300, 1.0];
+        let mixed: Vec<Point3> = (0..14)
+            .map(|_| [0, 1, 2].map(|_| mags[rng.below(mags.len() as u64) as usize]))
+            .collect();
+        check_against_oracle(&mixed).unwrap_or_else(|e| panic!("mixed seed {seed}: {e}"));
     }
 }
 
@@ -355,22 +411,122 @@ fn pcl_bunny() {
 
 /// Timings of both algorithms on 10^5 / 10^6 cube and sphere points. Run by hand:
 /// `cargo test --release -p tessera --test all hull3d::timings -- --ignored --nocapture`
+/// (`HULL3D_TIMINGS=sphere,Incremental,1000000` selects lines by substrings).
 #[test]
 #[ignore]
 fn timings() {
-    for &n in &[100_000usize, 1_000_000] {
-        for (name, pts) in [("cube", gen3::cube(n, 1)), ("sphere", gen3::sphere(n, 1))] {
+    type Gen = fn(usize) -> Vec<Point3>;
+    let sizes: [(usize, Gen); 5] = [
+        (100_000, |n| gen3::cube(n, 1)),
+        (100_000, |n| gen3::sphere(n, 1)),
+        (1_000_000, |n| gen3::cube(n, 1)),
+        (1_000_000, |n| gen3::sphere(n, 1)),
+        (103_823, |_| gen3::cubic_grid(47)),
+    ];
+    let names = ["cube", "sphere", "cube", "sphere", "grid47"];
+    let extra = [
+        ("face", gen3::many_on_face(100_000, 1)),
+        ("snap64", gen3::snapped_sphere(100_000, 64, 1)),
+    ];
+    let all = sizes
+        .iter()
+        .zip(names)
+        .map(|(&(n, g), name)| (n, name, g(n)))
+        .chain(extra.into_iter().map(|(name, p)| (p.len(), name, p)));
+    for (n, name, pts) in all {
+        {
             for algo in ALGOS {
+                // HULL3D_TIMINGS=sphere,Incremental runs only the matching lines.
+                let label = format!("{name},{algo:?},{n}");
+                if let Ok(only) = std::env::var("HULL3D_TIMINGS") {
+                    if !only.split(',').all(|w| label.contains(w)) {
+                        continue;
+                    }
+                }
+                let c = thread_cpu_seconds();
                 let t = std::time::Instant::now();
                 let h = convex_hull_with(&pts, algo).unwrap();
                 let dt = t.elapsed();
+                let dc = thread_cpu_seconds().zip(c).map(|(b, a)| b - a);
                 println!(
-                    "{name:6} n={n:8} {algo:?}: {:.3} s, {} vertices, {} faces",
+                    "{name:6} n={n:8} {algo:?}: wall {:.3} s, cpu {} s, {} vertices, {} faces",
                     dt.as_secs_f64(),
+                    dc.map_or("?".into(), |x| format!("{x:.2}")),
                     h.vertices().len(),
                     h.faces().len()
                 );
             }
+        }
+    }
+}
+
+/// Many small general-position sets through both algorithms and the validator (the oracle
+/// test above covers fewer sizes per family).
+#[test]
+fn small_general_position_sets_validate() {
+    for n in [4usize, 5, 6, 7, 8, 9, 12, 15, 16, 17, 31, 64] {
+        for seed in 0..40 {
+            for pts in [gen3::cube(n, seed), gen3::sphere(n, seed + 1000)] {
+                let a = convex_hull_with(&pts, Algorithm::Incremental).unwrap();
+                let b = convex_hull_with(&pts, Algorithm::DivideConquer).unwrap();
+                validate_hull3(&pts, &a).unwrap_or_else(|e| panic!("n={n} seed={seed}: {e}"));
+                validate_hull3(&pts, &b).unwrap_or_else(|e| panic!("n={n} seed={seed}: {e}"));
+                assert_eq!(a.vertices(), b.vertices(), "n={n} seed={seed}");
+            }
+        }
+    }
+}
+
+/// This thread's user + system CPU time from /proc (Linux), so that timings on a shared
+/// machine are not inflated by other processes; `None` elsewhere. Clock ticks of 1/100 s.
+fn thread_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
+/// The oracle comparison on many more seeds (a few minutes in release). Run by hand:
+/// `cargo test --release -p tessera --test all hull3d::stress_oracle -- --ignored`
+#[test]
+#[ignore]
+fn stress_oracle() {
+    for seed in 300..6000 {
+        for pts in families(seed) {
+            if let Err(e) = check_against_oracle(&pts) {
+                panic!("seed {seed}: {e}");
+            }
+        }
+    }
+}
+
+/// Medium-size degenerate sets (too big for the oracle) through both algorithms, the
+/// validator, and equality of vertex sets and facets. Run by hand:
+/// `cargo test --release -p tessera --test all hull3d::stress_medium -- --ignored`
+#[test]
+#[ignore]
+fn stress_medium() {
+    for seed in 0..400 {
+        let n = 50 + (seed as usize * 37) % 400;
+        let sets = [
+            gen3::small_grid(n, 3 + seed % 5, seed),
+            gen3::many_on_face(n, seed),
+            gen3::snapped_sphere(n, 3 + (seed % 6) as u32, seed),
+            gen3::duplicates(n, seed),
+            gen3::cube(n, seed),
+        ];
+        for pts in &sets {
+            let a = convex_hull_with(pts, Algorithm::Incremental).unwrap();
+            let b = convex_hull_with(pts, Algorithm::DivideConquer).unwrap();
+            validate_hull3(pts, &a).unwrap_or_else(|e| panic!("seed {seed} inc: {e}"));
+            validate_hull3(pts, &b).unwrap_or_else(|e| panic!("seed {seed} dc: {e}"));
+            assert_eq!(a.vertices(), b.vertices(), "seed {seed}");
+            assert_eq!(
+                sorted_facets(&a, pts),
+                sorted_facets(&b, pts),
+                "seed {seed}"
+            );
         }
     }
 }
