@@ -25,14 +25,21 @@
 #![deny(rustdoc::broken_intra_doc_links)]
 #![warn(missing_docs)]
 
+pub mod delaunay;
 mod error;
+pub mod flip;
 pub mod hull;
 pub mod hull3d;
 pub mod input;
 pub mod point;
 pub mod predicates;
+pub mod quality;
 #[cfg(feature = "testing")]
 pub mod testing;
+pub mod triangulate;
+pub mod triangulation;
+pub mod validate;
 
 pub use error::Error;
 pub use point::{Point2, Point3};
+pub use triangulation::Triangulation;

@@ -2,8 +2,18 @@
 //! never for combinatorial decisions).
 
 /// A 2D point `[x, y]`.
+///
+/// ```
+/// let p: tessera::Point2 = [1.0, 2.0];
+/// assert_eq!(p[1], 2.0);
+/// ```
 pub type Point2 = [f64; 2];
 /// A 3D point `[x, y, z]`.
+///
+/// ```
+/// let p: tessera::Point3 = [1.0, 2.0, 3.0];
+/// assert_eq!(p[2], 3.0);
+/// ```
 pub type Point3 = [f64; 3];
 
 /// Axis-aligned bounding box `[[xmin, ymin], [xmax, ymax]]` of 2D points, `None` when empty.

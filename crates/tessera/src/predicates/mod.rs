@@ -82,6 +82,11 @@ use exact::{to_circle, to_orientation, to_plane, to_sphere};
 use window::Window;
 
 /// Orientation of three 2D points.
+///
+/// ```
+/// use tessera::predicates::{orient2d, Orientation};
+/// assert_eq!(orient2d([0.0, 0.0], [0.0, 1.0], [1.0, 0.0]), Orientation::Cw);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Orientation {
     /// Counter-clockwise: a left turn (positive determinant).
@@ -93,6 +98,12 @@ pub enum Orientation {
 }
 
 /// Where a point lies relative to a circle through three counter-clockwise points.
+///
+/// ```
+/// use tessera::predicates::{incircle, CircleSide};
+/// let (a, b, c) = ([0.0, 0.0], [2.0, 0.0], [0.0, 2.0]);
+/// assert_eq!(incircle(a, b, c, [3.0, 3.0]), CircleSide::Outside);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CircleSide {
     /// Strictly inside (positive determinant).
@@ -104,6 +115,12 @@ pub enum CircleSide {
 }
 
 /// Where a point lies relative to the oriented plane through three points.
+///
+/// ```
+/// use tessera::predicates::{orient3d, PlaneSide};
+/// let (a, b, c) = ([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+/// assert_eq!(orient3d(a, b, c, [5.0, 5.0, 0.0]), PlaneSide::On);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PlaneSide {
     /// Positive determinant: a, b, c appear clockwise seen from d.
@@ -115,6 +132,13 @@ pub enum PlaneSide {
 }
 
 /// Where a point lies relative to a sphere through four positively oriented points.
+///
+/// ```
+/// use tessera::predicates::{insphere, SphereSide};
+/// let (a, b, c, d) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]);
+/// assert_eq!(insphere(a, b, c, d, [0.0, -1.0, 0.0]), SphereSide::On);
+/// assert_eq!(insphere(a, b, c, d, [0.0, 0.0, 5.0]), SphereSide::Outside);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SphereSide {
     /// Strictly inside (positive determinant).

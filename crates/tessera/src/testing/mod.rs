@@ -5,4 +5,5 @@ pub mod gen2;
 pub mod gen3;
 pub mod oracle2;
 pub mod oracle3;
+pub mod oracle_tri;
 pub mod rng;

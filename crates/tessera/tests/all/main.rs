@@ -1,6 +1,9 @@
 //! The library's one integration-test binary (link once, run everything).
 
+mod constructions;
+mod delaunay;
 mod hull;
 mod hull3d;
 mod input;
 mod predicates;
+mod triangulation;

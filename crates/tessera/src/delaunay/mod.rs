@@ -1,0 +1,1 @@
+//! The production Delaunay triangulation (being written, issue 3).

@@ -1,0 +1,1 @@
+//! Edge flips and Lawson's algorithm (being written, issue 3).

@@ -1,0 +1,1 @@
+//! Angles and mesh quality of triangulations (being written, issue 3).

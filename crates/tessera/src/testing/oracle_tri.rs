@@ -1,0 +1,1 @@
+//! Brute-force triangulation oracles (being written, issue 3).

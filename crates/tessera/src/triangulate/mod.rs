@@ -1,0 +1,1 @@
+//! The lecture's triangulation constructions (being written, issue 3).

@@ -1,0 +1,1 @@
+//! Exact validation of triangulations (being written, issue 3).
