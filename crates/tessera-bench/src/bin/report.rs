@@ -1,7 +1,7 @@
 //! Runs every benchmark suite in one process and writes `BENCHMARKS.md`.
 //!
 //! ```text
-//! cargo run --release -p tessera-bench --bin report -- [--quick] [--only hull2|hull3]
+//! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- [--quick] [--only hull2|hull3]
 //!     [--max-n N] [--limit SECONDS] [--out FILE]
 //! ```
 //!

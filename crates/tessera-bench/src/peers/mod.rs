@@ -99,7 +99,7 @@ pub const PEER_CRATES: &[(&str, &str, &str)] = &[
 /// assert!(tessera_bench::peers::locked_version("no-such-crate").is_none());
 /// ```
 pub fn locked_version(krate: &str) -> Option<&'static str> {
-    const LOCK: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../Cargo.lock"));
+    const LOCK: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.lock"));
     let needle = format!("name = \"{krate}\"\n");
     let at = LOCK.find(&needle)? + needle.len();
     let line = LOCK[at..].lines().next()?;

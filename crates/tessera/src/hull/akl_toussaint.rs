@@ -50,7 +50,13 @@ pub(crate) fn auto(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, 
         common::sort_dedup_xy(points, &mut idx);
         return Ok(common::monotone_chain(points, &idx, keep_collinear));
     }
-    let size = (n / 512).clamp(1 << 12, 1 << 15);
+    // About n/16 sample points for mid sizes (the sample's sort must stay cheap next to the
+    // filter pass), n/512 within [2^12, 2^15] for large ones.
+    let size = if n < 1 << 16 {
+        (n / 16).max(64)
+    } else {
+        (n / 512).clamp(1 << 12, 1 << 15)
+    };
     let step = n / size;
     let sample: Vec<Point2> = (0..size).map(|k| points[k * step]).collect();
     if !sample.iter().all(|&p| finite(p)) {
@@ -79,7 +85,7 @@ fn finite(p: Point2) -> bool {
 }
 
 /// Inputs smaller than this are sorted whole.
-const SMALL: usize = 1 << 15;
+const SMALL: usize = 1 << 10;
 
 /// The extreme points in the eight directions, in counter-clockwise order, without
 /// consecutive repeats.
