@@ -1,1 +1,238 @@
-//! Angles and mesh quality of triangulations (being written, issue 3).
+//! Angles and mesh quality of triangulations.
+//!
+//! Everything here is a *construction* (ordinary floating point, not exact): angles come
+//! from `atan2(|cross|, dot)` of the edge vectors, which is accurate to a few ulps even for
+//! needle triangles, and each triangle is first translated to its first vertex and scaled by
+//! a power of two to unit size, so 1e-300 and 1e300 coordinates give the same values as
+//! unit-scale ones. Triangles naming points outside the slice are skipped.
+
+use std::cmp::Ordering;
+
+use crate::triangulation::Triangulation;
+use crate::Point2;
+
+/// The triangle's vertices translated to the first and scaled by a power of two (exact) so
+/// the largest coordinate difference is in [1, 2): no overflow or underflow in the products.
+fn normalized(points: &[Point2], t: [u32; 3]) -> Option<[Point2; 3]> {
+    let [a, b, c] = [
+        *points.get(t[0] as usize)?,
+        *points.get(t[1] as usize)?,
+        *points.get(t[2] as usize)?,
+    ];
+    let d = [[b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]];
+    let m = d
+        .iter()
+        .flat_map(|v| v.iter())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(m > 0.0 && m.is_finite()) {
+        return Some([[0.0; 2], d[0], d[1]]);
+    }
+    // 2^-e with e the exponent of m; two steps so neither factor overflows.
+    let e = m.log2().floor() as i32;
+    let half = 2f64.powi(-(e / 2));
+    let rest = 2f64.powi(-(e - e / 2));
+    let s = |v: Point2| [v[0] * half * rest, v[1] * half * rest];
+    Some([[0.0; 2], s(d[0]), s(d[1])])
+}
+
+/// The three interior angles (radians) at the vertices `[a, b, c]` of a normalized triangle.
+fn triangle_angles([a, b, c]: [Point2; 3]) -> [f64; 3] {
+    let ang = |o: Point2, p: Point2, q: Point2| {
+        let (u, v) = ([p[0] - o[0], p[1] - o[1]], [q[0] - o[0], q[1] - o[1]]);
+        let cross = u[0] * v[1] - u[1] * v[0];
+        let dot = u[0] * v[0] + u[1] * v[1];
+        cross.abs().atan2(dot)
+    };
+    [ang(a, b, c), ang(b, c, a), ang(c, a, b)]
+}
+
+/// The angle sequence of `tri`: all 3t interior angles in radians, sorted ascending (the
+/// lecture's A(T)). O(t log t).
+///
+/// ```
+/// use tessera::triangulation::{Triangulation, NONE};
+/// use tessera::quality::angles;
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// let a = angles(&pts, &t);
+/// assert!((a[0] - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+/// assert!((a[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+/// ```
+pub fn angles(points: &[Point2], tri: &Triangulation) -> Vec<f64> {
+    let mut out: Vec<f64> = tri
+        .triangles()
+        .iter()
+        .filter_map(|&t| normalized(points, t))
+        .flat_map(triangle_angles)
+        .collect();
+    out.sort_unstable_by(f64::total_cmp);
+    out
+}
+
+/// Compares two angle sequences lexicographically (smallest angles first): `Greater` means
+/// `a` is *fatter* than `b`. Among all triangulations of a point set the Delaunay
+/// triangulation has the lexicographically largest sequence (for points in general position).
+/// Floating point, so sequences equal in exact arithmetic may compare unequal in the last
+/// bits. A proper prefix is smaller. O(min(|a|, |b|)).
+///
+/// ```
+/// use tessera::quality::compare_angle_sequences;
+/// use std::cmp::Ordering;
+/// assert_eq!(compare_angle_sequences(&[0.5, 1.0, 1.6], &[0.4, 1.2, 1.5]), Ordering::Greater);
+/// assert_eq!(compare_angle_sequences(&[0.5, 1.0], &[0.5, 1.0]), Ordering::Equal);
+/// ```
+pub fn compare_angle_sequences(a: &[f64], b: &[f64]) -> Ordering {
+    for (x, y) in a.iter().zip(b) {
+        match x.total_cmp(y) {
+            Ordering::Equal => {}
+            o => return o,
+        }
+    }
+    a.len().cmp(&b.len())
+}
+
+/// The smallest interior angle (radians), `None` without triangles. O(t).
+///
+/// ```
+/// use tessera::triangulation::{Triangulation, NONE};
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// let m = tessera::quality::min_angle(&pts, &t).unwrap_or(0.0);
+/// assert!((m.to_degrees() - 45.0).abs() < 1e-12);
+/// ```
+pub fn min_angle(points: &[Point2], tri: &Triangulation) -> Option<f64> {
+    tri.triangles()
+        .iter()
+        .filter_map(|&t| normalized(points, t))
+        .flat_map(triangle_angles)
+        .min_by(f64::total_cmp)
+}
+
+/// The largest interior angle (radians), `None` without triangles. O(t).
+///
+/// ```
+/// use tessera::triangulation::{Triangulation, NONE};
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// let m = tessera::quality::max_angle(&pts, &t).unwrap_or(0.0);
+/// assert!((m.to_degrees() - 90.0).abs() < 1e-12);
+/// ```
+pub fn max_angle(points: &[Point2], tri: &Triangulation) -> Option<f64> {
+    tri.triangles()
+        .iter()
+        .filter_map(|&t| normalized(points, t))
+        .flat_map(triangle_angles)
+        .max_by(f64::total_cmp)
+}
+
+/// Aspect ratio of one normalized triangle: circumradius / (2 × inradius)
+/// = abc·s / (8K²) with side lengths a, b, c, semi-perimeter s and area K. 1 for an
+/// equilateral triangle, larger for worse shapes, infinite for a degenerate one.
+fn aspect([p, q, r]: [Point2; 3]) -> f64 {
+    let len = |u: Point2, v: Point2| (u[0] - v[0]).hypot(u[1] - v[1]);
+    let (a, b, c) = (len(q, r), len(r, p), len(p, q));
+    let s = 0.5 * (a + b + c);
+    let cross = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+    let k = 0.5 * cross.abs();
+    if k == 0.0 {
+        return f64::INFINITY;
+    }
+    a * b * c * s / (8.0 * k * k)
+}
+
+/// The aspect ratio of every triangle, in triangle order: circumradius / (2 × inradius), 1 for
+/// an equilateral triangle, growing without bound for slivers. O(t).
+///
+/// ```
+/// use tessera::triangulation::{Triangulation, NONE};
+/// let h = 3f64.sqrt() / 2.0;
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.5, h]];
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// let r = tessera::quality::aspect_ratios(&pts, &t);
+/// assert!((r[0] - 1.0).abs() < 1e-12);
+/// ```
+pub fn aspect_ratios(points: &[Point2], tri: &Triangulation) -> Vec<f64> {
+    tri.triangles()
+        .iter()
+        .filter_map(|&t| normalized(points, t))
+        .map(aspect)
+        .collect()
+}
+
+/// Summary statistics of a triangulation (see [`stats`]). Angles in degrees; the angle and
+/// aspect fields are `NaN` when there are no triangles.
+///
+/// ```
+/// use tessera::triangulation::{Triangulation, NONE};
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// let s = tessera::quality::stats(&pts, &t);
+/// assert_eq!((s.triangles, s.edges, s.hull), (1, 3, 3));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct Stats {
+    /// Number of input points (duplicates included).
+    pub points: usize,
+    /// Number of distinct points (input points minus dropped duplicates).
+    pub vertices: usize,
+    /// Number of dropped duplicates.
+    pub duplicates: usize,
+    /// Number of triangles.
+    pub triangles: usize,
+    /// Number of undirected edges.
+    pub edges: usize,
+    /// Number of hull (boundary) vertices, collinear ones included.
+    pub hull: usize,
+    /// Smallest interior angle, degrees.
+    pub min_angle_deg: f64,
+    /// Largest interior angle, degrees.
+    pub max_angle_deg: f64,
+    /// Mean aspect ratio (circumradius / (2 × inradius)).
+    pub mean_aspect: f64,
+    /// Largest aspect ratio.
+    pub max_aspect: f64,
+}
+
+/// Counts, extreme angles and aspect ratios of `tri` in one pass. O(t).
+///
+/// ```
+/// use tessera::triangulation::{Triangulation, NONE};
+/// let h = 3f64.sqrt() / 2.0;
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.5, h]];
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// let s = tessera::quality::stats(&pts, &t);
+/// assert!((s.min_angle_deg - 60.0).abs() < 1e-9 && (s.max_aspect - 1.0).abs() < 1e-12);
+/// ```
+pub fn stats(points: &[Point2], tri: &Triangulation) -> Stats {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut sum, mut worst, mut count) = (0.0, f64::NEG_INFINITY, 0usize);
+    for t in tri
+        .triangles()
+        .iter()
+        .filter_map(|&t| normalized(points, t))
+    {
+        for a in triangle_angles(t) {
+            lo = lo.min(a);
+            hi = hi.max(a);
+        }
+        let r = aspect(t);
+        sum += r;
+        worst = worst.max(r);
+        count += 1;
+    }
+    let none = count == 0;
+    let pick = |v: f64| if none { f64::NAN } else { v };
+    Stats {
+        points: tri.num_points(),
+        vertices: tri.num_points().saturating_sub(tri.duplicates().len()),
+        duplicates: tri.duplicates().len(),
+        triangles: tri.num_triangles(),
+        edges: tri.num_edges(),
+        hull: tri.hull().len(),
+        min_angle_deg: pick(lo.to_degrees()),
+        max_angle_deg: pick(hi.to_degrees()),
+        mean_aspect: pick(sum / count.max(1) as f64),
+        max_aspect: pick(worst),
+    }
+}

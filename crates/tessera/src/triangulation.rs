@@ -59,7 +59,7 @@ pub fn prev(e: u32) -> u32 {
 /// let t = Triangulation::from_parts(
 ///     4,
 ///     vec![[0, 1, 2], [0, 2, 3]],
-///     vec![NONE, NONE, 5, NONE, NONE, 2],
+///     vec![NONE, NONE, 3, 2, NONE, NONE],
 ///     vec![0, 1, 2, 3],
 ///     vec![],
 /// );
@@ -129,8 +129,8 @@ impl Triangulation {
     /// ```
     /// # use tessera::triangulation::{Triangulation, NONE};
     /// let t = Triangulation::from_parts(
-    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 5, NONE, NONE, 2], vec![0, 1, 2, 3], vec![]);
-    /// assert_eq!(t.halfedges()[2], 5); // edge 2→0 of triangle 0 is edge 0→2 of triangle 1
+    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![0, 1, 2, 3], vec![]);
+    /// assert_eq!(t.halfedges()[2], 3); // edge 2→0 of triangle 0 is edge 0→2 of triangle 1
     /// ```
     pub fn halfedges(&self) -> &[u32] {
         &self.halfedges
@@ -156,5 +156,378 @@ impl Triangulation {
     /// ```
     pub fn duplicates(&self) -> &[[u32; 2]] {
         &self.duplicates
+    }
+}
+
+/// The triangle containing half-edge `e`.
+///
+/// ```
+/// assert_eq!(tessera::triangulation::triangle_of(7), 2);
+/// ```
+#[inline]
+pub fn triangle_of(e: u32) -> u32 {
+    e / 3
+}
+
+impl Triangulation {
+    /// The origin vertex of half-edge `e` (`None` when `e` is out of range).
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+    /// assert_eq!(t.origin(1), Some(1));
+    /// assert_eq!(t.origin(9), None);
+    /// ```
+    #[inline]
+    pub fn origin(&self, e: u32) -> Option<u32> {
+        self.triangles
+            .get((e / 3) as usize)
+            .map(|t| t[(e % 3) as usize])
+    }
+
+    /// The destination vertex of half-edge `e` (`None` when `e` is out of range).
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+    /// assert_eq!(t.dest(2), Some(0));
+    /// ```
+    #[inline]
+    pub fn dest(&self, e: u32) -> Option<u32> {
+        self.origin(next(e))
+    }
+
+    /// Number of triangles.
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+    /// assert_eq!(t.num_triangles(), 1);
+    /// ```
+    pub fn num_triangles(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// Every undirected edge once, as `[origin, destination]` of the half-edge that
+    /// represents it (the smaller half-edge id of an interior pair, the hull half-edge on
+    /// the boundary, so hull edges come out counter-clockwise). When there are no triangles
+    /// (all points collinear) the edges are the consecutive pairs of [`hull`](Self::hull), the
+    /// path along the line. O(t) for the whole iteration.
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(
+    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![0, 1, 2, 3], vec![]);
+    /// let e: Vec<[u32; 2]> = t.edges().collect();
+    /// assert_eq!(e, vec![[0, 1], [1, 2], [2, 0], [2, 3], [3, 0]]);
+    /// // Collinear: a path.
+    /// let p = Triangulation::from_parts(3, vec![], vec![], vec![0, 2, 1], vec![]);
+    /// assert_eq!(p.edges().collect::<Vec<_>>(), vec![[0, 2], [2, 1]]);
+    /// ```
+    pub fn edges(&self) -> impl Iterator<Item = [u32; 2]> + '_ {
+        let path = if self.triangles.is_empty() {
+            self.hull.windows(2)
+        } else {
+            [].windows(2)
+        };
+        let tri = self
+            .halfedges
+            .iter()
+            .enumerate()
+            .filter_map(move |(e, &h)| {
+                let e = e as u32;
+                if h == NONE || e < h {
+                    let t = self.triangles[(e / 3) as usize];
+                    let k = (e % 3) as usize;
+                    Some([t[k], t[(k + 1) % 3]])
+                } else {
+                    None
+                }
+            });
+        tri.chain(path.map(|w| [w[0], w[1]]))
+    }
+
+    /// Number of undirected edges ([`edges`](Self::edges)`().count()` in O(t) without the
+    /// vertex look-ups). For a valid triangulation of n distinct points with h on the hull
+    /// boundary this is 3n − 3 − h; n − 1 when all points are collinear.
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(
+    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![0, 1, 2, 3], vec![]);
+    /// assert_eq!(t.num_edges(), 5);
+    /// ```
+    pub fn num_edges(&self) -> usize {
+        if self.triangles.is_empty() {
+            return self.hull.len().saturating_sub(1);
+        }
+        let boundary = self.halfedges.iter().filter(|&&h| h == NONE).count();
+        boundary + (self.halfedges.len() - boundary) / 2
+    }
+
+    /// The triangles across the three edges of triangle `t` (`[across 0→1, across 1→2,
+    /// across 2→0]`), [`NONE`] on the hull or when `t` is out of range. O(1).
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(
+    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![0, 1, 2, 3], vec![]);
+    /// assert_eq!(t.neighbors(0), [NONE, NONE, 1]);
+    /// assert_eq!(t.neighbors(1), [0, NONE, NONE]);
+    /// ```
+    pub fn neighbors(&self, t: u32) -> [u32; 3] {
+        let mut out = [NONE; 3];
+        for (k, o) in out.iter_mut().enumerate() {
+            if let Some(&h) = self.halfedges.get(3 * t as usize + k) {
+                if h != NONE {
+                    *o = h / 3;
+                }
+            }
+        }
+        out
+    }
+
+    /// One outgoing half-edge per vertex (indexed by point), chosen so that walking
+    /// counter-clockwise from it visits the vertex's whole star: for a hull vertex it is the
+    /// outgoing hull half-edge (the most clockwise one), for an interior vertex any. [`NONE`]
+    /// for points in no triangle (dropped duplicates, collinear input). O(t).
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(
+    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![0, 1, 2, 3], vec![]);
+    /// assert_eq!(t.incident_halfedges(), vec![0, 1, 4, 5]);
+    /// ```
+    pub fn incident_halfedges(&self) -> Vec<u32> {
+        let mut out = vec![NONE; self.points];
+        for (e, &h) in self.halfedges.iter().enumerate() {
+            let e = e as u32;
+            let t = self.triangles[(e / 3) as usize];
+            let v = t[(e % 3) as usize] as usize;
+            if let Some(slot) = out.get_mut(v) {
+                if *slot == NONE || h == NONE {
+                    *slot = e;
+                }
+            }
+        }
+        out
+    }
+
+    /// The index for [`vertex_star`](Self::vertex_star): [`incident_halfedges`](Self::incident_halfedges)
+    /// wrapped. O(t) to build; it stays valid under [`flip_edge`](Self::flip_edge) only if
+    /// rebuilt (flips move half-edges between vertices).
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+    /// let index = t.vertex_index();
+    /// assert_eq!(index.incident(1), 1);
+    /// ```
+    pub fn vertex_index(&self) -> VertexIndex {
+        VertexIndex {
+            incident: self.incident_halfedges(),
+        }
+    }
+
+    /// The outgoing half-edges of vertex `v` in counter-clockwise order (starting at the
+    /// outgoing hull half-edge for a hull vertex); [`dest`](Self::dest) of each gives the
+    /// neighbouring vertices. Empty for a vertex in no triangle. O(degree). Stops after one
+    /// full turn, so even a malformed star cannot loop forever.
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(
+    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![0, 1, 2, 3], vec![]);
+    /// let index = t.vertex_index();
+    /// let around0: Vec<u32> = t.vertex_star(&index, 0).filter_map(|e| t.dest(e)).collect();
+    /// assert_eq!(around0, vec![1, 2]); // the last neighbour, 3, is behind the incoming hull edge
+    /// assert_eq!(t.vertex_neighbors(&index, 0), vec![1, 2, 3]);
+    /// ```
+    pub fn vertex_star<'a>(&'a self, index: &VertexIndex, v: u32) -> VertexStar<'a> {
+        let start = index.incident(v);
+        VertexStar {
+            tri: self,
+            start,
+            current: start,
+            steps: 0,
+        }
+    }
+
+    /// The neighbouring vertices of `v`, counter-clockwise: the destinations of
+    /// [`vertex_star`](Self::vertex_star), plus, for a hull vertex, the previous hull vertex
+    /// (the origin of the incoming hull half-edge, which has no outgoing twin). O(degree).
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+    /// assert_eq!(t.vertex_neighbors(&t.vertex_index(), 1), vec![2, 0]);
+    /// ```
+    pub fn vertex_neighbors(&self, index: &VertexIndex, v: u32) -> Vec<u32> {
+        let mut out = Vec::new();
+        let mut last = NONE;
+        for e in self.vertex_star(index, v) {
+            if let Some(d) = self.dest(e) {
+                out.push(d);
+            }
+            last = e;
+        }
+        if last != NONE && self.halfedges.get(prev(last) as usize) == Some(&NONE) {
+            if let Some(o) = self.origin(prev(last)) {
+                out.push(o);
+            }
+        }
+        out
+    }
+
+    /// Flips the interior edge of half-edge `e`: the two triangles `a b c` and `b a d`
+    /// sharing `a–b` become `c d b` and `d c a` sharing `c–d`. Topology only (no coordinates
+    /// are looked at, so the caller must know the quadrilateral `a d b c` is strictly convex,
+    /// see [`crate::flip::flip`] for the checked version). Both triangles keep their slots and
+    /// `e` and its opposite keep their ids (now the new diagonal `c→d` and `d→c`); the hull is
+    /// unchanged. Returns `false` and does nothing when `e` is out of range or a hull edge. O(1).
+    ///
+    /// ```text
+    ///        c                    c
+    ///       / \                  /|\
+    ///      /   \                / | \
+    ///     a --e-> b    =>      a  e  b      e: a→b becomes c→d,
+    ///      \   /                \ | /       its opposite d→c
+    ///       \ /                  \|/
+    ///        d                    d
+    /// ```
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// // Unit square 0 (0,0), 1 (1,0), 2 (1,1), 3 (0,1), diagonal 0-2.
+    /// let mut t = Triangulation::from_parts(
+    ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![0, 1, 2, 3], vec![]);
+    /// assert!(t.flip_edge(2)); // 2→0, now the diagonal 1-3
+    /// assert_eq!(t.triangles(), &[[3, 0, 1], [3, 1, 2]]);
+    /// assert!(!t.flip_edge(0)); // hull edge
+    /// ```
+    pub fn flip_edge(&mut self, e: u32) -> bool {
+        let Some(&h) = self.halfedges.get(e as usize) else {
+            return false;
+        };
+        if h == NONE || h as usize >= self.halfedges.len() || h / 3 == e / 3 {
+            return false;
+        }
+        let (t0, k0) = ((e / 3) as usize, (e % 3) as usize);
+        let (t1, k1) = ((h / 3) as usize, (h % 3) as usize);
+        // Triangle t0 = (a, b, c) from slot k0, t1 = (b, a, d) from slot k1.
+        let a = self.triangles[t0][k0];
+        let b = self.triangles[t0][(k0 + 1) % 3];
+        let c = self.triangles[t0][(k0 + 2) % 3];
+        let d = self.triangles[t1][(k1 + 2) % 3];
+        let (n0, p0, n1, p1) = (next(e), prev(e), next(h), prev(h));
+        let he = &self.halfedges;
+        let (hn0, hp0, hn1, hp1) = (
+            he[n0 as usize],
+            he[p0 as usize],
+            he[n1 as usize],
+            he[p1 as usize],
+        );
+        self.triangles[t0][k0] = c;
+        self.triangles[t0][(k0 + 1) % 3] = d;
+        self.triangles[t0][(k0 + 2) % 3] = b;
+        self.triangles[t1][k1] = d;
+        self.triangles[t1][(k1 + 1) % 3] = c;
+        self.triangles[t1][(k1 + 2) % 3] = a;
+        // The slots now hold: n0 = d→b (was p1), p0 = b→c (was n0), n1 = c→a (was p0),
+        // p1 = a→d (was n1).
+        self.link(n0, hp1);
+        self.link(p0, hn0);
+        self.link(n1, hp0);
+        self.link(p1, hn1);
+        true
+    }
+
+    /// Makes `e` and `h` opposite (`h` may be [`NONE`]).
+    fn link(&mut self, e: u32, h: u32) {
+        self.halfedges[e as usize] = h;
+        if let Some(slot) = self.halfedges.get_mut(h as usize) {
+            *slot = e;
+        }
+    }
+
+    /// Checks exactly that this is a triangulation of `points`; see
+    /// [`crate::validate::validate`].
+    ///
+    /// # Errors
+    /// The first [`Violation`](crate::validate::Violation) found.
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+    /// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+    /// assert!(t.validate(&pts).is_ok());
+    /// ```
+    pub fn validate(&self, points: &[crate::Point2]) -> Result<(), crate::validate::Violation> {
+        crate::validate::validate(points, self)
+    }
+}
+
+/// One outgoing half-edge per vertex, for walking vertex stars (see
+/// [`Triangulation::vertex_index`]).
+///
+/// ```
+/// # use tessera::triangulation::{Triangulation, NONE};
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// assert_eq!(t.vertex_index().incident(2), 2);
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct VertexIndex {
+    incident: Vec<u32>,
+}
+
+impl VertexIndex {
+    /// The outgoing half-edge stored for `v`, [`NONE`] when `v` is in no triangle.
+    ///
+    /// ```
+    /// # use tessera::triangulation::{Triangulation, NONE};
+    /// let t = Triangulation::from_parts(4, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![[3, 0]]);
+    /// assert_eq!(t.vertex_index().incident(3), NONE);
+    /// ```
+    pub fn incident(&self, v: u32) -> u32 {
+        self.incident.get(v as usize).copied().unwrap_or(NONE)
+    }
+}
+
+/// Iterator over the outgoing half-edges of a vertex, counter-clockwise (see
+/// [`Triangulation::vertex_star`]).
+///
+/// ```
+/// # use tessera::triangulation::{Triangulation, NONE};
+/// let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+/// assert_eq!(t.vertex_star(&t.vertex_index(), 0).count(), 1);
+/// ```
+#[derive(Clone, Debug)]
+pub struct VertexStar<'a> {
+    tri: &'a Triangulation,
+    start: u32,
+    current: u32,
+    steps: usize,
+}
+
+impl Iterator for VertexStar<'_> {
+    type Item = u32;
+
+    fn next(&mut self) -> Option<u32> {
+        let e = self.current;
+        if e == NONE || self.steps > self.tri.halfedges.len() {
+            return None;
+        }
+        self.steps += 1;
+        // The next outgoing half-edge counter-clockwise is the opposite of the incoming one
+        // of the same triangle.
+        let incoming = prev(e);
+        let n = self
+            .tri
+            .halfedges
+            .get(incoming as usize)
+            .copied()
+            .unwrap_or(NONE);
+        self.current = if n == self.start { NONE } else { n };
+        Some(e)
     }
 }

@@ -1,1 +1,93 @@
-//! Brute-force triangulation oracles (being written, issue 3).
+//! Brute-force triangulation oracles for small inputs (no speed, obviously correct).
+
+use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
+use crate::triangulation::Triangulation;
+use crate::Point2;
+
+/// Whether every triangle of `tri` has an empty circumcircle: no input point strictly inside
+/// (exact [`incircle`]). Points on the circle are allowed (cocircular sets). O(n·t).
+///
+/// ```
+/// use tessera::triangulation::{Triangulation, NONE};
+/// use tessera::testing::oracle_tri::is_delaunay;
+/// let pts = [[0.0, 0.0], [2.0, -0.5], [4.0, 0.0], [2.0, 0.5]];
+/// let long = Triangulation::from_parts(
+///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![1, 2, 3, 0], vec![]);
+/// assert!(!is_delaunay(&pts, &long));
+/// ```
+pub fn is_delaunay(points: &[Point2], tri: &Triangulation) -> bool {
+    tri.triangles().iter().all(|&[a, b, c]| {
+        let (a, b, c) = (points[a as usize], points[b as usize], points[c as usize]);
+        points
+            .iter()
+            .all(|&p| incircle(a, b, c, p) != CircleSide::Inside)
+    })
+}
+
+/// The Delaunay triangles of `points` in general position (no four distinct points
+/// cocircular, duplicates allowed: the smallest index of each copy is used), by brute
+/// force: every counter-clockwise triple of distinct points whose circle has no point
+/// strictly inside or on it. Returned canonical (see [`canonical`]). With cocircular
+/// points some Delaunay triangles are missing (those with a fourth point on the circle).
+/// O(n⁴).
+///
+/// ```
+/// use tessera::testing::oracle_tri::delaunay_triangles;
+/// let pts = [[0.0, 0.0], [2.0, -0.5], [4.0, 0.0], [2.0, 0.5]];
+/// assert_eq!(delaunay_triangles(&pts), vec![[0, 1, 3], [1, 2, 3]]);
+/// ```
+pub fn delaunay_triangles(points: &[Point2]) -> Vec<[u32; 3]> {
+    let dups = crate::input::duplicates(points);
+    let mut dropped = vec![false; points.len()];
+    for &[d, _] in &dups {
+        dropped[d as usize] = true;
+    }
+    let ids: Vec<usize> = (0..points.len()).filter(|&i| !dropped[i]).collect();
+    let mut out = Vec::new();
+    for (x, &i) in ids.iter().enumerate() {
+        for (y, &j) in ids.iter().enumerate().skip(x + 1) {
+            for &k in ids.iter().skip(y + 1) {
+                let (a, b, c) = match orient2d(points[i], points[j], points[k]) {
+                    Orientation::Ccw => (i, j, k),
+                    Orientation::Cw => (i, k, j),
+                    Orientation::Collinear => continue,
+                };
+                let empty = ids.iter().all(|&m| {
+                    m == a
+                        || m == b
+                        || m == c
+                        || incircle(points[a], points[b], points[c], points[m])
+                            == CircleSide::Outside
+                });
+                if empty {
+                    out.push([a as u32, b as u32, c as u32]);
+                }
+            }
+        }
+    }
+    canonical(&out)
+}
+
+/// Triangles in a canonical form for comparison: each rotated so its smallest index comes
+/// first (orientation kept), then sorted.
+///
+/// ```
+/// use tessera::testing::oracle_tri::canonical;
+/// assert_eq!(canonical(&[[5, 1, 2], [3, 0, 4]]), vec![[0, 4, 3], [1, 2, 5]]);
+/// ```
+pub fn canonical(triangles: &[[u32; 3]]) -> Vec<[u32; 3]> {
+    let mut out: Vec<[u32; 3]> = triangles
+        .iter()
+        .map(|&[a, b, c]| {
+            if a <= b && a <= c {
+                [a, b, c]
+            } else if b <= a && b <= c {
+                [b, c, a]
+            } else {
+                [c, a, b]
+            }
+        })
+        .collect();
+    out.sort_unstable();
+    out
+}
