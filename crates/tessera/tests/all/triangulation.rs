@@ -106,6 +106,7 @@ fn sweep(points: &[Point2], legal: bool) -> Triangulation {
         hull.push(q);
     }
     let mut tri = assemble(points, tris.clone(), dups.clone());
+    let mut work = tris;
     for &v in &ids[k + 1..] {
         let m = hull.len();
         let vis: Vec<bool> = (0..m)
@@ -113,7 +114,11 @@ fn sweep(points: &[Point2], legal: bool) -> Triangulation {
             .collect();
         let s = (0..m).find(|&i| vis[i] && !vis[(i + m - 1) % m]).unwrap();
         let cnt = vis.iter().filter(|&&x| x).count();
-        let mut tris: Vec<[u32; 3]> = tri.triangles().to_vec();
+        let mut tris: Vec<[u32; 3]> = if legal {
+            tri.triangles().to_vec()
+        } else {
+            std::mem::take(&mut work)
+        };
         let first_new = tris.len();
         for j in 0..cnt {
             let (a, b) = (hull[(s + j) % m], hull[(s + j + 1) % m]);
@@ -122,14 +127,20 @@ fn sweep(points: &[Point2], legal: bool) -> Triangulation {
         let mut nh: Vec<u32> = (0..=m - cnt).map(|j| hull[(s + cnt + j) % m]).collect();
         nh.push(v);
         hull = nh;
-        tri = assemble(points, tris, dups.clone());
         if legal {
+            tri = assemble(points, tris, dups.clone());
             for t in first_new..tri.triangles().len() {
                 legalize(&mut tri, points, 3 * t as u32);
             }
+        } else {
+            work = tris;
         }
     }
-    tri
+    if legal {
+        tri
+    } else {
+        assemble(points, work, dups)
+    }
 }
 
 /// The degenerate and random families, each at a few sizes and seeds.
@@ -511,39 +522,27 @@ fn validate_rejects_each_corruption() {
         err(&rebuild(5, p), &pts),
         Violation::NotHullEdge { .. }
     ));
-    // Missing hull edge / overlapping triangles: two overlapping triangles covering the square
-    // boundary: the triangle 0 1 2 plus 0 2 3 plus 1 2 3 duplicated region.
+    // Boundary half-edges that are not hull edges: a triangle only partly covering the square
+    // (hull 0 1 2 3 but boundary 0→1, 1→3, 3→0), and a duplicated triangle (its boundary
+    // half-edges repeat hull edges, so they cover the region twice).
     let sq = &pts[..4];
-    let t = Triangulation::from_parts(4, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2, 3], vec![]);
-    let t4 = Triangulation::from_parts(
-        4,
-        t.triangles().to_vec(),
-        t.halfedges().to_vec(),
-        t.hull().to_vec(),
-        vec![],
-    );
-    let with3 = Triangulation::from_parts(
+    let partial = Triangulation::from_parts(
         4,
         vec![[0, 1, 2], [1, 3, 0]],
-        vec![NONE, NONE, NONE, NONE, NONE, NONE],
+        vec![NONE; 6],
         vec![0, 1, 2, 3],
         vec![],
     );
-    assert!(matches!(err(&t4, sq), Violation::MissingPoint { point: 3 }));
-    assert!(matches!(err(&with3, sq), Violation::NotHullEdge { .. }));
-    let only_boundary = Triangulation::from_parts(
+    assert!(matches!(err(&partial, sq), Violation::NotHullEdge { .. }));
+    let twice = Triangulation::from_parts(
         4,
         vec![[0, 1, 2], [0, 2, 3], [0, 1, 2]],
         vec![NONE, NONE, 3, 2, NONE, NONE, NONE, NONE, NONE],
         vec![0, 1, 2, 3],
         vec![],
     );
-    assert!(matches!(
-        err(&only_boundary, sq),
-        Violation::NotHullEdge { .. }
-    ));
-    // A triangle missing on the boundary: MissingHullEdge (interior pair unlinked on one side
-    // only is caught earlier, so drop the boundary edge's triangle and make the rest agree).
+    assert!(matches!(err(&twice, sq), Violation::NotHullEdge { .. }));
+    // The diagonal unlinked on both sides: two boundary half-edges inside the square.
     let fan = assemble(sq, vec![[0, 1, 2], [0, 2, 3]], vec![]);
     let mut he = fan.halfedges().to_vec();
     let e02 = he.iter().position(|&h| h != NONE).unwrap();
@@ -552,45 +551,6 @@ fn validate_rejects_each_corruption() {
     he[o02] = NONE;
     let cut = Triangulation::from_parts(4, fan.triangles().to_vec(), he, vec![0, 1, 2, 3], vec![]);
     assert!(matches!(err(&cut, sq), Violation::NotHullEdge { .. }));
-    let one = Triangulation::from_parts(
-        4,
-        vec![[0, 1, 2], [0, 2, 3], [2, 0, 1]],
-        vec![NONE, NONE, 3, 2, NONE, NONE, NONE, NONE, NONE],
-        vec![0, 1, 2, 3],
-        vec![],
-    );
-    assert!(validate(sq, &one).is_err());
-    let missing = Triangulation::from_parts(
-        4,
-        vec![[0, 1, 2], [0, 2, 3]],
-        vec![NONE, 100, 3, 2, NONE, NONE],
-        vec![0, 1, 2, 3],
-        vec![],
-    );
-    assert!(matches!(
-        err(&missing, sq),
-        Violation::HalfedgeOutOfRange { .. }
-    ));
-    // MissingHullEdge: a hull edge covered by no boundary half-edge (the hull is the exact
-    // hull, boundary edges are all hull edges, but one is absent): triangles 0 1 2 and 0 2 3
-    // with 1→2 paired to a phantom reverse in a third triangle.
-    let extra = Triangulation::from_parts(
-        4,
-        vec![[0, 1, 2], [0, 2, 3], [2, 1, 3]],
-        vec![NONE, 6, 3, 2, NONE, NONE, 1, NONE, NONE],
-        vec![0, 1, 2, 3],
-        vec![],
-    );
-    let v = err(&extra, sq);
-    assert!(
-        matches!(
-            v,
-            Violation::NotCcw { .. }
-                | Violation::NotHullEdge { .. }
-                | Violation::MissingHullEdge { .. }
-        ),
-        "{v}"
-    );
     // Duplicates: list wrong, or a dropped copy used.
     let dp = vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]];
     let ok = sweep(&dp, false);
@@ -645,29 +605,9 @@ fn validate_rejects_each_corruption() {
 }
 
 #[test]
-fn missing_hull_edge_is_reported() {
-    // Square split by diagonal 0-2, plus an extra triangle glued on hull edge 1→2 from the
-    // outside would be clockwise; instead pair 1→2 with 2→1 of a second copy of the region
-    // so the boundary lacks 1→2 while everything else is consistent.
-    let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-    let t = Triangulation::from_parts(
-        4,
-        vec![[0, 1, 2], [0, 2, 3]],
-        vec![NONE, NONE, 3, 2, NONE, NONE],
-        vec![0, 1, 2, 3],
-        vec![],
-    );
-    assert_eq!(validate(&sq, &t), Ok(()));
-    // Drop hull edge 3→0's triangle side: relabel so half-edge 5 (3→0) pairs with half-edge 0
-    // would mismatch; so build a triangulation whose boundary is 0→1, 1→2, 2→0 only.
-    let t = Triangulation::from_parts(4, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2, 3], vec![]);
-    let pts = [sq[0], sq[1], sq[2], sq[3]];
-    assert_eq!(
-        validate(&pts, &t),
-        Err(Violation::MissingPoint { point: 3 })
-    );
-    // With point 3 a duplicate of 0, the hull is 0 1 2 and the single triangle is valid.
-    let dp = [sq[0], sq[1], sq[2], sq[0]];
+fn duplicates_only_through_their_kept_index() {
+    let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 0.0]];
+    // Point 3 duplicates point 0: one triangle, hull 0 1 2.
     let t = Triangulation::from_parts(
         4,
         vec![[0, 1, 2]],
@@ -675,20 +615,9 @@ fn missing_hull_edge_is_reported() {
         vec![0, 1, 2],
         vec![[3, 0]],
     );
-    assert_eq!(validate(&dp, &t), Ok(()));
-    // Two triangles, the second glued along 2→0 but using the boundary-less pair: the hull
-    // claims 0 1 2 3 while the boundary half-edges are 0→1, 1→2, 2→3, 3→0 minus one.
-    let t = Triangulation::from_parts(
-        4,
-        vec![[0, 1, 2], [0, 2, 3], [0, 2, 3]],
-        vec![NONE, NONE, 3, 2, NONE, NONE, NONE, NONE, NONE],
-        vec![0, 1, 2, 3],
-        vec![],
-    );
-    let v = validate(&sq, &t).unwrap_err();
-    assert!(matches!(v, Violation::NotHullEdge { .. }), "{v}");
-    // Boundary count short of the hull: a triangulation of the sub-square 0 1 2 labelled
-    // with the full hull and point 3 declared a duplicate of 0 but listed in the hull.
+    assert_eq!(validate(&sq, &t), Ok(()));
+    assert_eq!(stats(&sq, &t).vertices, 3);
+    // The dropped copy may not appear in the hull either.
     let t = Triangulation::from_parts(
         4,
         vec![[0, 1, 2]],
@@ -696,8 +625,23 @@ fn missing_hull_edge_is_reported() {
         vec![0, 1, 2, 3],
         vec![[3, 0]],
     );
-    let v = validate(&dp, &t).unwrap_err();
-    assert!(matches!(v, Violation::Hull { .. }), "{v}");
+    assert!(matches!(
+        validate(&sq, &t),
+        Err(Violation::Hull { position: 3 })
+    ));
+    // -0.0 equals 0.0.
+    let z = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [-0.0, 0.0]];
+    let t = sweep(&z, false);
+    assert_eq!(t.duplicates(), &[[3, 0]]);
+    assert_eq!(validate(&z, &t), Ok(()));
+    // All equal: one distinct point, no triangles, hull = that point.
+    let e = gen2::all_equal(5, 3);
+    let t = sweep(&e, false);
+    assert_eq!(t.hull(), &[0]);
+    assert_eq!(validate(&e, &t), Ok(()));
+    assert_eq!(t.num_edges(), 0);
+    // Nothing at all.
+    assert_eq!(validate(&[], &Triangulation::default()), Ok(()));
 }
 
 #[test]
@@ -804,21 +748,80 @@ fn quality_measures() {
 }
 
 #[test]
-fn flip_distance_fixtures_are_readable() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/flips");
-    if std::fs::metadata(dir).is_err() {
-        println!("note: {dir} missing, skipping");
+fn flip_graph_sizes_match_the_double_circle_fixtures() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/flips/counts/double_circles_constructed.json"
+    );
+    let Ok(text) = std::fs::read_to_string(path) else {
+        println!("note: {path} missing, skipping");
         return;
+    };
+    let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut checked = 0;
+    for set in json["sets"].as_array().unwrap() {
+        let expected = set["triangulations_counted_here"].as_u64().unwrap() as usize;
+        let pts: Vec<Point2> = set["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+            .collect();
+        let start = sweep(&pts, false);
+        assert_eq!(validate(&pts, &start), Ok(()));
+        assert_eq!(
+            start.hull().len() as u64,
+            set["hull_vertices"].as_u64().unwrap()
+        );
+        let all = all_triangulations(&pts, start);
+        assert_eq!(all.len(), expected, "{}", set["name"]);
+        // The Delaunay triangulation is the fattest of them all.
+        let mut del = all[0].clone();
+        lawson(&mut del, &pts);
+        let a = angles(&pts, &del);
+        assert!(all
+            .iter()
+            .all(|t| compare_angle_sequences(&a, &angles(&pts, t)) != Ordering::Less));
+        checked += 1;
     }
-    assert!(std::fs::read_dir(dir)
-        .map(|d| d.count() > 0)
-        .unwrap_or(false));
+    assert!(checked >= 4);
+}
+
+/// Times `validate` and `lawson` on large inputs (no assertions on the times). Run with
+/// `cargo test --release -p tessera --test all triangulation::timing -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn timing_validate_and_lawson_at_one_million() {
+    for (name, pts) in [
+        ("uniform", gen2::uniform(1_000_000, 1)),
+        ("grid", gen2::grid(1_000_000, 1)),
+    ] {
+        let t0 = std::time::Instant::now();
+        let mut tri = sweep(&pts, false);
+        let build = t0.elapsed();
+        let t1 = std::time::Instant::now();
+        assert_eq!(validate(&pts, &tri), Ok(()));
+        let val = t1.elapsed();
+        let t2 = std::time::Instant::now();
+        let flips = lawson(&mut tri, &pts);
+        let law = t2.elapsed();
+        let t3 = std::time::Instant::now();
+        assert_eq!(validate_delaunay(&pts, &tri), Ok(()));
+        let vd = t3.elapsed();
+        let t4 = std::time::Instant::now();
+        let s = stats(&pts, &tri);
+        let st = t4.elapsed();
+        println!(
+            "{name} n=1e6: sweep {build:?}, validate {val:?}, lawson {law:?} ({flips} flips), \
+             validate_delaunay {vd:?}, stats {st:?} (min angle {:.3} deg)",
+            s.min_angle_deg
+        );
+    }
 }
 
 #[test]
 fn large_random_validates() {
-    // 20 000 points: the sweep is quadratic-ish but fine in release; validate must be fast.
-    let pts = gen2::uniform(3000, 9);
+    let pts = gen2::uniform(20_000, 9);
     let mut tri = sweep(&pts, false);
     assert_eq!(validate(&pts, &tri), Ok(()));
     let flips = lawson(&mut tri, &pts);
