@@ -237,7 +237,7 @@ impl Triangulation {
             .filter_map(move |(e, &h)| {
                 let e = e as u32;
                 if h == NONE || e < h {
-                    let t = self.triangles[(e / 3) as usize];
+                    let t = self.triangles.get((e / 3) as usize)?;
                     let k = (e % 3) as usize;
                     Some([t[k], t[(k + 1) % 3]])
                 } else {
@@ -302,7 +302,9 @@ impl Triangulation {
         let mut out = vec![NONE; self.points];
         for (e, &h) in self.halfedges.iter().enumerate() {
             let e = e as u32;
-            let t = self.triangles[(e / 3) as usize];
+            let Some(t) = self.triangles.get((e / 3) as usize) else {
+                break;
+            };
             let v = t[(e % 3) as usize] as usize;
             if let Some(slot) = out.get_mut(v) {
                 if *slot == NONE || h == NONE {
@@ -384,7 +386,9 @@ impl Triangulation {
     /// are looked at, so the caller must know the quadrilateral `a d b c` is strictly convex,
     /// see [`crate::flip::flip`] for the checked version). Both triangles keep their slots and
     /// `e` and its opposite keep their ids (now the new diagonal `c→d` and `d→c`); the hull is
-    /// unchanged. Returns `false` and does nothing when `e` is out of range or a hull edge. O(1).
+    /// unchanged. Returns `false` and does nothing when `e` is out of range, a hull edge, or the
+    /// arrays are inconsistent (opposite out of range or in the same triangle). O(1). A
+    /// [`VertexIndex`] built before the flip must be rebuilt.
     ///
     /// ```text
     ///        c                    c
@@ -409,7 +413,11 @@ impl Triangulation {
         let Some(&h) = self.halfedges.get(e as usize) else {
             return false;
         };
-        if h == NONE || h as usize >= self.halfedges.len() || h / 3 == e / 3 {
+        if h == NONE
+            || h as usize >= self.halfedges.len()
+            || h / 3 == e / 3
+            || self.halfedges.len() != 3 * self.triangles.len()
+        {
             return false;
         }
         let (t0, k0) = ((e / 3) as usize, (e % 3) as usize);

@@ -119,11 +119,14 @@ pub enum Violation {
         halfedge: usize,
     },
     /// A hull edge `hull[position] → hull[position + 1]` is not a boundary half-edge.
+    /// Defensive: once the earlier checks pass, the boundary half-edges form a closed chain
+    /// inside the hull cycle, which is then all of it (see the module docs).
     MissingHullEdge {
         /// The position in `hull`.
         position: usize,
     },
-    /// The counting identities t = 2n − 2 − h or e = 3n − 3 − h fail.
+    /// The counting identities t = 2n − 2 − h or e = 3n − 3 − h fail. Defensive: they follow
+    /// from the other checks by Euler's formula.
     Counting {
         /// The number of triangles.
         triangles: usize,

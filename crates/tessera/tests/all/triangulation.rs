@@ -787,7 +787,8 @@ fn flip_graph_sizes_match_the_double_circle_fixtures() {
     assert!(checked >= 4);
 }
 
-/// Times `validate` and `lawson` on large inputs (no assertions on the times). Run with
+/// Times `validate` and `lawson` on large inputs (no assertions on the times; about 90 s, most
+/// of it Lawson undoing the sweep's long fans on the grid, ~5·10⁸ flips). Run with
 /// `cargo test --release -p tessera --test all triangulation::timing -- --ignored --nocapture`.
 #[test]
 #[ignore]
