@@ -91,3 +91,84 @@ pub fn canonical(triangles: &[[u32; 3]]) -> Vec<[u32; 3]> {
     out.sort_unstable();
     out
 }
+
+/// Whether `triangles` is a triangulation of `points` by brute force, independently of
+/// the half-edge structure and of [`crate::validate`]: every triangle strictly
+/// counter-clockwise on kept (smallest-index) copies of distinct points, every distinct point
+/// a vertex, no distinct point in a closed triangle it is not a vertex of, interiors
+/// pairwise disjoint (a separating edge line for every pair), and t = 2n − 2 − h with h from
+/// [`oracle2::hull`](super::oracle2::hull) with collinear points. (Interior-disjoint empty
+/// triangles on all points extend to a triangulation, which has exactly 2n − 2 − h
+/// triangles, so the count forces them to cover the hull.) With no triangles: the distinct
+/// points are collinear. O(t² + n·t + n³).
+///
+/// ```
+/// use tessera::testing::oracle_tri::is_triangulation;
+/// let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// assert!(is_triangulation(&sq, &[[0, 1, 2], [0, 2, 3]]));
+/// assert!(!is_triangulation(&sq, &[[0, 1, 2], [0, 1, 3]]));
+/// assert!(!is_triangulation(&sq, &[[0, 1, 2]]));
+/// ```
+pub fn is_triangulation(points: &[Point2], triangles: &[[u32; 3]]) -> bool {
+    let n = points.len();
+    let dups = crate::input::duplicates(points);
+    let mut dropped = vec![false; n];
+    for &[d, _] in &dups {
+        dropped[d as usize] = true;
+    }
+    let ids: Vec<usize> = (0..n).filter(|&i| !dropped[i]).collect();
+    if triangles.is_empty() {
+        return match ids.as_slice() {
+            [] | [_] | [_, _] => true,
+            [a, b, rest @ ..] => rest
+                .iter()
+                .all(|&c| orient2d(points[*a], points[*b], points[c]) == Orientation::Collinear),
+        };
+    }
+    let mut used = vec![false; n];
+    for t in triangles {
+        if t.iter().any(|&v| v as usize >= n || dropped[v as usize]) {
+            return false;
+        }
+        let [a, b, c] = t.map(|v| points[v as usize]);
+        if orient2d(a, b, c) != Orientation::Ccw {
+            return false;
+        }
+        for &v in t {
+            used[v as usize] = true;
+        }
+    }
+    if ids.iter().any(|&i| !used[i]) {
+        return false;
+    }
+    let closed_contains = |t: &[u32; 3], p: Point2| {
+        let [a, b, c] = t.map(|v| points[v as usize]);
+        [(a, b), (b, c), (c, a)]
+            .iter()
+            .all(|&(u, v)| orient2d(u, v, p) != Orientation::Cw)
+    };
+    for t in triangles {
+        for &i in &ids {
+            if !t.contains(&(i as u32)) && closed_contains(t, points[i]) {
+                return false;
+            }
+        }
+    }
+    // An edge line of one triangle with the other weakly on its outer side.
+    let separates = |t: &[u32; 3], u: &[u32; 3]| {
+        (0..3).any(|k| {
+            let (a, b) = (points[t[k] as usize], points[t[(k + 1) % 3] as usize]);
+            u.iter()
+                .all(|&v| orient2d(a, b, points[v as usize]) != Orientation::Ccw)
+        })
+    };
+    for (x, t) in triangles.iter().enumerate() {
+        for u in &triangles[x + 1..] {
+            if !separates(t, u) && !separates(u, t) {
+                return false;
+            }
+        }
+    }
+    let h = super::oracle2::hull(points, true).len();
+    triangles.len() + 2 + h == 2 * ids.len()
+}

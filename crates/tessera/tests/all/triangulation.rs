@@ -14,7 +14,7 @@ use tessera::quality::{
     angles, aspect_ratios, compare_angle_sequences, max_angle, min_angle, stats,
 };
 use tessera::testing::gen2;
-use tessera::testing::oracle_tri::{canonical, delaunay_triangles, is_delaunay};
+use tessera::testing::oracle_tri::{canonical, delaunay_triangles, is_delaunay, is_triangulation};
 use tessera::testing::rng::Rng;
 use tessera::triangulation::{next, prev, Triangulation, NONE};
 use tessera::validate::{validate, validate_delaunay, Violation};
@@ -66,6 +66,49 @@ fn assemble(points: &[Point2], tris: Vec<[u32; 3]>, dups: Vec<[u32; 2]>) -> Tria
         }
         hull
     };
+    Triangulation::from_parts(points.len(), tris, he, hull, dups)
+}
+
+/// Half-edges and hull from any triangle list, even an invalid one (no panics): directed
+/// edges that repeat keep the last copy, the boundary walk stops when it breaks.
+fn assemble_loose(points: &[Point2], tris: Vec<[u32; 3]>, dups: Vec<[u32; 2]>) -> Triangulation {
+    let mut map = HashMap::new();
+    for (t, tr) in tris.iter().enumerate() {
+        for k in 0..3 {
+            map.insert((tr[k], tr[(k + 1) % 3]), (3 * t + k) as u32);
+        }
+    }
+    let mut he = vec![NONE; 3 * tris.len()];
+    let mut bnext = HashMap::new();
+    for (t, tr) in tris.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (tr[k], tr[(k + 1) % 3]);
+            match map.get(&(b, a)) {
+                Some(&h) => he[3 * t + k] = h,
+                None => {
+                    bnext.insert(a, b);
+                }
+            }
+        }
+    }
+    let low = |v: &u32| {
+        let p = points.get(*v as usize).copied().unwrap_or([f64::MAX; 2]);
+        (p[1], p[0])
+    };
+    let mut hull = Vec::new();
+    if let Some(&start) = bnext
+        .keys()
+        .min_by(|a, b| low(a).partial_cmp(&low(b)).unwrap())
+    {
+        let mut v = start;
+        while hull.len() <= bnext.len() {
+            hull.push(v);
+            match bnext.get(&v) {
+                Some(&w) if w != start => v = w,
+                _ => break,
+            }
+        }
+    }
     Triangulation::from_parts(points.len(), tris, he, hull, dups)
 }
 
@@ -403,6 +446,111 @@ fn delaunay_maximises_the_angle_sequence() {
 
 /// The arrays of a triangulation, for corrupting them.
 type Parts = (Vec<[u32; 3]>, Vec<u32>, Vec<u32>, Vec<[u32; 2]>);
+
+#[test]
+fn validate_agrees_with_the_brute_force_oracle_on_corruptions() {
+    let mut rng = Rng::new(7);
+    let (mut accepted, mut rejected) = (0, 0);
+    for round in 0..1500u64 {
+        let n = 3 + (round % 10) as usize;
+        // Small integer coordinates: duplicates, collinear and cocircular points everywhere.
+        let pts: Vec<Point2> = if round % 3 == 0 {
+            gen2::uniform(n, round)
+        } else {
+            (0..n)
+                .map(|_| [rng.below(5) as f64, rng.below(4) as f64])
+                .collect()
+        };
+        let good = sweep(&pts, false);
+        if good.triangles().is_empty() {
+            continue;
+        }
+        let mut tris = good.triangles().to_vec();
+        let t = rng.below(tris.len() as u64) as usize;
+        match round % 6 {
+            0 => tris[t][rng.below(3) as usize] = rng.below(n as u64) as u32,
+            1 => {
+                tris.remove(t);
+            }
+            2 => tris.push(tris[t]),
+            3 => tris[t].swap(0, 1),
+            4 => {
+                tris[t] = [0, 1, 2].map(|_| rng.below(n as u64) as u32);
+            }
+            _ => {
+                // Valid variants: a few random flips.
+                let mut f = good.clone();
+                for _ in 0..5 {
+                    let e = rng.below(f.halfedges().len() as u64) as u32;
+                    let _ = flip(&mut f, &pts, e);
+                }
+                tris = f.triangles().to_vec();
+            }
+        }
+        let oracle = is_triangulation(&pts, &tris);
+        let tri = assemble_loose(&pts, tris, good.duplicates().to_vec());
+        let verdict = validate(&pts, &tri);
+        assert_eq!(
+            verdict.is_ok(),
+            oracle,
+            "round {round}: {verdict:?} {pts:?} {:?}",
+            tri.triangles()
+        );
+        if oracle {
+            accepted += 1;
+        } else {
+            rejected += 1;
+        }
+    }
+    assert!(accepted > 100 && rejected > 500, "{accepted} {rejected}");
+}
+
+#[test]
+fn single_corruptions_are_always_rejected() {
+    let mut rng = Rng::new(11);
+    for (name, pts) in families(25, 2) {
+        let good = sweep(&pts, false);
+        let t = good.triangles().len();
+        if t == 0 {
+            continue;
+        }
+        for _ in 0..10 {
+            // A different vertex in one corner.
+            let mut tris = good.triangles().to_vec();
+            let (ti, k) = (rng.below(t as u64) as usize, rng.below(3) as usize);
+            let w = rng.below(pts.len() as u64) as u32;
+            if w == tris[ti][k] {
+                continue;
+            }
+            tris[ti][k] = w;
+            let bad = Triangulation::from_parts(
+                pts.len(),
+                tris,
+                good.halfedges().to_vec(),
+                good.hull().to_vec(),
+                good.duplicates().to_vec(),
+            );
+            assert!(validate(&pts, &bad).is_err(), "{name}");
+            // A different opposite for one half-edge.
+            let mut he = good.halfedges().to_vec();
+            let e = rng.below(he.len() as u64) as usize;
+            let o = rng.below(he.len() as u64 + 1) as u32;
+            let o = if o as usize == he.len() { NONE } else { o };
+            if he[e] == o {
+                continue;
+            }
+            he[e] = o;
+            let bad = Triangulation::from_parts(
+                pts.len(),
+                good.triangles().to_vec(),
+                he,
+                good.hull().to_vec(),
+                good.duplicates().to_vec(),
+            );
+            assert!(validate(&pts, &bad).is_err(), "{name}");
+        }
+    }
+}
 
 fn square() -> (Vec<Point2>, Triangulation) {
     let pts = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.25]];
