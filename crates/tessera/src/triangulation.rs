@@ -17,6 +17,15 @@
 //!
 //! When all distinct points are collinear there are no triangles and `hull` lists the distinct
 //! points in order along the line from the lowest one.
+//!
+//! ## Navigation
+//!
+//! [`Triangulation::edges`] (each undirected edge once), [`Triangulation::neighbors`]
+//! (triangles across the three edges), [`Triangulation::vertex_index`] +
+//! [`Triangulation::vertex_star`] / [`Triangulation::vertex_neighbors`] (the counter-clockwise
+//! fan around a vertex), [`Triangulation::flip_edge`] (topology-only flip; the checked
+//! geometric version is [`crate::flip::flip`]) and [`Triangulation::validate`] (the exact
+//! check of [`crate::validate`]).
 
 /// "No half-edge": the opposite of a hull half-edge.
 pub const NONE: u32 = u32::MAX;

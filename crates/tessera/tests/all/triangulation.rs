@@ -552,6 +552,45 @@ fn single_corruptions_are_always_rejected() {
     }
 }
 
+#[test]
+fn flippable_means_the_diagonals_cross_properly() {
+    // The CG:SHOP verifier's definition, independent of the one in the library: the edge a-b
+    // and its flip partner c-d cross in a single point interior to both.
+    let opposite = |x: Orientation, y: Orientation| {
+        matches!(
+            (x, y),
+            (Orientation::Ccw, Orientation::Cw) | (Orientation::Cw, Orientation::Ccw)
+        )
+    };
+    let mut interior = 0;
+    for (name, pts) in families(40, 3) {
+        let tri = sweep(&pts, false);
+        for e in 0..tri.halfedges().len() as u32 {
+            let o = tri.halfedges()[e as usize];
+            if o == NONE {
+                assert!(!is_flippable(&tri, &pts, e));
+                assert!(is_locally_delaunay(&tri, &pts, e));
+                continue;
+            }
+            interior += 1;
+            let p = |x: u32| pts[tri.origin(x).unwrap() as usize];
+            let (a, b, c, d) = (p(e), p(next(e)), p(prev(e)), p(prev(o)));
+            let cross = opposite(orient2d(a, b, c), orient2d(a, b, d))
+                && opposite(orient2d(c, d, a), orient2d(c, d, b));
+            assert_eq!(is_flippable(&tri, &pts, e), cross, "{name} half-edge {e}");
+            assert_eq!(is_flippable(&tri, &pts, o), cross, "{name} half-edge {o}");
+            let legal = incircle(a, b, c, d) != CircleSide::Inside;
+            assert_eq!(is_locally_delaunay(&tri, &pts, e), legal, "{name}");
+            assert_eq!(
+                is_locally_delaunay(&tri, &pts, o),
+                legal,
+                "{name}: symmetric"
+            );
+        }
+    }
+    assert!(interior > 10_000);
+}
+
 fn square() -> (Vec<Point2>, Triangulation) {
     let pts = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.25]];
     let tri = sweep(&pts, false);
