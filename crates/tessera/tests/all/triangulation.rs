@@ -502,6 +502,7 @@ fn validate_agrees_with_the_brute_force_oracle_on_corruptions() {
             rejected += 1;
         }
     }
+    println!("oracle agreement: {accepted} valid, {rejected} invalid");
     assert!(accepted > 100 && rejected > 500, "{accepted} {rejected}");
 }
 
@@ -589,6 +590,157 @@ fn flippable_means_the_diagonals_cross_properly() {
         }
     }
     assert!(interior > 10_000);
+}
+
+/// The exact flip distance by level-synchronous bidirectional breadth-first search, `None`
+/// beyond `max` flips.
+fn flip_distance(
+    pts: &[Point2],
+    a: &Triangulation,
+    b: &Triangulation,
+    max: usize,
+) -> Option<usize> {
+    type Side = (HashMap<Vec<[u32; 3]>, usize>, Vec<Triangulation>);
+    let start = |t: &Triangulation| -> Side {
+        (
+            HashMap::from([(canonical(t.triangles()), 0)]),
+            vec![t.clone()],
+        )
+    };
+    let (mut sa, mut sb) = (start(a), start(b));
+    if sb.0.contains_key(&canonical(a.triangles())) {
+        return Some(0);
+    }
+    let (mut da, mut db) = (0, 0);
+    while da + db < max {
+        let grow_a = sa.1.len() <= sb.1.len();
+        let ((seen, frontier), other, depth) = if grow_a {
+            da += 1;
+            (&mut sa, &sb, da)
+        } else {
+            db += 1;
+            (&mut sb, &sa, db)
+        };
+        let mut best = None::<usize>;
+        let mut next_level = Vec::new();
+        for t in frontier.iter() {
+            for e in 0..t.halfedges().len() as u32 {
+                if !is_flippable(t, pts, e) {
+                    continue;
+                }
+                let mut u = t.clone();
+                u.flip_edge(e);
+                let key = canonical(u.triangles());
+                if seen.contains_key(&key) {
+                    continue;
+                }
+                if let Some(&j) = other.0.get(&key) {
+                    best = Some(best.map_or(depth + j, |b: usize| b.min(depth + j)));
+                }
+                seen.insert(key, depth);
+                next_level.push(u);
+            }
+        }
+        if best.is_some() {
+            return best;
+        }
+        *frontier = next_level;
+        if frontier.is_empty() {
+            return None;
+        }
+    }
+    None
+}
+
+/// A triangle list from the data files, made counter-clockwise.
+fn ccw_triangles(pts: &[Point2], tris: &serde_json::Value) -> Vec<[u32; 3]> {
+    tris.as_array()
+        .unwrap()
+        .iter()
+        .map(|t| {
+            let v: Vec<u32> = t
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_u64().unwrap() as u32)
+                .collect();
+            let [a, b, c] = [v[0], v[1], v[2]];
+            if orient2d(pts[a as usize], pts[b as usize], pts[c as usize]) == Orientation::Cw {
+                [a, c, b]
+            } else {
+                [a, b, c]
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn mayer_mutzel_triangulations_validate_and_flip_distances_match() {
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/flips/mayer-mutzel-sea2024"
+    );
+    let Ok(csv) = std::fs::read_to_string(format!("{dir}/distances.csv")) else {
+        println!("note: {dir} missing, skipping");
+        return;
+    };
+    let mut sets: HashMap<String, (Vec<Point2>, HashMap<String, Triangulation>)> = HashMap::new();
+    let mut count = 0;
+    for entry in std::fs::read_dir(format!("{dir}/packed")).unwrap() {
+        let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+        for (set_dir, set) in json["sets"].as_object().unwrap() {
+            let pts: Vec<Point2> = set["points"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+                .collect();
+            let mut tris = HashMap::new();
+            let mut delaunay = HashSet::new();
+            for (name, t) in set["triangulations"].as_object().unwrap() {
+                let tri = assemble(
+                    &pts,
+                    ccw_triangles(&pts, t),
+                    tessera::input::duplicates(&pts),
+                );
+                assert_eq!(validate(&pts, &tri), Ok(()), "{set_dir} {name}");
+                let n = pts.len() - tri.duplicates().len();
+                assert_eq!(tri.triangles().len(), 2 * n - 2 - tri.hull().len());
+                let mut del = tri.clone();
+                lawson(&mut del, &pts);
+                assert_eq!(validate_delaunay(&pts, &del), Ok(()), "{set_dir} {name}");
+                delaunay.insert(canonical(del.triangles()));
+                tris.insert(name.clone(), tri);
+                count += 1;
+            }
+            // The data are in general position: one Delaunay triangulation per set.
+            assert_eq!(delaunay.len(), 1, "{set_dir}");
+            sets.insert(set_dir.clone(), (pts, tris));
+        }
+    }
+    assert!(count > 1000, "{count}");
+    let mut pairs = 0;
+    for line in csv.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let Ok(d) = f[3].parse::<usize>() else {
+            continue;
+        };
+        if d > 4 && !(d == 5 && pairs % 4 == 0) {
+            continue;
+        }
+        let Some((pts, tris)) = sets.get(f[0]) else {
+            continue;
+        };
+        let (a, b) = (&tris[f[1]], &tris[f[2]]);
+        assert_eq!(flip_distance(pts, a, b, d), Some(d), "{line}");
+        if d > 0 {
+            assert_eq!(flip_distance(pts, a, b, d - 1), None, "{line}");
+        }
+        pairs += 1;
+    }
+    println!("{count} triangulations validated, {pairs} flip distances reproduced");
+    assert!(pairs > 50, "{pairs}");
 }
 
 fn square() -> (Vec<Point2>, Triangulation) {
