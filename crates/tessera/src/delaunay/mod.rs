@@ -1,1 +1,476 @@
-//! The production Delaunay triangulation (being written, issue 3).
+//! The production Delaunay triangulation: [`triangulate`].
+//!
+//! ## Algorithm
+//!
+//! Incremental insertion in Hilbert-curve order (cache locality: consecutive points are close,
+//! so the walk from the previous insertion is short and touches memory that is already cached),
+//! point location by a remembering stochastic visibility walk with exact [`orient2d`], then
+//! insertion by splitting the located triangle (or edge) and Lawson flips with exact
+//! [`incircle`]. The outside of the convex hull is covered by *ghost* triangles sharing a
+//! virtual vertex at infinity, so a point outside the hull is just a point inside a ghost
+//! triangle and hull repair is ordinary flipping. Storage is delaunator's compact layout
+//! (`u32` vertices and twin half-edges), ghosts are stripped at the end.
+//!
+//! ## Cocircular points: the tie rule
+//!
+//! When four points are exactly cocircular, [`incircle`] is `On` and the Delaunay triangulation
+//! is not unique. Ties are broken by *symbolic perturbation* of the lifting (Devillers and
+//! Teillaud; the rule CGAL uses): each point `p` is lifted to `|p|² + ε^rank(p)` where `rank`
+//! is its position in the lexicographic (x, then y) order of the coordinates, with ε
+//! infinitesimal, and the larger the rank, the larger the perturbation. The perturbed lifted
+//! points are in general position for the in-circle test, so the result is the unique
+//! triangulation that is Delaunay for the perturbed points; it is a Delaunay triangulation of
+//! the real points (every circumcircle is empty of points strictly inside), and because the
+//! rule depends only on coordinates the triangle set is the same for every input order.
+//! Orientation tests are never perturbed: collinear points stay collinear, and collinear
+//! points on the hull boundary are vertices of the triangulation and of [`Triangulation::hull`].
+
+use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
+use crate::triangulation::{next, prev, Triangulation, NONE};
+use crate::{Error, Point2};
+
+/// The virtual vertex at infinity shared by all ghost triangles.
+const INF: u32 = u32::MAX - 1;
+
+/// The Delaunay triangulation of `points`.
+///
+/// Returns the shared [`Triangulation`]: counter-clockwise triangles indexing `points`,
+/// half-edge twins (`NONE` on the hull), the hull with its collinear boundary points,
+/// counter-clockwise from the lowest point (smallest y, then smallest x), and the exact
+/// duplicates as `[dropped, kept]` pairs (only `kept`, the smallest index, is a vertex).
+///
+/// Every decision is exact ([`orient2d`], [`incircle`]), for every finite input: integer grids,
+/// cocircular sets, points a few ulps off lines or circles, 1e-300 or 1e300 scales, large
+/// offsets. Cocircular ties follow the coordinate-only rule in the module docs, so the set of
+/// triangles (as coordinate triples) does not depend on the input order. With n distinct
+/// points of which h are on the hull boundary there are 2n − 2 − h triangles. When all
+/// distinct points are collinear there are no triangles and the hull lists them in order along
+/// the line from the lowest.
+///
+/// Complexity: O(n log n) expected for the sort and the insertions on well-spread inputs;
+/// memory O(n) (coordinates copied in insertion order, plus the triangle arrays).
+///
+/// # Errors
+/// [`Error::TooFewPoints`] for an empty input, [`Error::NonFinite`] for a NaN or infinite
+/// coordinate, [`Error::TooManyPoints`] past `u32` indices.
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::delaunay::triangulate;
+/// // A unit square with its centre and a duplicate corner.
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [1.0, 0.0]];
+/// let t = triangulate(&pts)?;
+/// assert_eq!(t.triangles().len(), 4); // 2n − 2 − h = 2·5 − 2 − 4
+/// assert_eq!(t.hull(), &[0, 1, 2, 3]);
+/// assert_eq!(t.duplicates(), &[[5, 1]]);
+/// // Collinear input: no triangles, the hull runs along the line from the lowest point.
+/// let line = triangulate(&[[2.0, 2.0], [0.0, 0.0], [1.0, 1.0]])?;
+/// assert!(line.triangles().is_empty());
+/// assert_eq!(line.hull(), &[1, 2, 0]);
+/// # Ok(())
+/// # }
+/// ```
+pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
+    crate::input::check_points(points)?;
+    if points.is_empty() {
+        return Err(Error::TooFewPoints {
+            needed: 1,
+            found: 0,
+        });
+    }
+    let duplicates = crate::input::duplicates(points);
+    let mut dropped = vec![false; points.len()];
+    for &[d, _] in &duplicates {
+        dropped[d as usize] = true;
+    }
+    let order = hilbert_order(points, &dropped);
+    let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
+
+    // The first triangle: the first two points and the first point off their line.
+    let third =
+        (2..pts.len()).find(|&k| orient2d(pts[0], pts[1], pts[k]) != Orientation::Collinear);
+    let Some(third) = third else {
+        let mut hull = order;
+        hull.sort_unstable_by(|&a, &b| {
+            let (p, q) = (points[a as usize], points[b as usize]);
+            cmp_yx(p, q)
+        });
+        return Ok(Triangulation::from_parts(
+            points.len(),
+            Vec::new(),
+            Vec::new(),
+            hull,
+            duplicates,
+        ));
+    };
+    let mut b = Builder::new(&pts, third as u32);
+    // Points skipped while looking for the first triangle are collinear with the first two.
+    for v in (2..third).chain(third + 1..pts.len()) {
+        b.insert(v as u32);
+    }
+    Ok(b.finish(points, &order, duplicates))
+}
+
+/// Indices of the non-dropped points sorted along a Hilbert curve over their bounding box.
+fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for (p, _) in points.iter().zip(dropped).filter(|(_, &d)| !d) {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    // Halved so that spans near f64::MAX do not overflow; the order only affects speed.
+    let span = [0, 1].map(|k| hi[k] * 0.5 - lo[k] * 0.5);
+    const SIDE: f64 = 65535.0;
+    let quant = |c: f64, k: usize| -> u32 {
+        if span[k] > 0.0 {
+            let s = (c * 0.5 - lo[k] * 0.5) / span[k] * SIDE;
+            s.clamp(0.0, SIDE) as u32
+        } else {
+            0
+        }
+    };
+    let mut keyed: Vec<u64> = points
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| !dropped[i])
+        .map(|(i, p)| (u64::from(hilbert(quant(p[0], 0), quant(p[1], 1))) << 32) | i as u64)
+        .collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|k| k as u32).collect()
+}
+
+/// Position of cell (x, y) of the 2¹⁶ × 2¹⁶ grid along the Hilbert curve.
+fn hilbert(mut x: u32, mut y: u32) -> u32 {
+    let mut d: u32 = 0;
+    let mut s: u32 = 1 << 15;
+    while s > 0 {
+        let rx = u32::from(x & s > 0);
+        let ry = u32::from(y & s > 0);
+        d += s * s * ((3 * rx) ^ ry);
+        if ry == 0 {
+            if rx == 1 {
+                x = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(x) & 0xffff;
+                y = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(y) & 0xffff;
+            }
+            std::mem::swap(&mut x, &mut y);
+        }
+        s >>= 1;
+    }
+    d
+}
+
+/// Exact in-circle test with the symbolic perturbation of the module docs: is `d` inside the
+/// circle through the counter-clockwise triangle `a, b, c` after perturbation? Never a tie.
+fn inside_perturbed(a: Point2, b: Point2, c: Point2, d: Point2) -> bool {
+    match incircle(a, b, c, d) {
+        CircleSide::Inside => true,
+        CircleSide::Outside => false,
+        CircleSide::On => {
+            let mut ranked = [(a, 0u8), (b, 1), (c, 2), (d, 3)];
+            ranked.sort_unstable_by(|p, q| cmp_xy(p.0, q.0));
+            // The coefficient of the largest perturbation is a 3×3 orientation of the other
+            // three points; when it vanishes (they are collinear) the next one decides.
+            for &(_, who) in ranked[2..].iter().rev() {
+                let o = match who {
+                    3 => return false,
+                    2 => orient2d(a, b, d),
+                    1 => orient2d(a, d, c),
+                    _ => orient2d(d, b, c),
+                };
+                if o != Orientation::Collinear {
+                    return o == Orientation::Ccw;
+                }
+            }
+            // Four distinct cocircular points never have two collinear triples among the
+            // two largest; kept for totality.
+            false
+        }
+    }
+}
+
+/// Exact lexicographic order by x, then y, with −0 equal to +0 (as the predicates see them).
+fn cmp_xy(p: Point2, q: Point2) -> std::cmp::Ordering {
+    (p[0] + 0.0)
+        .total_cmp(&(q[0] + 0.0))
+        .then((p[1] + 0.0).total_cmp(&(q[1] + 0.0)))
+}
+
+/// Exact order by y, then x: the lowest point is the smallest.
+fn cmp_yx(p: Point2, q: Point2) -> std::cmp::Ordering {
+    cmp_xy([p[1], p[0]], [q[1], q[0]])
+}
+
+/// Where the walk found a point.
+enum Location {
+    /// Strictly inside this triangle (real or ghost).
+    Face(u32),
+    /// On the interior of this half-edge of a real triangle.
+    Edge(u32),
+    /// On an existing vertex (cannot happen after deduplication).
+    Vertex,
+}
+
+/// Triangles (with ghosts) under construction, over the points in insertion order.
+struct Builder<'a> {
+    pts: &'a [Point2],
+    tri: Vec<u32>,
+    twin: Vec<u32>,
+    stack: Vec<u32>,
+    last: u32,
+    seed: u32,
+}
+
+impl<'a> Builder<'a> {
+    /// The first triangle (points 0, 1 and `third`, made counter-clockwise) and its 3 ghosts.
+    fn new(pts: &'a [Point2], third: u32) -> Self {
+        let cap = 3 * (2 * pts.len() + 2);
+        let mut b = Builder {
+            pts,
+            tri: Vec::with_capacity(cap),
+            twin: Vec::with_capacity(cap),
+            stack: Vec::with_capacity(64),
+            last: 0,
+            seed: 0x9e37_79b9,
+        };
+        let (p, q) = if orient2d(pts[0], pts[1], pts[third as usize]) == Orientation::Ccw {
+            (1, third)
+        } else {
+            (third, 1)
+        };
+        let v = [0, p, q];
+        b.tri.extend_from_slice(&v);
+        for k in 0..3 {
+            b.tri.extend_from_slice(&[v[(k + 1) % 3], v[k], INF]);
+        }
+        b.twin.resize(12, NONE);
+        for e in 0..12 {
+            for f in 0..12 {
+                if b.tri[e] == b.tri[next(f as u32) as usize]
+                    && b.tri[next(e as u32) as usize] == b.tri[f]
+                {
+                    b.twin[e] = f as u32;
+                }
+            }
+        }
+        b
+    }
+
+    #[inline]
+    fn is_ghost(&self, t: u32) -> bool {
+        let t = 3 * t as usize;
+        self.tri[t] == INF || self.tri[t + 1] == INF || self.tri[t + 2] == INF
+    }
+
+    #[inline]
+    fn link(&mut self, e: u32, f: u32) {
+        self.twin[e as usize] = f;
+        self.twin[f as usize] = e;
+    }
+
+    #[inline]
+    fn rand3(&mut self) -> u32 {
+        self.seed ^= self.seed << 13;
+        self.seed ^= self.seed >> 17;
+        self.seed ^= self.seed << 5;
+        self.seed % 3
+    }
+
+    /// Remembering stochastic walk from the last insertion: cross any edge that has `p`
+    /// strictly on its outer side, entering a ghost only through a hull edge.
+    fn locate(&mut self, p: Point2) -> Location {
+        let mut t = self.last;
+        if self.is_ghost(t) {
+            // Step through the ghost's one finite edge into the real triangle behind it.
+            for k in 0..3 {
+                let e = 3 * t + k;
+                if self.tri[e as usize] != INF && self.tri[next(e) as usize] != INF {
+                    t = self.twin[e as usize] / 3;
+                    break;
+                }
+            }
+        }
+        let mut from = NONE;
+        'walk: loop {
+            let r = self.rand3();
+            let mut on = [false; 3];
+            for i in 0..3 {
+                let e = 3 * t + (r + i) % 3;
+                if e == from {
+                    continue;
+                }
+                let a = self.pts[self.tri[e as usize] as usize];
+                let b = self.pts[self.tri[next(e) as usize] as usize];
+                match orient2d(a, b, p) {
+                    Orientation::Cw => {
+                        let f = self.twin[e as usize];
+                        let u = f / 3;
+                        if self.is_ghost(u) {
+                            return Location::Face(u);
+                        }
+                        from = f;
+                        t = u;
+                        continue 'walk;
+                    }
+                    Orientation::Collinear => on[((r + i) % 3) as usize] = true,
+                    Orientation::Ccw => {}
+                }
+            }
+            return match on.iter().filter(|&&o| o).count() {
+                0 => Location::Face(t),
+                1 => Location::Edge(3 * t + on.iter().position(|&o| o).unwrap_or(0) as u32),
+                _ => Location::Vertex,
+            };
+        }
+    }
+
+    fn insert(&mut self, v: u32) {
+        let p = self.pts[v as usize];
+        match self.locate(p) {
+            Location::Face(t) => self.split_face(t, v),
+            Location::Edge(e) => self.split_edge(e, v),
+            Location::Vertex => {}
+        }
+    }
+
+    /// Splits triangle `t` (real or ghost) into three around `v`, then legalizes.
+    fn split_face(&mut self, t: u32, v: u32) {
+        let i = 3 * t as usize;
+        let [v0, v1, v2] = [self.tri[i], self.tri[i + 1], self.tri[i + 2]];
+        let [h1, h2] = [self.twin[i + 1], self.twin[i + 2]];
+        let u = (self.tri.len() / 3) as u32;
+        let w = u + 1;
+        self.tri[i + 2] = v;
+        self.tri.extend_from_slice(&[v1, v2, v, v2, v0, v]);
+        self.twin.extend_from_slice(&[NONE; 6]);
+        let (t3, u3, w3) = (3 * t, 3 * u, 3 * w);
+        self.link(u3, h1);
+        self.link(w3, h2);
+        self.link(t3 + 1, u3 + 2);
+        self.link(u3 + 1, w3 + 2);
+        self.link(w3 + 1, t3 + 2);
+        self.legalize(t3);
+        self.legalize(u3);
+        self.legalize(w3);
+        self.set_last(t);
+    }
+
+    /// Splits the edge `e` of a real triangle (and its twin, real or ghost) at `v`.
+    fn split_edge(&mut self, e: u32, v: u32) {
+        let f = self.twin[e as usize];
+        let (ne, pe, nf, pf) = (next(e), prev(e), next(f), prev(f));
+        let a = self.tri[e as usize];
+        let b = self.tri[ne as usize];
+        let c = self.tri[pe as usize];
+        let d = self.tri[pf as usize];
+        let (hc, hd) = (self.twin[pe as usize], self.twin[pf as usize]);
+        let t2 = (self.tri.len() / 3) as u32;
+        let u2 = t2 + 1;
+        self.tri[e as usize] = v;
+        self.tri[f as usize] = v;
+        self.tri.extend_from_slice(&[a, v, c, b, v, d]);
+        self.twin.extend_from_slice(&[NONE; 6]);
+        let (t3, u3) = (3 * t2, 3 * u2);
+        self.link(e, u3);
+        self.link(pe, t3 + 1);
+        self.link(t3, f);
+        self.link(pf, u3 + 1);
+        self.link(t3 + 2, hc);
+        self.link(u3 + 2, hd);
+        self.legalize(ne);
+        self.legalize(t3 + 2);
+        self.legalize(nf);
+        self.legalize(u3 + 2);
+        self.set_last(e / 3);
+    }
+
+    fn set_last(&mut self, t: u32) {
+        self.last = t;
+    }
+
+    /// Lawson flips around the new point: `a0` is opposite it in its triangle.
+    fn legalize(&mut self, a0: u32) {
+        self.stack.push(a0);
+        while let Some(a) = self.stack.pop() {
+            let b = self.twin[a as usize];
+            let (pa, pb) = (prev(a), prev(b));
+            let pr = self.tri[a as usize];
+            let pl = self.tri[next(a) as usize];
+            let p0 = self.tri[pa as usize];
+            let p1 = self.tri[pb as usize];
+            let pt = |i: u32| self.pts[i as usize];
+            let flip = if p1 == INF {
+                false
+            } else if pl == INF {
+                // Ghost (pr, ∞, p0): flipping makes (p0, pr, p1) real, valid when convex.
+                orient2d(pt(p0), pt(pr), pt(p1)) == Orientation::Ccw
+            } else if pr == INF {
+                orient2d(pt(p1), pt(pl), pt(p0)) == Orientation::Ccw
+            } else {
+                inside_perturbed(pt(pr), pt(pl), pt(p0), pt(p1))
+            };
+            if !flip {
+                continue;
+            }
+            self.tri[a as usize] = p1;
+            self.tri[b as usize] = p0;
+            let (hpb, hpa) = (self.twin[pb as usize], self.twin[pa as usize]);
+            self.link(a, hpb);
+            self.link(b, hpa);
+            self.link(pa, pb);
+            self.stack.push(a);
+            self.stack.push(next(b));
+        }
+    }
+
+    /// Strips the ghosts and maps vertices back to input indices.
+    fn finish(self, points: &[Point2], order: &[u32], duplicates: Vec<[u32; 2]>) -> Triangulation {
+        let nt = self.tri.len() / 3;
+        let mut new_id = vec![NONE; nt];
+        let mut count = 0u32;
+        for (t, id) in new_id.iter_mut().enumerate() {
+            if !self.is_ghost(t as u32) {
+                *id = count;
+                count += 1;
+            }
+        }
+        let mut triangles = Vec::with_capacity(count as usize);
+        let mut halfedges = Vec::with_capacity(3 * count as usize);
+        // Hull successor of each boundary vertex (insertion-order ids), from the ghosts.
+        let mut succ = vec![NONE; self.pts.len()];
+        for t in 0..nt {
+            let i = 3 * t;
+            if new_id[t] == NONE {
+                for k in 0..3 {
+                    let (x, y) = (self.tri[i + k], self.tri[i + (k + 1) % 3]);
+                    if x != INF && y != INF {
+                        // Ghost edge x→y is the reverse of hull edge y→x.
+                        succ[y as usize] = x;
+                    }
+                }
+                continue;
+            }
+            triangles.push([0, 1, 2].map(|k| order[self.tri[i + k] as usize]));
+            for k in 0..3 {
+                let f = self.twin[i + k];
+                let g = new_id[(f / 3) as usize];
+                halfedges.push(if g == NONE { NONE } else { 3 * g + f % 3 });
+            }
+        }
+        // Start the hull at the lowest point (smallest y, then x); it is always on the hull.
+        let lowest = (0..self.pts.len())
+            .min_by(|&i, &j| cmp_yx(self.pts[i], self.pts[j]))
+            .unwrap_or(0);
+        let mut hull = Vec::new();
+        let mut v = lowest as u32;
+        while v != NONE && hull.len() < self.pts.len() {
+            hull.push(order[v as usize]);
+            v = succ[v as usize];
+            if v == lowest as u32 {
+                break;
+            }
+        }
+        Triangulation::from_parts(points.len(), triangles, halfedges, hull, duplicates)
+    }
+}
