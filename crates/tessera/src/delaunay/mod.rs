@@ -85,6 +85,7 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
     }
     let order = hilbert_order(points, &dropped);
     let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
+    drop(dropped);
 
     // The first triangle: the first two points and the first point off their line.
     let third =
@@ -215,7 +216,7 @@ enum Location {
 /// Triangles (with ghosts) under construction, over the points in insertion order.
 struct Builder<'a> {
     pts: &'a [Point2],
-    tri: Vec<u32>,
+    tri: Vec<[u32; 3]>,
     twin: Vec<u32>,
     stack: Vec<u32>,
     last: u32,
@@ -225,11 +226,11 @@ struct Builder<'a> {
 impl<'a> Builder<'a> {
     /// The first triangle (points 0, 1 and `third`, made counter-clockwise) and its 3 ghosts.
     fn new(pts: &'a [Point2], third: u32) -> Self {
-        let cap = 3 * (2 * pts.len() + 2);
+        let cap = 2 * pts.len() + 2;
         let mut b = Builder {
             pts,
             tri: Vec::with_capacity(cap),
-            twin: Vec::with_capacity(cap),
+            twin: Vec::with_capacity(3 * cap),
             stack: Vec::with_capacity(64),
             last: 0,
             seed: 0x9e37_79b9,
@@ -240,16 +241,15 @@ impl<'a> Builder<'a> {
             (third, 1)
         };
         let v = [0, p, q];
-        b.tri.extend_from_slice(&v);
+        b.tri.push(v);
         for k in 0..3 {
-            b.tri.extend_from_slice(&[v[(k + 1) % 3], v[k], INF]);
+            b.tri.push([v[(k + 1) % 3], v[k], INF]);
         }
         b.twin.resize(12, NONE);
         for e in 0..12 {
             for f in 0..12 {
-                if b.tri[e] == b.tri[next(f as u32) as usize]
-                    && b.tri[next(e as u32) as usize] == b.tri[f]
-                {
+                let (e32, f32) = (e as u32, f as u32);
+                if b.v(e32) == b.v(next(f32)) && b.v(next(e32)) == b.v(f32) {
                     b.twin[e] = f as u32;
                 }
             }
@@ -259,8 +259,18 @@ impl<'a> Builder<'a> {
 
     #[inline]
     fn is_ghost(&self, t: u32) -> bool {
-        let t = 3 * t as usize;
-        self.tri[t] == INF || self.tri[t + 1] == INF || self.tri[t + 2] == INF
+        self.tri[t as usize].contains(&INF)
+    }
+
+    /// The start vertex of half-edge `e`.
+    #[inline]
+    fn v(&self, e: u32) -> u32 {
+        self.tri[(e / 3) as usize][(e % 3) as usize]
+    }
+
+    #[inline]
+    fn set(&mut self, e: u32, x: u32) {
+        self.tri[(e / 3) as usize][(e % 3) as usize] = x;
     }
 
     #[inline]
@@ -285,7 +295,7 @@ impl<'a> Builder<'a> {
             // Step through the ghost's one finite edge into the real triangle behind it.
             for k in 0..3 {
                 let e = 3 * t + k;
-                if self.tri[e as usize] != INF && self.tri[next(e) as usize] != INF {
+                if self.v(e) != INF && self.v(next(e)) != INF {
                     t = self.twin[e as usize] / 3;
                     break;
                 }
@@ -300,8 +310,8 @@ impl<'a> Builder<'a> {
                 if e == from {
                     continue;
                 }
-                let a = self.pts[self.tri[e as usize] as usize];
-                let b = self.pts[self.tri[next(e) as usize] as usize];
+                let a = self.pts[self.v(e) as usize];
+                let b = self.pts[self.v(next(e)) as usize];
                 match orient2d(a, b, p) {
                     Orientation::Cw => {
                         let f = self.twin[e as usize];
@@ -337,12 +347,13 @@ impl<'a> Builder<'a> {
     /// Splits triangle `t` (real or ghost) into three around `v`, then legalizes.
     fn split_face(&mut self, t: u32, v: u32) {
         let i = 3 * t as usize;
-        let [v0, v1, v2] = [self.tri[i], self.tri[i + 1], self.tri[i + 2]];
+        let [v0, v1, v2] = self.tri[t as usize];
         let [h1, h2] = [self.twin[i + 1], self.twin[i + 2]];
-        let u = (self.tri.len() / 3) as u32;
+        let u = self.tri.len() as u32;
         let w = u + 1;
-        self.tri[i + 2] = v;
-        self.tri.extend_from_slice(&[v1, v2, v, v2, v0, v]);
+        self.tri[t as usize][2] = v;
+        self.tri.push([v1, v2, v]);
+        self.tri.push([v2, v0, v]);
         self.twin.extend_from_slice(&[NONE; 6]);
         let (t3, u3, w3) = (3 * t, 3 * u, 3 * w);
         self.link(u3, h1);
@@ -360,16 +371,17 @@ impl<'a> Builder<'a> {
     fn split_edge(&mut self, e: u32, v: u32) {
         let f = self.twin[e as usize];
         let (ne, pe, nf, pf) = (next(e), prev(e), next(f), prev(f));
-        let a = self.tri[e as usize];
-        let b = self.tri[ne as usize];
-        let c = self.tri[pe as usize];
-        let d = self.tri[pf as usize];
+        let a = self.v(e);
+        let b = self.v(ne);
+        let c = self.v(pe);
+        let d = self.v(pf);
         let (hc, hd) = (self.twin[pe as usize], self.twin[pf as usize]);
-        let t2 = (self.tri.len() / 3) as u32;
+        let t2 = self.tri.len() as u32;
         let u2 = t2 + 1;
-        self.tri[e as usize] = v;
-        self.tri[f as usize] = v;
-        self.tri.extend_from_slice(&[a, v, c, b, v, d]);
+        self.set(e, v);
+        self.set(f, v);
+        self.tri.push([a, v, c]);
+        self.tri.push([b, v, d]);
         self.twin.extend_from_slice(&[NONE; 6]);
         let (t3, u3) = (3 * t2, 3 * u2);
         self.link(e, u3);
@@ -395,10 +407,10 @@ impl<'a> Builder<'a> {
         while let Some(a) = self.stack.pop() {
             let b = self.twin[a as usize];
             let (pa, pb) = (prev(a), prev(b));
-            let pr = self.tri[a as usize];
-            let pl = self.tri[next(a) as usize];
-            let p0 = self.tri[pa as usize];
-            let p1 = self.tri[pb as usize];
+            let pr = self.v(a);
+            let pl = self.v(next(a));
+            let p0 = self.v(pa);
+            let p1 = self.v(pb);
             let pt = |i: u32| self.pts[i as usize];
             let flip = if p1 == INF {
                 false
@@ -413,8 +425,8 @@ impl<'a> Builder<'a> {
             if !flip {
                 continue;
             }
-            self.tri[a as usize] = p1;
-            self.tri[b as usize] = p0;
+            self.set(a, p1);
+            self.set(b, p0);
             let (hpb, hpa) = (self.twin[pb as usize], self.twin[pa as usize]);
             self.link(a, hpb);
             self.link(b, hpa);
@@ -424,26 +436,23 @@ impl<'a> Builder<'a> {
         }
     }
 
-    /// Strips the ghosts and maps vertices back to input indices.
+    /// Strips the ghosts in place and maps vertices back to input indices.
     fn finish(self, points: &[Point2], order: &[u32], duplicates: Vec<[u32; 2]>) -> Triangulation {
-        let nt = self.tri.len() / 3;
-        let mut new_id = vec![NONE; nt];
-        let mut count = 0u32;
-        for (t, id) in new_id.iter_mut().enumerate() {
-            if !self.is_ghost(t as u32) {
-                *id = count;
-                count += 1;
-            }
-        }
-        let mut triangles = Vec::with_capacity(count as usize);
-        let mut halfedges = Vec::with_capacity(3 * count as usize);
+        let Builder {
+            pts,
+            mut tri,
+            mut twin,
+            ..
+        } = self;
+        let mut new_id = vec![NONE; tri.len()];
         // Hull successor of each boundary vertex (insertion-order ids), from the ghosts.
-        let mut succ = vec![NONE; self.pts.len()];
-        for t in 0..nt {
-            let i = 3 * t;
-            if new_id[t] == NONE {
+        let mut succ = vec![NONE; pts.len()];
+        let mut count = 0usize;
+        for (t, id) in new_id.iter_mut().enumerate() {
+            let v = tri[t];
+            if v.contains(&INF) {
                 for k in 0..3 {
-                    let (x, y) = (self.tri[i + k], self.tri[i + (k + 1) % 3]);
+                    let (x, y) = (v[k], v[(k + 1) % 3]);
                     if x != INF && y != INF {
                         // Ghost edge x→y is the reverse of hull edge y→x.
                         succ[y as usize] = x;
@@ -451,26 +460,34 @@ impl<'a> Builder<'a> {
                 }
                 continue;
             }
-            triangles.push([0, 1, 2].map(|k| order[self.tri[i + k] as usize]));
+            *id = count as u32;
+            // count ≤ t: compaction in place never overwrites an unread triangle.
+            tri[count] = v.map(|i| order[i as usize]);
             for k in 0..3 {
-                let f = self.twin[i + k];
-                let g = new_id[(f / 3) as usize];
-                halfedges.push(if g == NONE { NONE } else { 3 * g + f % 3 });
+                twin[3 * count + k] = twin[3 * t + k];
             }
+            count += 1;
         }
+        tri.truncate(count);
+        twin.truncate(3 * count);
+        for f in twin.iter_mut() {
+            let g = new_id[(*f / 3) as usize];
+            *f = if g == NONE { NONE } else { 3 * g + *f % 3 };
+        }
+        drop(new_id);
         // Start the hull at the lowest point (smallest y, then x); it is always on the hull.
-        let lowest = (0..self.pts.len())
-            .min_by(|&i, &j| cmp_yx(self.pts[i], self.pts[j]))
+        let lowest = (0..pts.len() as u32)
+            .min_by(|&i, &j| cmp_yx(pts[i as usize], pts[j as usize]))
             .unwrap_or(0);
         let mut hull = Vec::new();
-        let mut v = lowest as u32;
-        while v != NONE && hull.len() < self.pts.len() {
+        let mut v = lowest;
+        while v != NONE && hull.len() < pts.len() {
             hull.push(order[v as usize]);
             v = succ[v as usize];
-            if v == lowest as u32 {
+            if v == lowest {
                 break;
             }
         }
-        Triangulation::from_parts(points.len(), triangles, halfedges, hull, duplicates)
+        Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
     }
 }

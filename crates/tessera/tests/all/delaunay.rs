@@ -597,3 +597,14 @@ fn timing() {
         }
     }
 }
+
+/// Peak memory probe: one 10^6-point triangulation and nothing else, so the process's maximum
+/// resident size is the input, the output and the construction's peak. Run with
+/// `/usr/bin/time -v target/release/deps/all-* delaunay::memory_probe --ignored`.
+#[test]
+#[ignore]
+fn memory_probe() {
+    let pts = gen2::uniform(1_000_000, 1);
+    let t = triangulate(&pts).expect("valid");
+    println!("{} triangles", t.triangles().len());
+}
