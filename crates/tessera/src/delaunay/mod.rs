@@ -112,7 +112,11 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
     Ok(b.finish(points, &order, duplicates))
 }
 
-/// Indices of the non-dropped points sorted along a Hilbert curve over their bounding box.
+/// Insertion order of the non-dropped points: a biased randomized insertion order (BRIO:
+/// rounds of geometrically growing size, the last one half of the points, drawn by a hash of
+/// the index) with each round sorted along a Hilbert curve over the bounding box. The rounds
+/// keep the expected number of flips per insertion constant, the curve keeps the walks short
+/// and the memory accesses local. The order affects speed only, never the result.
 fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for (p, _) in points.iter().zip(dropped).filter(|(_, &d)| !d) {
@@ -123,7 +127,8 @@ fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
     }
     // Halved so that spans near f64::MAX do not overflow; the order only affects speed.
     let span = [0, 1].map(|k| hi[k] * 0.5 - lo[k] * 0.5);
-    const SIDE: f64 = 65535.0;
+    const SIDE: f64 = 8191.0;
+    const ROUNDS: u32 = 24;
     let quant = |c: f64, k: usize| -> u32 {
         if span[k] > 0.0 {
             let s = (c * 0.5 - lo[k] * 0.5) / span[k] * SIDE;
@@ -136,24 +141,36 @@ fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
         .iter()
         .enumerate()
         .filter(|&(i, _)| !dropped[i])
-        .map(|(i, p)| (u64::from(hilbert(quant(p[0], 0), quant(p[1], 1))) << 32) | i as u64)
+        .map(|(i, p)| {
+            let round = ROUNDS - 1 - mix(i as u64).trailing_zeros().min(ROUNDS - 1);
+            let h = hilbert(quant(p[0], 0), quant(p[1], 1));
+            (u64::from(round << 26 | h) << 32) | i as u64
+        })
         .collect();
     keyed.sort_unstable();
     keyed.into_iter().map(|k| k as u32).collect()
 }
 
-/// Position of cell (x, y) of the 2¹⁶ × 2¹⁶ grid along the Hilbert curve.
+/// A 64-bit mixing hash (splitmix64's finalizer).
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// Position of cell (x, y) of the 2¹³ × 2¹³ grid along the Hilbert curve (26 bits).
 fn hilbert(mut x: u32, mut y: u32) -> u32 {
     let mut d: u32 = 0;
-    let mut s: u32 = 1 << 15;
+    let mut s: u32 = 1 << 12;
     while s > 0 {
         let rx = u32::from(x & s > 0);
         let ry = u32::from(y & s > 0);
         d += s * s * ((3 * rx) ^ ry);
         if ry == 0 {
             if rx == 1 {
-                x = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(x) & 0xffff;
-                y = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(y) & 0xffff;
+                x = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(x) & 0x1fff;
+                y = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(y) & 0x1fff;
             }
             std::mem::swap(&mut x, &mut y);
         }

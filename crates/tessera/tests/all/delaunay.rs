@@ -295,7 +295,11 @@ fn errors_and_tiny_inputs() {
     assert!(line.triangles().is_empty());
     assert_eq!(line.hull(), &[0, 1, 3, 2]);
     let tri = triangulate(&[[5.0, 5.0], [7.0, 5.0], [7.0, 6.0]]).expect("triangle");
-    assert_eq!(tri.triangles(), &[[0, 1, 2]]);
+    assert_eq!(tri.triangles().len(), 1);
+    let mut v = tri.triangles()[0];
+    let m = (0..3).min_by_key(|&k| v[k]).unwrap_or(0);
+    v.rotate_left(m);
+    assert_eq!(v, [0, 1, 2], "CCW, any rotation");
     // delaunator-rs issue 24: collinear hull points in order.
     let t = check(&[[0.0, 0.0], [1.0, -1.0], [1.0, 0.0], [1.0, 1.0]]);
     assert_eq!(t.hull(), &[1, 2, 3, 0]);
