@@ -6,6 +6,7 @@
 //! The timing report is `#[ignore]`d:
 //! `cargo test --release -p tessera --test all delaunay::timing -- --ignored --nocapture`.
 
+use proptest::prelude::*;
 use std::collections::{HashMap, HashSet};
 use tessera::delaunay::triangulate;
 use tessera::hull::{convex_hull_with, Algorithm, HullOptions};
@@ -575,6 +576,62 @@ fn qhull_rbox_sets() {
             t.hull().len()
         );
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1500, ..ProptestConfig::default() })]
+
+    /// Tiny integer coordinates: duplicates, collinear runs and cocircular sets everywhere;
+    /// the brute-force oracle, and a shuffle gives the same triangles.
+    #[test]
+    fn prop_small_integer_sets(raw in prop::collection::vec((-3i32..=3, -3i32..=3), 1..40), seed in any::<u64>()) {
+        let pts: Vec<[f64; 2]> = raw.iter().map(|&(x, y)| [x as f64, y as f64]).collect();
+        let t = check(&pts);
+        let p = shuffled(&pts, seed);
+        prop_assert_eq!(canonical(&p, &triangulate(&p).expect("valid")), canonical(&pts, &t));
+    }
+}
+
+proptest! {
+    // Fewer cases: most predicate calls here take the slow exact stage.
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Arbitrary floats from a pool of awkward values (signed zeros, subnormals, huge).
+    #[test]
+    fn prop_awkward_floats(raw in prop::collection::vec((0usize..12, 0usize..12), 1..24)) {
+        const POOL: [f64; 12] = [0.0, -0.0, 1.0, -1.0, 0.5, 3.0, 5e-324, -5e-324, 1e-300, 1e300, -1e300, 0.1];
+        let pts: Vec<[f64; 2]> = raw.iter().map(|&(i, j)| [POOL[i], POOL[j]]).collect();
+        check(&pts);
+        check_order_independent(&pts, raw.len() as u64);
+    }
+}
+
+#[test]
+fn large_degenerate_shapes() {
+    // 10^5 collinear points and one apex: a fan; the apex first, last or in the middle.
+    let line: Vec<[f64; 2]> = (0..100_000)
+        .map(|i| [i as f64 * 0.5, i as f64 * 0.25])
+        .collect();
+    for at in [0, 50_000, 100_000] {
+        let mut pts = line.clone();
+        pts.insert(at, [3.0, 1000.0]);
+        let t = triangulate(&pts).expect("valid");
+        check_structure(&pts, &t);
+        check_local_delaunay(&pts, &t);
+        assert_eq!(t.triangles().len(), 99_999);
+    }
+    // Two parallel lines (every quadrilateral between them is a trapezoid, many cocircular).
+    let mut pts: Vec<[f64; 2]> = (0..20_000).map(|i| [i as f64, 0.0]).collect();
+    pts.extend((0..20_000).map(|i| [i as f64, 1.0]));
+    let t = triangulate(&pts).expect("valid");
+    check_structure(&pts, &t);
+    check_local_delaunay(&pts, &t);
+    // All collinear, 10^5 points with duplicates: no triangles, hull along the line.
+    let mut pts = gen2::collinear(100_000, 7);
+    pts.extend_from_slice(&pts[..1000].to_vec());
+    let t = triangulate(&pts).expect("valid");
+    assert!(t.triangles().is_empty());
+    check_structure(&pts, &t);
 }
 
 /// Timings (release): `cargo test --release -p tessera --test all delaunay::timing --
