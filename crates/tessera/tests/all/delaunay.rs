@@ -628,7 +628,7 @@ fn large_degenerate_shapes() {
     check_local_delaunay(&pts, &t);
     // All collinear, 10^5 points with duplicates: no triangles, hull along the line.
     let mut pts = gen2::collinear(100_000, 7);
-    pts.extend_from_slice(&pts[..1000].to_vec());
+    pts.extend_from_within(..1000);
     let t = triangulate(&pts).expect("valid");
     assert!(t.triangles().is_empty());
     check_structure(&pts, &t);
