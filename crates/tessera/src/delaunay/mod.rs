@@ -147,8 +147,37 @@ fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
             (u64::from(round << 26 | h) << 32) | i as u64
         })
         .collect();
-    keyed.sort_unstable();
+    radix_sort_high(&mut keyed);
     keyed.into_iter().map(|k| k as u32).collect()
+}
+
+/// Stable LSD radix sort on the high 32 bits (4 passes of 8 bits); equal keys keep their
+/// order, so ties stay in index order. Several times faster than a comparison sort here.
+fn radix_sort_high(keys: &mut Vec<u64>) {
+    let mut buf = vec![0u64; keys.len()];
+    for pass in 0..4 {
+        let shift = 32 + 8 * pass;
+        let mut count = [0usize; 256];
+        for &k in keys.iter() {
+            count[((k >> shift) & 0xff) as usize] += 1;
+        }
+        if count.iter().any(|&c| c == keys.len()) {
+            // Every key has the same digit: the pass would be the identity.
+            continue;
+        }
+        let mut start = 0;
+        for c in count.iter_mut() {
+            let here = *c;
+            *c = start;
+            start += here;
+        }
+        for &k in keys.iter() {
+            let d = ((k >> shift) & 0xff) as usize;
+            buf[count[d]] = k;
+            count[d] += 1;
+        }
+        std::mem::swap(keys, &mut buf);
+    }
 }
 
 /// A 64-bit mixing hash (splitmix64's finalizer).
