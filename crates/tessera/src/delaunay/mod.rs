@@ -161,7 +161,7 @@ fn radix_sort_high(keys: &mut Vec<u64>) {
         for &k in keys.iter() {
             count[((k >> shift) & 0xff) as usize] += 1;
         }
-        if count.iter().any(|&c| c == keys.len()) {
+        if count.contains(&keys.len()) {
             // Every key has the same digit: the pass would be the identity.
             continue;
         }
