@@ -113,8 +113,8 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 }
 
 /// Insertion order of the non-dropped points: a biased randomized insertion order (BRIO:
-/// rounds of geometrically growing size, the last one half of the points, drawn by a hash of
-/// the index) with each round sorted along a Hilbert curve over the bounding box. The rounds
+/// rounds growing geometrically by a factor 8, the last one seven eighths of the points, as
+/// CGAL's multiscale sort, drawn by a hash of the index) with each round sorted along a Hilbert curve over the bounding box. The rounds
 /// keep the expected number of flips per insertion constant, the curve keeps the walks short
 /// and the memory accesses local. The order affects speed only, never the result.
 fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
@@ -142,7 +142,7 @@ fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
         .enumerate()
         .filter(|&(i, _)| !dropped[i])
         .map(|(i, p)| {
-            let round = ROUNDS - 1 - mix(i as u64).trailing_zeros().min(ROUNDS - 1);
+            let round = ROUNDS - 1 - (mix(i as u64).trailing_zeros() / 3).min(ROUNDS - 1);
             let h = hilbert(quant(p[0], 0), quant(p[1], 1));
             (u64::from(round << 26 | h) << 32) | i as u64
         })

@@ -647,14 +647,16 @@ fn timing() {
     ] {
         for n in [100_000, 1_000_000] {
             let pts = gen(n, 1);
-            let start = std::time::Instant::now();
-            let t = triangulate(&pts).expect("valid");
-            let dt = start.elapsed();
-            println!(
-                "{name} {n}: {:.3} s, {} triangles",
-                dt.as_secs_f64(),
-                t.triangles().len()
-            );
+            // Best of three: the machine is shared, the minimum is the least disturbed run.
+            let mut best = f64::INFINITY;
+            let mut triangles = 0;
+            for _ in 0..3 {
+                let start = std::time::Instant::now();
+                let t = triangulate(&pts).expect("valid");
+                best = best.min(start.elapsed().as_secs_f64());
+                triangles = t.triangles().len();
+            }
+            println!("{name} {n}: {best:.3} s (best of 3), {triangles} triangles");
         }
     }
 }
