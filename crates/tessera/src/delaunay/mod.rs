@@ -2,8 +2,10 @@
 //!
 //! ## Algorithm
 //!
-//! Incremental insertion in Hilbert-curve order (cache locality: consecutive points are close,
-//! so the walk from the previous insertion is short and touches memory that is already cached),
+//! Incremental insertion in a biased randomized insertion order whose rounds are sorted along
+//! a Hilbert curve (radix-sorted keys; consecutive points are close, so the walk from the
+//! previous insertion is short and touches memory that is already cached, while the random
+//! rounds keep the expected number of flips per insertion constant),
 //! point location by a remembering stochastic visibility walk with exact [`orient2d`], then
 //! insertion by splitting the located triangle (or edge) and Lawson flips with exact
 //! [`incircle`]. The outside of the convex hull is covered by *ghost* triangles sharing a
@@ -47,8 +49,11 @@ const INF: u32 = u32::MAX - 1;
 /// distinct points are collinear there are no triangles and the hull lists them in order along
 /// the line from the lowest.
 ///
-/// Complexity: O(n log n) expected for the sort and the insertions on well-spread inputs;
-/// memory O(n) (coordinates copied in insertion order, plus the triangle arrays).
+/// Complexity: O(n) for the (radix) sort, O(n log n) expected for the insertions, O(n) for
+/// well-spread inputs in practice (about 3 walk steps and 3 flips per point). Memory: the
+/// output (48 bytes per point) plus about 30 bytes per point of working storage (coordinates
+/// copied in insertion order, the order, the ghost-stripping map); the triangle arrays are
+/// built in place and become the output.
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] for an empty input, [`Error::NonFinite`] for a NaN or infinite
