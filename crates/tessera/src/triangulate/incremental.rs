@@ -25,10 +25,11 @@ use crate::{Error, Triangulation};
 ///
 /// ```
 /// # fn main() -> Result<(), tessera::Error> {
+/// // Point 2 lies on the hull edge from 3 to 1: it stays a boundary vertex.
 /// let pts = [[0.0, 0.0], [0.0, 2.0], [1.0, 1.0], [2.0, 0.0]];
 /// let t = tessera::triangulate::incremental::triangulate(&pts)?;
 /// assert_eq!(t.triangles().len(), 2);
-/// assert_eq!(t.hull(), &[0, 3, 1]);
+/// assert_eq!(t.hull(), &[0, 3, 2, 1]);
 /// # Ok(())
 /// # }
 /// ```

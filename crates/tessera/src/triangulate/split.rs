@@ -1,8 +1,8 @@
 //! Triangle splitting: triangulate the hull polygon, then insert the interior points one by
 //! one into the triangle (or onto the edge) containing them.
 
-use super::scan::scan_core;
-use super::{build_halfedges, cmp_xy, collinear_case, finish, prepare};
+use super::scan::{angular, scan_core};
+use super::{build_halfedges, collinear_case, finish, prepare};
 use crate::hull::{convex_hull_with, Algorithm, HullOptions};
 use crate::predicates::{orient2d, Orientation};
 use crate::triangulation::NONE;
@@ -12,14 +12,16 @@ use crate::{Error, Triangulation};
 ///
 /// The convex hull with every collinear boundary point is triangulated as a convex polygon
 /// (a fan from its lowest vertex whose first and last spokes are the chains of collinear
-/// points on the two sides through that vertex, so no triangle is degenerate). Then each
-/// remaining (interior) point, in (x, y) order, is located by a randomised visibility walk
-/// from the last new triangle (exact orient2d; the random start edge makes the walk terminate
-/// in every triangulation) and splits its triangle into three, or, when it lies on an edge,
-/// both triangles of that edge into two each.
+/// points on the two sides through that vertex, so no triangle is degenerate). Every
+/// remaining (interior) point is then put in the bucket of the triangle whose closed region
+/// holds it (one randomised visibility walk in angular order around the lowest vertex, exact
+/// orient2d), and triangles with non-empty buckets are split at a pseudo-random point of their
+/// bucket: into three when the point is interior, or, when it lies on an edge, both triangles
+/// of that edge into two each; the other bucket points go to the child holding them.
 ///
-/// O(n log n) for the hull and sort plus the walks: O(n) steps each in the worst case (the
-/// split triangles grow thin), so O(n²) worst case. Triangles counter-clockwise; hull
+/// O(n log n) expected (a fixed-seed generator picks the splitting points, so the output is
+/// deterministic; each point is redistributed O(log n) times in expectation, as in
+/// quicksort); the initial walk is O(n + h). Triangles counter-clockwise; hull
 /// counter-clockwise from the lowest point with every collinear boundary point; duplicates
 /// merged into the smallest index; all collinear: no triangles.
 ///
@@ -62,7 +64,11 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
         .copied()
         .filter(|&i| !on_hull[i as usize])
         .collect();
-    inner.sort_unstable_by(|&a, &b| cmp_xy(p(a), p(b)));
+    // Interior points lie strictly inside the hull, so strictly above its lowest vertex's
+    // horizontal ray: the angular order around it is total, and walking in that order sweeps
+    // the initial fan once.
+    let o = p(hull[0]);
+    inner.sort_unstable_by(|&a, &b| angular(o, p(a), p(b)));
     let halfedges = build_halfedges(&tris);
     let mut mesh = Mesh {
         points,
@@ -70,9 +76,48 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
         halfedges,
         rng: 0x9E37_79B9_7F4A_7C15,
     };
-    let mut start = 0u32;
+    // Each triangle's bucket: the points not yet inserted in its closed region.
+    let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); mesh.tris.len()];
+    let mut start = 0usize;
     for &i in &inner {
-        start = mesh.insert(i, start)?;
+        start = mesh.locate(p(i), start)?;
+        buckets[start].push(i);
+    }
+    let mut work: Vec<usize> = (0..buckets.len())
+        .filter(|&t| !buckets[t].is_empty())
+        .collect();
+    let mut pending: Vec<u32> = Vec::new();
+    while let Some(t) = work.pop() {
+        if buckets[t].is_empty() {
+            continue;
+        }
+        pending.clear();
+        pending.append(&mut buckets[t]);
+        // A random point of the bucket splits it: expected O(log n) redistributions per point,
+        // as in quicksort.
+        let pick = (mesh.random() % pending.len() as u64) as usize;
+        let q = pending.swap_remove(pick);
+        let children = match mesh.edge_containing(t, p(q)) {
+            None => mesh.split3(t, q).to_vec(),
+            Some(e) => {
+                let o = mesh.halfedges[e];
+                if o != NONE {
+                    pending.append(&mut buckets[o as usize / 3]);
+                }
+                mesh.split_edge(e as u32, q)
+            }
+        };
+        buckets.resize(mesh.tris.len(), Vec::new());
+        for &r in &pending {
+            let pr = p(r);
+            let c = children
+                .iter()
+                .copied()
+                .find(|&c| mesh.contains(c, pr))
+                .unwrap_or(children[0]);
+            buckets[c].push(r);
+        }
+        work.extend(children.iter().copied().filter(|&c| !buckets[c].is_empty()));
     }
     Ok(finish(points, prep, mesh.tris))
 }
@@ -110,12 +155,13 @@ impl Mesh<'_> {
         self.points[i as usize]
     }
 
-    /// xorshift64: the walk's random start edge.
-    fn random3(&mut self) -> usize {
+    /// xorshift64: the walk's random start edge and the bucket's splitting point (fixed seed,
+    /// so the output is deterministic).
+    fn random(&mut self) -> u64 {
         self.rng ^= self.rng << 13;
         self.rng ^= self.rng >> 7;
         self.rng ^= self.rng << 17;
-        (self.rng % 3) as usize
+        self.rng
     }
 
     /// Sets the opposite of `a` to `b` and, unless `b` is NONE, the opposite of `b` to `a`.
@@ -126,56 +172,57 @@ impl Mesh<'_> {
         }
     }
 
-    /// Inserts the interior point `i`, walking from triangle `start`; returns a triangle next
-    /// to it (the next walk's start).
-    fn insert(&mut self, i: u32, start: u32) -> Result<u32, Error> {
-        let q = self.pt(i);
-        let mut t = start as usize;
-        // Each step crosses an edge that separates the triangle from q; the bound only guards
+    /// The triangle whose closed region holds the interior point `q`, by a randomised
+    /// visibility walk from triangle `start`.
+    fn locate(&mut self, q: [f64; 2], start: usize) -> Result<usize, Error> {
+        let mut t = start;
+        // Each step crosses an edge separating the triangle from q; the bound only guards
         // against a broken invariant (q outside the hull).
         let mut steps = 0usize;
-        let on_edge = loop {
-            let off = self.random3();
-            let mut moved = false;
-            let mut on_edge = None;
-            let mut outside = false;
+        loop {
+            let off = (self.random() % 3) as usize;
+            let mut next = None;
             for d in 0..3 {
                 let k = (off + d) % 3;
                 let tri = self.tris[t];
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                match orient2d(self.pt(a), self.pt(b), q) {
-                    Orientation::Cw => {
-                        let o = self.halfedges[3 * t + k];
-                        if o == NONE {
-                            outside = true;
-                        } else {
-                            t = o as usize / 3;
-                            moved = true;
-                            break;
-                        }
-                    }
-                    Orientation::Collinear => on_edge = Some(3 * t + k),
-                    Orientation::Ccw => {}
+                if orient2d(self.pt(tri[k]), self.pt(tri[(k + 1) % 3]), q) == Orientation::Cw {
+                    next = Some(self.halfedges[3 * t + k]);
+                    break;
                 }
             }
-            if !moved && !outside {
-                break on_edge;
+            match next {
+                None => return Ok(t),
+                Some(o) if o != NONE && steps <= 64 * self.tris.len() + 64 => t = o as usize / 3,
+                Some(_) => {
+                    return Err(Error::Degenerate {
+                        what: "interior point not found in the hull triangulation",
+                    })
+                }
             }
             steps += 1;
-            if !moved || steps > 64 * self.tris.len() + 64 {
-                return Err(Error::Degenerate {
-                    what: "interior point not found in the hull triangulation",
-                });
-            }
-        };
-        match on_edge {
-            None => Ok(self.split3(t, i)),
-            Some(e) => Ok(self.split_edge(e as u32, i)),
         }
     }
 
+    /// Whether the closed triangle `t` holds `q`.
+    fn contains(&self, t: usize, q: [f64; 2]) -> bool {
+        let [a, b, c] = self.tris[t].map(|v| self.pt(v));
+        orient2d(a, b, q) != Orientation::Cw
+            && orient2d(b, c, q) != Orientation::Cw
+            && orient2d(c, a, q) != Orientation::Cw
+    }
+
+    /// For `q` in the closed triangle `t` and not a vertex: the half-edge whose open segment
+    /// holds `q`, or `None` when `q` is interior.
+    fn edge_containing(&self, t: usize, q: [f64; 2]) -> Option<usize> {
+        let tri = self.tris[t];
+        (0..3).find_map(|k| {
+            let (a, b) = (self.pt(tri[k]), self.pt(tri[(k + 1) % 3]));
+            (orient2d(a, b, q) == Orientation::Collinear).then_some(3 * t + k)
+        })
+    }
+
     /// Splits triangle `t` at the interior point `i` into three.
-    fn split3(&mut self, t: usize, i: u32) -> u32 {
+    fn split3(&mut self, t: usize, i: u32) -> [usize; 3] {
         let [a, b, c] = self.tris[t];
         let (xab, xbc, xca) = (
             self.halfedges[3 * t],
@@ -195,12 +242,12 @@ impl Mesh<'_> {
         self.link(e(t, 1), e(t1, 2));
         self.link(e(t1, 1), e(t2, 2));
         self.link(e(t2, 1), e(t, 2));
-        t as u32
+        [t, t1, t2]
     }
 
     /// Splits the edge of half-edge `ea` at the point `i` in its interior: both triangles of
     /// the edge (one on the hull) into two each.
-    fn split_edge(&mut self, ea: u32, i: u32) -> u32 {
+    fn split_edge(&mut self, ea: u32, i: u32) -> Vec<usize> {
         let t = ea as usize / 3;
         let k = ea as usize % 3;
         let tri = self.tris[t];
@@ -230,7 +277,7 @@ impl Mesh<'_> {
         let Some((u, d, xad, xdb)) = other else {
             self.link(e(t, 0), NONE);
             self.link(e(t2, 0), NONE);
-            return t as u32;
+            return vec![t, t2];
         };
         let u2 = self.tris.len();
         self.tris[u] = [i, a, d];
@@ -241,6 +288,6 @@ impl Mesh<'_> {
         self.link(e(t, 0), e(u2, 0));
         self.link(e(t2, 0), e(u, 0));
         self.link(e(u, 2), e(u2, 1));
-        t as u32
+        vec![t, t2, u, u2]
     }
 }

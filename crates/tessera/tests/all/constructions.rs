@@ -500,3 +500,24 @@ fn independent_of_input_order() {
         }
     }
 }
+
+/// The brute-force overlap test itself: it must see overlaps, touching is not overlapping.
+#[test]
+fn overlap_test_detects_overlap() {
+    let pts = [
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 2.0],
+        [0.0, 2.0],
+        [1.0, 1.0],
+        [3.0, 0.0],
+    ];
+    let (a, b, c) = ([0u32, 1, 2], [0u32, 2, 3], [0u32, 1, 4]);
+    // Sharing the diagonal 0-2: disjoint interiors.
+    assert!(separated(&pts, &a, &b) || separated(&pts, &b, &a));
+    // [0, 1, 4] lies inside [0, 1, 2].
+    assert!(!separated(&pts, &a, &c) && !separated(&pts, &c, &a));
+    // Sharing only the vertex 1 with a triangle to the right.
+    let d = [1u32, 5, 2];
+    assert!(separated(&pts, &a, &d) || separated(&pts, &d, &a));
+}
