@@ -10,7 +10,7 @@ use crate::predicates::{cmp_dist2, dot_sign, orient2d, Orientation};
 use crate::{Error, Triangulation};
 
 /// The largest number of distinct points [`triangulate`] accepts: all n(n − 1)/2 pairs are
-/// sorted (8 bytes each, about 100 MB at the limit).
+/// sorted (16 bytes each while sorting, about 200 MB at the limit).
 pub const MAX_POINTS: usize = 5000;
 
 /// The greedy triangulation of `points`.
@@ -22,10 +22,13 @@ pub const MAX_POINTS: usize = 5000;
 /// conflicts). The result is the maximal plane straight-line graph, a triangulation, so the
 /// scan stops once it holds 3n − 3 − h edges.
 ///
-/// Candidate pruning keeps it exact: at each endpoint the taken edges closest in angle on
-/// either side are found; when they close a triangle whose far side the candidate crosses,
-/// the candidate is rejected without scanning the edge list. O(n² log n) time for the sort
-/// plus the survivors' O(n) scans, O(n²) memory; limited to [`MAX_POINTS`] distinct points.
+/// The sort is a floating-point key sort whose near-ties are re-sorted exactly. Candidate
+/// pruning keeps it exact: at each endpoint the taken edges closest in angle on either side
+/// are found; when they close a triangle whose far side the candidate crosses, the candidate
+/// is rejected without scanning the edge list, and a vertex surrounded by taken triangles
+/// rejects every later candidate at once. O(n² log n) time for the sort plus O(n) scans for
+/// the few survivors, O(n²) memory; limited to [`MAX_POINTS`] distinct points (about 5 s at
+/// the limit for uniform points).
 /// Triangles counter-clockwise; hull counter-clockwise from the lowest point with every
 /// collinear boundary point; duplicates merged into the smallest index; all collinear: no
 /// triangles.
@@ -72,26 +75,82 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
     Ok(finish(points, prep, triangles))
 }
 
+/// All pairs of `ids` (increasing indices) in the exact greedy order: by `cmp_dist2`, ties
+/// by `(smaller, larger)` index.
+///
+/// The pairs are sorted by their floating-point squared length first (a plain integer sort
+/// of the non-negative keys' bits), then every maximal run of keys that could be out of order
+/// (consecutive keys within the rounding bound of each other) is re-sorted with the exact
+/// comparison. Keys further apart than the bound are ordered correctly by the approximation,
+/// so the result equals the exact sort.
+fn sorted_pairs(points: &[[f64; 2]], ids: &[u32]) -> Vec<[u32; 2]> {
+    let p = |i: u32| points[i as usize];
+    let key = |a: u32, b: u32| {
+        let (dx, dy) = (p(a)[0] - p(b)[0], p(a)[1] - p(b)[1]);
+        dx * dx + dy * dy
+    };
+    let mut keyed: Vec<(u64, [u32; 2])> = Vec::with_capacity(ids.len() * (ids.len() - 1) / 2);
+    for (k, &a) in ids.iter().enumerate() {
+        for &b in &ids[k + 1..] {
+            // Non-negative (or +infinity on overflow): the bit patterns sort like the values.
+            keyed.push((key(a, b).to_bits(), [a, b]));
+        }
+    }
+    keyed.sort_unstable();
+    // |key − exact| ≤ 4u·exact plus underflow (far below MIN_POSITIVE); 1e-14 leaves room.
+    // Overflowed keys (+inf) all chain together and get the exact sort.
+    let close = |lo: f64, hi: f64| hi <= lo * (1.0 + 1e-14) + f64::MIN_POSITIVE || lo.is_infinite();
+    let exact = |x: &(u64, [u32; 2]), y: &(u64, [u32; 2])| {
+        let (x, y) = (x.1, y.1);
+        cmp_dist2(p(x[0]), p(x[1]), p(y[0]), p(y[1])).then_with(|| x.cmp(&y))
+    };
+    let mut start = 0;
+    for i in 1..=keyed.len() {
+        let end =
+            i == keyed.len() || !close(f64::from_bits(keyed[i - 1].0), f64::from_bits(keyed[i].0));
+        if end {
+            if i - start > 1 {
+                keyed[start..i].sort_unstable_by(exact);
+            }
+            start = i;
+        }
+    }
+    keyed.into_iter().map(|(_, pair)| pair).collect()
+}
+
 /// The greedy edge set over `ids` (increasing indices), stopping at `target` edges.
 fn greedy_edges(points: &[[f64; 2]], ids: &[u32], target: usize) -> Vec<[u32; 2]> {
     let p = |i: u32| points[i as usize];
-    let mut pairs: Vec<[u32; 2]> = Vec::with_capacity(ids.len() * (ids.len() - 1) / 2);
-    for (k, &a) in ids.iter().enumerate() {
-        for &b in &ids[k + 1..] {
-            pairs.push([a, b]);
-        }
-    }
-    pairs.sort_unstable_by(|x, y| {
-        cmp_dist2(p(x[0]), p(x[1]), p(y[0]), p(y[1])).then_with(|| x.cmp(y))
-    });
+    let pairs = sorted_pairs(points, ids);
     let mut adj: Vec<Vec<u32>> = vec![Vec::new(); points.len()];
     let mut set: HashSet<[u32; 2]> = HashSet::new();
     let mut edges: Vec<[u32; 2]> = Vec::with_capacity(target);
+    // A vertex enclosed by its taken triangles (consecutive neighbours joined, angles below
+    // π): every later segment from it crosses or touches the link cycle. It cannot end inside
+    // a star triangle v x y instead, since such a point is nearer to v than x or y is, while
+    // candidates come in non-decreasing length. `dirty`: it gained an edge since the last
+    // closure check.
+    let mut closed = vec![false; points.len()];
+    let mut dirty = vec![false; points.len()];
     for [a, b] in pairs {
         if edges.len() >= target {
             break;
         }
-        if wedge_blocks(points, &adj, &set, a, b) || wedge_blocks(points, &adj, &set, b, a) {
+        if closed[a as usize] || closed[b as usize] {
+            continue;
+        }
+        let mut blocked = false;
+        for (u, v) in [(a, b), (b, a)] {
+            if wedge_blocks(points, &adj, &set, u, v) {
+                blocked = true;
+                if dirty[u as usize] {
+                    dirty[u as usize] = false;
+                    closed[u as usize] = enclosed(points, &adj[u as usize], &set, u);
+                }
+                break;
+            }
+        }
+        if blocked {
             continue;
         }
         if edges
@@ -102,10 +161,48 @@ fn greedy_edges(points: &[[f64; 2]], ids: &[u32], target: usize) -> Vec<[u32; 2]
         }
         adj[a as usize].push(b);
         adj[b as usize].push(a);
+        dirty[a as usize] = true;
+        dirty[b as usize] = true;
         set.insert([a, b]);
         edges.push([a, b]);
     }
     edges
+}
+
+/// Whether the taken edges at `v`, in angular order, close a triangle in every consecutive
+/// pair with an angle below π: then `v` is interior to the union of those triangles.
+fn enclosed(points: &[[f64; 2]], nbrs: &[u32], set: &HashSet<[u32; 2]>, v: u32) -> bool {
+    if nbrs.len() < 3 {
+        return false;
+    }
+    let mut list = nbrs.to_vec();
+    sort_around(points, v, &mut list);
+    let o = points[v as usize];
+    (0..list.len()).all(|k| {
+        let (x, y) = (list[k], list[(k + 1) % list.len()]);
+        let key = if x < y { [x, y] } else { [y, x] };
+        orient2d(o, points[x as usize], points[y as usize]) == Orientation::Ccw
+            && set.contains(&key)
+    })
+}
+
+/// Sorts `list` counter-clockwise around `v` from the direction +x (exact; the directions
+/// are pairwise distinct in a plane graph).
+fn sort_around(points: &[[f64; 2]], v: u32, list: &mut [u32]) {
+    let o = points[v as usize];
+    let p = |i: u32| points[i as usize];
+    // Upper half-plane (angle [0, π)) first.
+    let half = |w: [f64; 2]| !(w[1] > o[1] || (w[1] == o[1] && w[0] > o[0]));
+    list.sort_unstable_by(|&i, &j| {
+        let (pi, pj) = (p(i), p(j));
+        half(pi)
+            .cmp(&half(pj))
+            .then_with(|| match orient2d(o, pi, pj) {
+                Orientation::Ccw => Ordering::Less,
+                Orientation::Cw => Ordering::Greater,
+                Orientation::Collinear => Ordering::Equal,
+            })
+    });
 }
 
 /// Angle class of `w` seen from `a`, measured counter-clockwise from the direction `a → b`:
