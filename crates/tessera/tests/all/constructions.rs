@@ -346,11 +346,54 @@ fn greedy_matches_brute_force() {
             2 => gen2::grid(n, seed),
             _ => gen2::mixed(n, seed),
         };
+        // The extreme scales make the floating-point sort keys underflow or overflow, so the
+        // exact re-sort of near ties decides everything.
+        let (scale, off) =
+            [(1.0, 0.0), (1e-300, 0.0), (1e300, 0.0), (1.0, 1e15)][(seed / 4 % 4) as usize];
+        let scaled = gen2::scaled(&pts, scale, off);
+        // (mixed sets already hold huge coordinates: keep those unscaled when they overflow)
+        let pts = if scaled.iter().flatten().all(|c| c.is_finite()) {
+            scaled
+        } else {
+            pts
+        };
         let t = triangulate(&pts, Method::Greedy).unwrap();
         check(&pts, &t, usize::MAX);
         if !t.triangles().is_empty() {
             assert_eq!(edge_set(&t), brute_greedy(&pts), "seed {seed}");
         }
+    }
+    for (name, pts) in [
+        ("cocircular", gen2::cocircular(20, 3)),
+        ("lattice_circle", gen2::lattice_circle(5)),
+        ("on_hull_edges", gen2::on_hull_edges(25, 4)),
+        ("duplicates", gen2::duplicates(25, 5)),
+    ] {
+        let t = triangulate(&pts, Method::Greedy).unwrap();
+        check(&pts, &t, usize::MAX);
+        assert_eq!(edge_set(&t), brute_greedy(&pts), "{name}");
+    }
+}
+
+/// Larger degenerate sets: every check but the quadratic overlap test.
+#[test]
+fn larger_degenerate_sets() {
+    let sets = [
+        ("grid", gen2::grid(3000, 1)),
+        ("on_hull_edges", gen2::on_hull_edges(3000, 2)),
+        ("duplicates", gen2::duplicates(3000, 3)),
+        ("cocircular", gen2::cocircular(1000, 4)),
+        ("lattice_circle", gen2::lattice_circle(60)),
+        ("mixed", gen2::mixed(3000, 5)),
+        ("tiny", tiny_integer(3000, 30, 6)),
+    ];
+    for (name, pts) in &sets {
+        for m in [Method::Scan, Method::Split, Method::Incremental] {
+            let t = triangulate(pts, m).unwrap_or_else(|e| panic!("{name} {m:?}: {e}"));
+            check(pts, &t, 0);
+        }
+        let small = &pts[..pts.len().min(600)];
+        check(small, &triangulate(small, Method::Greedy).unwrap(), 0);
     }
 }
 
@@ -444,6 +487,22 @@ fn timings() {
             println!(
                 "{m:?} uniform n={n}: {:?} ({} triangles)",
                 dt,
+                t.triangles().len()
+            );
+            check(&pts, &t, 0);
+        }
+    }
+    for (name, pts) in [
+        ("grid", gen2::grid(100_000, 1)),
+        ("circle", gen2::circle(100_000, 1)),
+        ("on_hull_edges", gen2::on_hull_edges(100_000, 1)),
+    ] {
+        for m in [Method::Scan, Method::Split, Method::Incremental] {
+            let t0 = std::time::Instant::now();
+            let t = triangulate(&pts, m).unwrap();
+            println!(
+                "{m:?} {name} n=100000: {:?} ({} triangles)",
+                t0.elapsed(),
                 t.triangles().len()
             );
             check(&pts, &t, 0);
