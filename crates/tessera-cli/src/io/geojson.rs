@@ -293,6 +293,39 @@ mod tests {
         );
     }
 
+    /// Coordinates must be the correctly rounded doubles of their decimal text (exact
+    /// predicates are only as good as the numbers they get); serde_json's default fast path
+    /// is sometimes one ulp off, hence its `float_roundtrip` feature.
+    #[test]
+    fn numbers_are_correctly_rounded() {
+        let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut texts = Vec::new();
+        for _ in 0..20_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let mantissa = x % 100_000_000_000_000_000;
+            let exp = (x >> 57) as i32 - 64;
+            texts.push(format!("{mantissa}e{exp}"));
+        }
+        let json = format!(
+            "[{}]",
+            texts
+                .chunks(2)
+                .map(|c| format!("[{},{}]", c[0], c[1]))
+                .collect::<Vec<_>>()
+                .join(",")
+        );
+        let s = read_str(&json).unwrap();
+        let Coords::D2(p) = &s.coords else {
+            panic!("2d expected")
+        };
+        for (k, t) in texts.iter().enumerate() {
+            let want: f64 = t.parse().unwrap();
+            assert_eq!(p[k / 2][k % 2].to_bits(), want.to_bits(), "{t}");
+        }
+    }
+
     #[test]
     fn bare_arrays_and_3d() {
         let s = read_str("[[1,2],[3,4]]").unwrap();
