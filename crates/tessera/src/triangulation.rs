@@ -110,6 +110,163 @@ impl Triangulation {
         }
     }
 
+    /// Builds the half-edge structure of a triangle list: `halfedges` by matching each
+    /// half-edge `a→b` with `b→a`, `hull` by walking the unpaired half-edges from the lowest
+    /// one, `duplicates` from the points ([`crate::input::duplicates`]). With no triangles,
+    /// `hull` lists the distinct points in (y, x) order, the all-collinear convention.
+    /// Topology only: the triangles should be counter-clockwise and use kept duplicate
+    /// indices; check the result with [`validate`](Self::validate). O(t log d) for maximum
+    /// vertex degree d (each vertex's outgoing half-edges are sorted once).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`](crate::Error::NonFinite) /
+    /// [`Error::TooManyPoints`](crate::Error::TooManyPoints) for bad points;
+    /// [`Error::InvalidArgument`](crate::Error::InvalidArgument) when a triangle names a
+    /// missing point or repeats a vertex, a directed edge occurs twice, or the unpaired
+    /// half-edges do not form one cycle.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// use tessera::triangulation::{Triangulation, NONE};
+    /// let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// let t = Triangulation::from_triangles(&pts, vec![[0, 1, 2], [0, 2, 3]])?;
+    /// assert_eq!(t.halfedges(), &[NONE, NONE, 3, 2, NONE, NONE]);
+    /// assert_eq!(t.hull(), &[0, 1, 2, 3]);
+    /// assert!(t.validate(&pts).is_ok());
+    /// assert!(Triangulation::from_triangles(&pts, vec![[0, 1, 2], [0, 1, 3]]).is_err());
+    /// # Ok(())
+    /// # }
+    /// ```
+    pub fn from_triangles(
+        points: &[crate::Point2],
+        triangles: Vec<[u32; 3]>,
+    ) -> Result<Self, crate::Error> {
+        use crate::Error;
+        crate::input::check_points(points)?;
+        let n = points.len();
+        let len = 3 * triangles.len();
+        if len > u32::MAX as usize {
+            return Err(Error::InvalidArgument {
+                what: format!("{} triangles exceed u32 half-edge ids", triangles.len()),
+            });
+        }
+        for (t, tri) in triangles.iter().enumerate() {
+            if tri.iter().any(|&v| v as usize >= n) {
+                return Err(Error::InvalidArgument {
+                    what: format!("triangle {t} names a point that does not exist"),
+                });
+            }
+            if tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0] {
+                return Err(Error::InvalidArgument {
+                    what: format!("triangle {t} repeats a vertex"),
+                });
+            }
+        }
+        let origin = |e: usize| triangles[e / 3][e % 3];
+        let dest = |e: usize| origin(next(e as u32) as usize);
+        // Outgoing half-edges grouped by origin (counting sort), each group sorted by
+        // destination: reverse look-ups by binary search, repeats are neighbours.
+        let mut start = vec![0u32; n + 1];
+        for e in 0..len {
+            start[origin(e) as usize + 1] += 1;
+        }
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut fill = start.clone();
+        let mut out = vec![0u32; len];
+        for e in 0..len {
+            let v = origin(e) as usize;
+            out[fill[v] as usize] = e as u32;
+            fill[v] += 1;
+        }
+        for v in 0..n {
+            let group = &mut out[start[v] as usize..start[v + 1] as usize];
+            group.sort_unstable_by_key(|&e| dest(e as usize));
+            if let Some(w) = group
+                .windows(2)
+                .find(|w| dest(w[0] as usize) == dest(w[1] as usize))
+            {
+                return Err(Error::InvalidArgument {
+                    what: format!(
+                        "edge {v}→{} occurs in triangles {} and {}",
+                        dest(w[0] as usize),
+                        w[0] / 3,
+                        w[1] / 3
+                    ),
+                });
+            }
+        }
+        let mut halfedges = vec![NONE; len];
+        let mut boundary_next = vec![NONE; n];
+        let mut boundary = 0usize;
+        for (e, slot) in halfedges.iter_mut().enumerate() {
+            let (a, b) = (origin(e), dest(e));
+            let group = &out[start[b as usize] as usize..start[b as usize + 1] as usize];
+            match group.binary_search_by_key(&a, |&h| dest(h as usize)) {
+                Ok(i) => *slot = group[i],
+                Err(_) => {
+                    if boundary_next[a as usize] != NONE {
+                        return Err(Error::InvalidArgument {
+                            what: format!("two boundary edges leave point {a}"),
+                        });
+                    }
+                    boundary_next[a as usize] = b;
+                    boundary += 1;
+                }
+            }
+        }
+        let low = |v: u32| {
+            let p = points[v as usize];
+            (p[1], p[0])
+        };
+        let lowest = |a: u32, b: u32| match low(a).partial_cmp(&low(b)) {
+            Some(std::cmp::Ordering::Greater) => b,
+            _ => a,
+        };
+        let duplicates = crate::input::duplicates(points);
+        let hull = if triangles.is_empty() {
+            let mut dropped = vec![false; n];
+            for &[d, _] in &duplicates {
+                dropped[d as usize] = true;
+            }
+            let mut ids: Vec<u32> = (0..n as u32).filter(|&i| !dropped[i as usize]).collect();
+            ids.sort_unstable_by(|&a, &b| {
+                low(a)
+                    .partial_cmp(&low(b))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+            ids
+        } else {
+            let first = (0..n as u32)
+                .filter(|&v| boundary_next[v as usize] != NONE)
+                .reduce(lowest)
+                .unwrap_or(0);
+            let mut hull = Vec::with_capacity(boundary);
+            let mut v = first;
+            loop {
+                hull.push(v);
+                v = boundary_next[v as usize];
+                if v == first || v == NONE || hull.len() > boundary {
+                    break;
+                }
+            }
+            if v != first || hull.len() != boundary {
+                return Err(Error::InvalidArgument {
+                    what: "the boundary edges do not form one cycle".to_string(),
+                });
+            }
+            hull
+        };
+        Ok(Triangulation {
+            points: n,
+            triangles,
+            halfedges,
+            hull,
+            duplicates,
+        })
+    }
+
     /// Number of input points (duplicates included).
     ///
     /// ```

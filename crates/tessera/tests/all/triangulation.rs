@@ -283,6 +283,8 @@ fn sweep_outputs_validate_on_all_families() {
         assert_eq!(validate(&pts, &tri), Ok(()), "{name}");
         assert_eq!(tri.validate(&pts), Ok(()), "{name}");
         check_structure(&name, &pts, &tri);
+        let built = Triangulation::from_triangles(&pts, tri.triangles().to_vec()).unwrap();
+        assert_eq!(built, tri, "{name}: from_triangles");
         count += 1;
     }
     assert!(count > 1000);
@@ -705,6 +707,8 @@ fn mayer_mutzel_triangulations_validate_and_flip_distances_match() {
                     tessera::input::duplicates(&pts),
                 );
                 assert_eq!(validate(&pts, &tri), Ok(()), "{set_dir} {name}");
+                let built = Triangulation::from_triangles(&pts, tri.triangles().to_vec());
+                assert_eq!(built.as_ref(), Ok(&tri), "{set_dir} {name}");
                 let n = pts.len() - tri.duplicates().len();
                 assert_eq!(tri.triangles().len(), 2 * n - 2 - tri.hull().len());
                 let mut del = tri.clone();
@@ -741,6 +745,33 @@ fn mayer_mutzel_triangulations_validate_and_flip_distances_match() {
     }
     println!("{count} triangulations validated, {pairs} flip distances reproduced");
     assert!(pairs > 50, "{pairs}");
+}
+
+#[test]
+fn from_triangles_rejects_broken_lists() {
+    let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [2.0, 2.0]];
+    let bad = |t: Vec<[u32; 3]>| Triangulation::from_triangles(&sq, t).is_err();
+    assert!(bad(vec![[0, 1, 9]]));
+    assert!(bad(vec![[0, 1, 1]]));
+    assert!(bad(vec![[0, 1, 2], [0, 1, 3]]));
+    // Two triangles sharing only vertex 2: two boundary edges leave it.
+    assert!(bad(vec![[0, 1, 2], [2, 4, 3]]));
+    // Two separate boundary cycles.
+    let far = [
+        [0.0, 0.0],
+        [1.0, 0.0],
+        [0.0, 1.0],
+        [5.0, 5.0],
+        [6.0, 5.0],
+        [5.0, 6.0],
+    ];
+    assert!(Triangulation::from_triangles(&far, vec![[0, 1, 2], [3, 4, 5]]).is_err());
+    assert!(Triangulation::from_triangles(&[[f64::NAN, 0.0]], vec![]).is_err());
+    // No triangles: the collinear convention.
+    let line = [[2.0, 0.0], [0.0, 0.0], [1.0, 0.0]];
+    let t = Triangulation::from_triangles(&line, vec![]).unwrap();
+    assert_eq!(t.hull(), &[1, 2, 0]);
+    assert_eq!(validate(&line, &t), Ok(()));
 }
 
 fn square() -> (Vec<Point2>, Triangulation) {
@@ -1139,6 +1170,11 @@ fn timing_validate_and_lawson_at_one_million() {
         let t0 = std::time::Instant::now();
         let mut tri = sweep(&pts, false);
         let build = t0.elapsed();
+        let t5 = std::time::Instant::now();
+        let built = Triangulation::from_triangles(&pts, tri.triangles().to_vec()).unwrap();
+        let ft = t5.elapsed();
+        assert_eq!(built, tri);
+        println!("{name} n=1e6: from_triangles {ft:?}");
         let t1 = std::time::Instant::now();
         assert_eq!(validate(&pts, &tri), Ok(()));
         let val = t1.elapsed();
