@@ -174,25 +174,23 @@ impl Triangulation {
             start[v + 1] += start[v];
         }
         let mut fill = start.clone();
-        let mut out = vec![0u32; len];
+        // (destination, half-edge) pairs: the look-ups below stay inside one contiguous group.
+        let mut out = vec![(0u32, 0u32); len];
         for e in 0..len {
             let v = origin(e) as usize;
-            out[fill[v] as usize] = e as u32;
+            out[fill[v] as usize] = (dest(e), e as u32);
             fill[v] += 1;
         }
         for v in 0..n {
             let group = &mut out[start[v] as usize..start[v + 1] as usize];
-            group.sort_unstable_by_key(|&e| dest(e as usize));
-            if let Some(w) = group
-                .windows(2)
-                .find(|w| dest(w[0] as usize) == dest(w[1] as usize))
-            {
+            group.sort_unstable();
+            if let Some(w) = group.windows(2).find(|w| w[0].0 == w[1].0) {
                 return Err(Error::InvalidArgument {
                     what: format!(
                         "edge {v}→{} occurs in triangles {} and {}",
-                        dest(w[0] as usize),
-                        w[0] / 3,
-                        w[1] / 3
+                        w[0].0,
+                        w[0].1 / 3,
+                        w[1].1 / 3
                     ),
                 });
             }
@@ -203,8 +201,8 @@ impl Triangulation {
         for (e, slot) in halfedges.iter_mut().enumerate() {
             let (a, b) = (origin(e), dest(e));
             let group = &out[start[b as usize] as usize..start[b as usize + 1] as usize];
-            match group.binary_search_by_key(&a, |&h| dest(h as usize)) {
-                Ok(i) => *slot = group[i],
+            match group.binary_search_by_key(&a, |&(d, _)| d) {
+                Ok(i) => *slot = group[i].1,
                 Err(_) => {
                     if boundary_next[a as usize] != NONE {
                         return Err(Error::InvalidArgument {

@@ -1157,16 +1157,26 @@ fn flip_graph_sizes_match_the_double_circle_fixtures() {
     assert!(checked >= 4);
 }
 
-/// Times `validate` and `lawson` on large inputs (no assertions on the times; about 90 s, most
-/// of it Lawson undoing the sweep's long fans on the grid, ~5·10⁸ flips). Run with
+/// Times `from_triangles`, `validate`, `lawson` and `stats` on 10⁶ points (no assertions on
+/// the times). Run with
 /// `cargo test --release -p tessera --test all triangulation::timing -- --ignored --nocapture`.
 #[test]
 #[ignore]
-fn timing_validate_and_lawson_at_one_million() {
-    for (name, pts) in [
-        ("uniform", gen2::uniform(1_000_000, 1)),
-        ("grid", gen2::grid(1_000_000, 1)),
-    ] {
+fn timing_uniform_one_million() {
+    timing("uniform", &gen2::uniform(1_000_000, 1));
+}
+
+/// As [`timing_uniform_one_million`] on a grid: about 2 minutes, most of it the O(n²)-ish
+/// sweep and Lawson undoing its long fans (~5·10⁸ flips).
+#[test]
+#[ignore]
+fn timing_grid_one_million() {
+    timing("grid", &gen2::grid(1_000_000, 1));
+}
+
+fn timing(name: &str, pts: &[Point2]) {
+    let pts = pts.to_vec();
+    {
         let t0 = std::time::Instant::now();
         let mut tri = sweep(&pts, false);
         let build = t0.elapsed();
