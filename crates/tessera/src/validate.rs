@@ -388,12 +388,12 @@ fn validate_collinear(points: &[Point2], hull: &[u32], dropped: &[bool]) -> Resu
         .collect();
     order.sort_unstable_by(|&i, &j| {
         let (p, q) = (points[i as usize], points[j as usize]);
-        p[1].total_cmp(&q[1])
-            .then(p[0].total_cmp(&q[0]))
+        // Adding 0.0 turns -0.0 into 0.0, so total_cmp is the numeric order here.
+        (p[1] + 0.0)
+            .total_cmp(&(q[1] + 0.0))
+            .then((p[0] + 0.0).total_cmp(&(q[0] + 0.0)))
             .then(i.cmp(&j))
     });
-    // total_cmp orders -0.0 before 0.0; equal points are duplicates and already dropped,
-    // so -0.0 and 0.0 never meet here.
     if let (Some(&first), Some(&last)) = (order.first(), order.last()) {
         let (p, q) = (points[first as usize], points[last as usize]);
         if let Some(&off) = order

@@ -1004,6 +1004,11 @@ fn duplicates_only_through_their_kept_index() {
     let t = sweep(&z, false);
     assert_eq!(t.duplicates(), &[[3, 0]]);
     assert_eq!(validate(&z, &t), Ok(()));
+    // -0.0 sorts with 0.0 along a collinear set.
+    let line = [[3.0, -0.0], [1.0, 0.0], [2.0, 0.0]];
+    let t = Triangulation::from_triangles(&line, vec![]).unwrap();
+    assert_eq!(t.hull(), &[1, 2, 0]);
+    assert_eq!(validate(&line, &t), Ok(()));
     // All equal: one distinct point, no triangles, hull = that point.
     let e = gen2::all_equal(5, 3);
     let t = sweep(&e, false);
