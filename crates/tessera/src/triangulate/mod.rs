@@ -33,6 +33,7 @@ pub mod split;
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::input;
 use crate::predicates::{orient2d, Orientation};
@@ -163,9 +164,11 @@ pub(crate) fn collinear_case(points: &[[f64; 2]], prep: &Prepared) -> Option<Tri
 
 /// The opposite of every half-edge of `triangles` (half-edge `3t + k` runs from
 /// `triangles[t][k]` to `triangles[t][(k + 1) % 3]`), [`NONE`] where no triangle has the
-/// reversed edge. O(t) expected (one hash map of directed edges).
+/// reversed edge. O(t) expected: one hash map of the directed edges still waiting for their
+/// opposite (vertex degrees do not matter, which the scan's fan vertex needs).
 pub(crate) fn build_halfedges(triangles: &[[u32; 3]]) -> Vec<u32> {
-    let mut map: HashMap<u64, u32> = HashMap::with_capacity(triangles.len() * 3);
+    let mut map: HashMap<u64, u32, BuildHasherDefault<Mix>> =
+        HashMap::with_capacity_and_hasher(triangles.len() * 2, BuildHasherDefault::default());
     let key = |a: u32, b: u32| (u64::from(a) << 32) | u64::from(b);
     let mut halfedges = vec![NONE; triangles.len() * 3];
     for (t, tri) in triangles.iter().enumerate() {
@@ -181,6 +184,31 @@ pub(crate) fn build_halfedges(triangles: &[[u32; 3]]) -> Vec<u32> {
         }
     }
     halfedges
+}
+
+/// A fast hasher for the `u64` edge keys: the splitmix64 finaliser, which spreads every key
+/// bit over the low bits the table indexes with (the keys are not adversarial input: their
+/// collisions cost time, never correctness).
+#[derive(Default)]
+pub(crate) struct Mix(u64);
+
+impl Hasher for Mix {
+    fn finish(&self) -> u64 {
+        let mut z = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 << 8) | u64::from(b);
+        }
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = x;
+    }
 }
 
 /// The boundary cycle of a triangulated convex region: follows the hull half-edges (opposite
