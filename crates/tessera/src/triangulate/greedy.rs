@@ -85,8 +85,27 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 /// so the result equals the exact sort.
 fn sorted_pairs(points: &[[f64; 2]], ids: &[u32]) -> Vec<[u32; 2]> {
     let p = |i: u32| points[i as usize];
+    // Keys are computed for the set scaled by a power of two that brings its extent near 1:
+    // the scaling is exact (barring underflow, covered by the bound below), so the keys keep
+    // their relative accuracy at the 1e-300 and 1e300 scales instead of underflowing or
+    // overflowing into one huge exact re-sort.
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for &i in ids {
+        for c in 0..2 {
+            lo[c] = lo[c].min(p(i)[c]);
+            hi[c] = hi[c].max(p(i)[c]);
+        }
+    }
+    let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let scale = if extent > 0.0 && extent.is_finite() {
+        let k = (-extent.log2().floor()).clamp(-1000.0, 1000.0) as i64;
+        f64::from_bits(((1023 + k) as u64) << 52)
+    } else {
+        1.0
+    };
     let key = |a: u32, b: u32| {
-        let (dx, dy) = (p(a)[0] - p(b)[0], p(a)[1] - p(b)[1]);
+        let dx = (p(a)[0] - p(b)[0]) * scale;
+        let dy = (p(a)[1] - p(b)[1]) * scale;
         dx * dx + dy * dy
     };
     let mut keyed: Vec<(u64, [u32; 2])> = Vec::with_capacity(ids.len() * (ids.len() - 1) / 2);
@@ -97,7 +116,8 @@ fn sorted_pairs(points: &[[f64; 2]], ids: &[u32]) -> Vec<[u32; 2]> {
         }
     }
     keyed.sort_unstable();
-    // |key − exact| ≤ 4u·exact plus underflow (far below MIN_POSITIVE); 1e-14 leaves room.
+    // |key − exact·scale²| ≤ 4u·exact·scale² plus underflow (far below MIN_POSITIVE); 1e-14
+    // leaves room.
     // Overflowed keys (+inf) all chain together and get the exact sort.
     let close = |lo: f64, hi: f64| hi <= lo * (1.0 + 1e-14) + f64::MIN_POSITIVE || lo.is_infinite();
     let exact = |x: &(u64, [u32; 2]), y: &(u64, [u32; 2])| {

@@ -519,6 +519,23 @@ fn timings() {
         );
         check(&pts, &t, 0);
     }
+    for (name, pts) in [
+        ("grid", gen2::grid(5000, 1)),
+        (
+            "uniform scaled 1e-300",
+            gen2::scaled(&gen2::uniform(2000, 1), 1e-300, 0.0),
+        ),
+    ] {
+        let t0 = std::time::Instant::now();
+        let t = triangulate(&pts, Method::Greedy).unwrap();
+        println!(
+            "Greedy {name} n={}: {:?} ({} triangles)",
+            pts.len(),
+            t0.elapsed(),
+            t.triangles().len()
+        );
+        check(&pts, &t, 0);
+    }
 }
 
 /// Triangles as a set of vertex triples rotated to start at the smallest, through `map`.
