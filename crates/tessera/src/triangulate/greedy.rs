@@ -3,8 +3,9 @@
 
 use std::cmp::Ordering;
 use std::collections::HashSet;
+use std::hash::BuildHasherDefault;
 
-use super::{collinear_case, finish, prepare};
+use super::{collinear_case, finish, prepare, Mix};
 use crate::hull::{convex_hull_with, Algorithm, HullOptions};
 use crate::predicates::{cmp_dist2, dot_sign, orient2d, Orientation};
 use crate::{Error, Triangulation};
@@ -27,7 +28,7 @@ pub const MAX_POINTS: usize = 5000;
 /// are found; when they close a triangle whose far side the candidate crosses, the candidate
 /// is rejected without scanning the edge list, and a vertex surrounded by taken triangles
 /// rejects every later candidate at once. O(n² log n) time for the sort plus O(n) scans for
-/// the few survivors, O(n²) memory; limited to [`MAX_POINTS`] distinct points (about 5 s at
+/// the few survivors, O(n²) memory; limited to [`MAX_POINTS`] distinct points (about 4 s at
 /// the limit for uniform points).
 /// Triangles counter-clockwise; hull counter-clockwise from the lowest point with every
 /// collinear boundary point; duplicates merged into the smallest index; all collinear: no
@@ -73,6 +74,14 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
     let edges = greedy_edges(points, &prep.distinct, target);
     let triangles = faces(points, &edges);
     Ok(finish(points, prep, triangles))
+}
+
+/// The taken edges, as [`edge_key`]s.
+type EdgeSet = HashSet<u64, BuildHasherDefault<Mix>>;
+
+/// The key of the undirected edge `a b`.
+fn edge_key(a: u32, b: u32) -> u64 {
+    (u64::from(a.min(b)) << 32) | u64::from(a.max(b))
 }
 
 /// All pairs of `ids` (increasing indices) in the exact greedy order: by `cmp_dist2`, ties
@@ -143,7 +152,7 @@ fn greedy_edges(points: &[[f64; 2]], ids: &[u32], target: usize) -> Vec<[u32; 2]
     let p = |i: u32| points[i as usize];
     let pairs = sorted_pairs(points, ids);
     let mut adj: Vec<Vec<u32>> = vec![Vec::new(); points.len()];
-    let mut set: HashSet<[u32; 2]> = HashSet::new();
+    let mut set = EdgeSet::default();
     let mut edges: Vec<[u32; 2]> = Vec::with_capacity(target);
     // A vertex enclosed by its taken triangles (consecutive neighbours joined, angles below
     // π): every later segment from it crosses or touches the link cycle. It cannot end inside
@@ -183,7 +192,7 @@ fn greedy_edges(points: &[[f64; 2]], ids: &[u32], target: usize) -> Vec<[u32; 2]
         adj[b as usize].push(a);
         dirty[a as usize] = true;
         dirty[b as usize] = true;
-        set.insert([a, b]);
+        set.insert(edge_key(a, b));
         edges.push([a, b]);
     }
     edges
@@ -191,7 +200,7 @@ fn greedy_edges(points: &[[f64; 2]], ids: &[u32], target: usize) -> Vec<[u32; 2]
 
 /// Whether the taken edges at `v`, in angular order, close a triangle in every consecutive
 /// pair with an angle below π: then `v` is interior to the union of those triangles.
-fn enclosed(points: &[[f64; 2]], nbrs: &[u32], set: &HashSet<[u32; 2]>, v: u32) -> bool {
+fn enclosed(points: &[[f64; 2]], nbrs: &[u32], set: &EdgeSet, v: u32) -> bool {
     if nbrs.len() < 3 {
         return false;
     }
@@ -200,9 +209,8 @@ fn enclosed(points: &[[f64; 2]], nbrs: &[u32], set: &HashSet<[u32; 2]>, v: u32) 
     let o = points[v as usize];
     (0..list.len()).all(|k| {
         let (x, y) = (list[k], list[(k + 1) % list.len()]);
-        let key = if x < y { [x, y] } else { [y, x] };
         orient2d(o, points[x as usize], points[y as usize]) == Orientation::Ccw
-            && set.contains(&key)
+            && set.contains(&edge_key(x, y))
     })
 }
 
@@ -245,13 +253,7 @@ fn class(a: [f64; 2], b: [f64; 2], w: [f64; 2]) -> Option<u8> {
 /// along the ray `a → b`, or the two taken edges at `a` angularly closest around `a → b`
 /// close a triangle `a x y` (taken edge `x y`, angle below π) whose side `x y` separates `a`
 /// from `b`.
-fn wedge_blocks(
-    points: &[[f64; 2]],
-    adj: &[Vec<u32>],
-    set: &HashSet<[u32; 2]>,
-    a: u32,
-    b: u32,
-) -> bool {
+fn wedge_blocks(points: &[[f64; 2]], adj: &[Vec<u32>], set: &EdgeSet, a: u32, b: u32) -> bool {
     let p = |i: u32| points[i as usize];
     let (pa, pb) = (p(a), p(b));
     // (class, vertex) of the first neighbour counter-clockwise and clockwise from a → b.
@@ -287,8 +289,7 @@ fn wedge_blocks(
     if x == y || orient2d(pa, p(y), p(x)) != Orientation::Ccw {
         return false;
     }
-    let key = if x < y { [x, y] } else { [y, x] };
-    set.contains(&key) && orient2d(p(y), p(x), pb) == Orientation::Cw
+    set.contains(&edge_key(x, y)) && orient2d(p(y), p(x), pb) == Orientation::Cw
 }
 
 /// Whether the closed segments `a b` and `c d` meet anywhere except at a shared endpoint.
