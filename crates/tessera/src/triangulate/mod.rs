@@ -61,6 +61,11 @@ pub enum Method {
     /// The greedy triangulation: shortest non-crossing edges first
     /// ([`greedy::triangulate`]), O(n² log n) time and O(n²) memory.
     Greedy,
+    /// The scan triangulation, then Lawson's flips until every edge is legal; [`lawson`]
+    /// starts from any construction and reports the number of flips.
+    Lawson,
+    /// The production Delaunay triangulation ([`crate::delaunay::triangulate`]).
+    Delaunay,
 }
 
 /// Triangulates `points` with the chosen construction.
@@ -87,7 +92,38 @@ pub fn triangulate(points: &[[f64; 2]], method: Method) -> Result<Triangulation,
         Method::Split => split::triangulate(points),
         Method::Incremental => incremental::triangulate(points),
         Method::Greedy => greedy::triangulate(points),
+        Method::Lawson => lawson(points, Method::Scan).map(|(t, _)| t),
+        Method::Delaunay => crate::delaunay::triangulate(points),
     }
+}
+
+/// Lawson's algorithm: triangulates with `from`, then flips illegal edges until every edge is
+/// locally Delaunay ([`crate::flip::lawson`]); returns the triangulation and the number
+/// of flips. With cocircular points the result is *a* Delaunay triangulation (which one depends
+/// on the start); `from` = `Lawson` starts from the scan, `Delaunay` needs no flips.
+///
+/// # Errors
+/// As [`triangulate`] with `from`.
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::triangulate::{lawson, Method};
+/// // A thin rhombus: the scan fans from the lowest point along the long diagonal 0-2.
+/// let pts = [[0.0, 0.0], [1.0, 3.0], [0.0, 6.0], [-1.0, 3.0]];
+/// let (t, flips) = lawson(&pts, Method::Scan)?;
+/// assert_eq!(flips, 1);
+/// assert!(tessera::validate::validate_delaunay(&pts, &t).is_ok());
+/// # Ok(())
+/// # }
+/// ```
+pub fn lawson(points: &[[f64; 2]], from: Method) -> Result<(Triangulation, usize), Error> {
+    let start = match from {
+        Method::Lawson => Method::Scan,
+        other => other,
+    };
+    let mut tri = triangulate(points, start)?;
+    let flips = crate::flip::lawson(&mut tri, points);
+    Ok((tri, flips))
 }
 
 /// The validated input: distinct point indices (the smallest index of each duplicate class,

@@ -597,3 +597,49 @@ fn overlap_test_detects_overlap() {
     let d = [1u32, 5, 2];
     assert!(separated(&pts, &a, &d) || separated(&pts, &d, &a));
 }
+
+/// Lawson from every construction ends at the Delaunay triangulation; in general position
+/// (random reals: no four cocircular points) it is unique, so all equal the production one.
+#[test]
+fn lawson_from_every_construction_reaches_delaunay() {
+    use tessera::triangulate::lawson;
+    let canon = |t: &tessera::Triangulation| {
+        let mut v: Vec<[u32; 3]> = t
+            .triangles()
+            .iter()
+            .map(|&[a, b, c]| {
+                // Rotate so the smallest index comes first (orientation kept).
+                if a < b && a < c {
+                    [a, b, c]
+                } else if b < c {
+                    [b, c, a]
+                } else {
+                    [c, a, b]
+                }
+            })
+            .collect();
+        v.sort_unstable();
+        v
+    };
+    for seed in 0..150u64 {
+        let n = 3 + (seed as usize % 60);
+        let pts = tessera::testing::gen2::uniform(n, seed);
+        let want = tessera::delaunay::triangulate(&pts).unwrap();
+        for from in [
+            Method::Scan,
+            Method::Split,
+            Method::Incremental,
+            Method::Greedy,
+        ] {
+            let (t, _flips) = lawson(&pts, from).unwrap();
+            tessera::validate::validate_delaunay(&pts, &t).unwrap();
+            assert_eq!(canon(&t), canon(&want), "seed {seed}, from {from:?}");
+        }
+        let via_method = triangulate(&pts, Method::Lawson).unwrap();
+        assert_eq!(canon(&via_method), canon(&want));
+        assert_eq!(
+            canon(&triangulate(&pts, Method::Delaunay).unwrap()),
+            canon(&want)
+        );
+    }
+}
