@@ -34,6 +34,12 @@ pub enum Command {
     /// Compute the hull of a small real data set and draw it (demo-hull.svg in this folder).
     #[command(after_help = commands::demo::AFTER_HELP)]
     Demo(commands::demo::Args),
+    /// Triangulate 2D points: Delaunay (default) or another construction, with quality stats.
+    #[command(after_help = commands::triangulate::AFTER_HELP)]
+    Triangulate(commands::triangulate::Args),
+    /// Quality statistics of a triangulation (mesh or tessera json), validated exactly first.
+    #[command(after_help = commands::stats::AFTER_HELP)]
+    Stats(commands::stats::Args),
 }
 
 /// Input, output and verbosity options shared by the commands that read a point file.

@@ -3,6 +3,8 @@
 pub mod demo;
 pub mod hull;
 pub mod measures;
+pub mod stats;
+pub mod triangulate;
 
 use crate::cli::{Cli, Command};
 use crate::error::Result;
@@ -15,6 +17,8 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Hull(args) => hull::run(hull::Config::resolve(args)?),
         Command::Demo(args) => demo::run(demo::Config::resolve(args)?),
+        Command::Triangulate(args) => triangulate::run(triangulate::Config::resolve(args)?),
+        Command::Stats(args) => stats::run(stats::Config::resolve(args)?),
     }
 }
 

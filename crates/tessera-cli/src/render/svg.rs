@@ -350,6 +350,140 @@ pub fn render3(
     out
 }
 
+/// A 2D triangulation picture: triangles (indices, counter-clockwise), the boundary and the
+/// points; optionally each triangle filled by its smallest angle.
+pub struct TriangleScene<'a> {
+    /// All input points.
+    pub points: &'a [[f64; 2]],
+    /// The triangles as indices into `points`.
+    pub triangles: &'a [[u32; 3]],
+    /// The boundary (all hull vertices, counter-clockwise) as indices into `points`.
+    pub hull: &'a [u32],
+    /// The smallest angle of each triangle in degrees, to fill triangles on a colour ramp.
+    pub min_angles: Option<&'a [f64]>,
+    /// Caption lines (the first one is the command).
+    pub caption: Vec<String>,
+}
+
+/// The fill for a smallest angle: red (0°) through yellow (30°) to green (60°, equilateral).
+pub fn angle_color(deg: f64) -> String {
+    let t = (deg / 60.0).clamp(0.0, 1.0);
+    let stops = [
+        (0.0, [215, 48, 39]),
+        (0.5, [254, 224, 139]),
+        (1.0, [26, 152, 80]),
+    ];
+    let (lo, hi) = if t <= 0.5 {
+        (stops[0], stops[1])
+    } else {
+        (stops[1], stops[2])
+    };
+    let u = (t - lo.0) / (hi.0 - lo.0);
+    let c: Vec<u8> = (0..3)
+        .map(|k| (f64::from(lo.1[k]) + u * (f64::from(hi.1[k]) - f64::from(lo.1[k]))).round() as u8)
+        .collect();
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
+}
+
+/// Renders a triangulation: thin triangle edges (or angle-coloured fills with a legend), the
+/// hull bold, the points on top.
+pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
+    let pts = scene.points;
+    let b = bbox(pts.iter().copied()).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
+    let mut lines = scene.caption.clone();
+    let chosen = sample(pts.len(), MAX_POINTS, SAMPLE_SEED);
+    let mut info = format!("{} points", pts.len());
+    if chosen.len() < pts.len() {
+        let _ = write!(info, " ({} drawn: a seeded sample)", chosen.len());
+    }
+    let _ = write!(
+        info,
+        ", {} triangles, {} hull vertices",
+        scene.triangles.len(),
+        scene.hull.len()
+    );
+    lines.push(info);
+    let f = Frame::new(b, lines.len());
+    let mut out = String::with_capacity(48 * scene.triangles.len() + 64 * chosen.len() + 4096);
+    header(&mut out, &f);
+    let corners = |t: &[u32; 3]| t.map(|i| pts[i as usize]);
+    let stroke_w = (1.2 * (2000.0 / scene.triangles.len().max(1) as f64).sqrt()).clamp(0.25, 1.0);
+    match scene.min_angles {
+        Some(angles) => {
+            let _ = writeln!(
+                out,
+                r##"<g class="triangles" stroke="#ffffff" stroke-width="{stroke_w:.2}" stroke-linejoin="round">"##
+            );
+            for (t, a) in scene.triangles.iter().zip(angles) {
+                let _ = writeln!(
+                    out,
+                    r#"<path d="{}" fill="{}"/>"#,
+                    path_d(&f, &corners(t), true),
+                    angle_color(*a)
+                );
+            }
+            let _ = writeln!(out, "</g>");
+        }
+        None => {
+            let mut d = String::with_capacity(48 * scene.triangles.len());
+            for t in scene.triangles {
+                d.push_str(&path_d(&f, &corners(t), true));
+                d.push(' ');
+            }
+            let _ = writeln!(
+                out,
+                r##"<path class="triangles" d="{d}" fill="#f4a261" fill-opacity="0.10" stroke="#2b4162" stroke-width="{stroke_w:.2}" stroke-linejoin="round"/>"##
+            );
+        }
+    }
+    let ring: Vec<[f64; 2]> = scene.hull.iter().map(|&i| pts[i as usize]).collect();
+    if ring.len() >= 2 {
+        let _ = writeln!(
+            out,
+            r##"<path class="hull" d="{}" fill="none" stroke="#d1495b" stroke-width="2.5" stroke-linejoin="round"/>"##,
+            path_d(&f, &ring, ring.len() >= 3 && !scene.triangles.is_empty())
+        );
+    }
+    dots(
+        &mut out,
+        &f,
+        chosen.iter().map(|&i| pts[i]),
+        point_radius(chosen.len()).min(2.5),
+        r##"class="points" fill="#1d2d44""##,
+    );
+    let y = MARGIN * 0.5 + 4.0;
+    let _ = writeln!(
+        out,
+        r##"<line x1="8" y1="{y:.0}" x2="26" y2="{y:.0}" stroke="#d1495b" stroke-width="3"/><text x="30" y="{:.0}" font-size="12" fill="#333333">convex hull</text>"##,
+        y + 4.0
+    );
+    if scene.min_angles.is_some() {
+        // A colour bar: smallest angle of the triangle, 0° to 60°.
+        let (x0, y0, w, h) = (150.0, y - 6.0, 180.0, 12.0);
+        let _ = writeln!(
+            out,
+            r##"<defs><linearGradient id="angle-ramp" x1="0" x2="1" y1="0" y2="0"><stop offset="0" stop-color="{}"/><stop offset="0.5" stop-color="{}"/><stop offset="1" stop-color="{}"/></linearGradient></defs>"##,
+            angle_color(0.0),
+            angle_color(30.0),
+            angle_color(60.0)
+        );
+        let _ = writeln!(
+            out,
+            r##"<g class="legend"><rect x="{x0}" y="{y0:.0}" width="{w}" height="{h}" fill="url(#angle-ramp)" stroke="#555555" stroke-width="0.5"/><text x="{x0}" y="{:.0}" font-size="11" fill="#333333">0°</text><text x="{:.0}" y="{:.0}" font-size="11" fill="#333333" text-anchor="middle">30°</text><text x="{:.0}" y="{:.0}" font-size="11" fill="#333333" text-anchor="end">60°</text><text x="{:.0}" y="{:.0}" font-size="12" fill="#333333">smallest angle of the triangle</text></g>"##,
+            y0 + h + 12.0,
+            x0 + w / 2.0,
+            y0 + h + 12.0,
+            x0 + w,
+            y0 + h + 12.0,
+            x0 + w + 8.0,
+            y + 4.0
+        );
+    }
+    caption(&mut out, &f, &lines);
+    out.push_str("</svg>\n");
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -462,5 +596,36 @@ mod tests {
     #[test]
     fn escapes_caption() {
         assert_eq!(escape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+    }
+    #[test]
+    fn triangulation_picture_and_angle_ramp() {
+        let pts = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+        let tris = [[0, 1, 2], [0, 2, 3]];
+        let plain = render_triangulation(&TriangleScene {
+            points: &pts,
+            triangles: &tris,
+            hull: &[0, 1, 2, 3],
+            min_angles: None,
+            caption: vec!["t".into()],
+        });
+        assert_eq!(plain.matches("class=\"triangles\"").count(), 1);
+        assert!(plain.contains("4 points, 2 triangles, 4 hull vertices"));
+        let coloured = render_triangulation(&TriangleScene {
+            points: &pts,
+            triangles: &tris,
+            hull: &[0, 1, 2, 3],
+            min_angles: Some(&[45.0, 45.0]),
+            caption: vec![],
+        });
+        assert!(coloured.contains("angle-ramp") && coloured.contains("smallest angle"));
+        assert_eq!(
+            coloured
+                .matches(&format!("fill=\"{}\"", angle_color(45.0)))
+                .count(),
+            2
+        );
+        assert_eq!(angle_color(0.0), "#d73027");
+        assert_eq!(angle_color(60.0), "#1a9850");
+        assert_eq!(angle_color(90.0), angle_color(60.0));
     }
 }
