@@ -277,7 +277,7 @@ fn read_mesh(config: &Config, bytes: &[u8]) -> Result<Input> {
             }
         }
     }
-    if set.coords.dimension() == 3 {
+    if matches!(&set.coords, io::Coords::D3(p) if p.iter().any(|q| q[2] != 0.0)) {
         super::note(
             config.quiet,
             &format!("{}: the statistics use x y of the vertices", spec.name),
@@ -469,7 +469,14 @@ fn txt_table(name: &str, v: &Value) -> String {
     for (label, key) in rows {
         let value = match &v[key] {
             Value::Null => "-".to_string(),
-            Value::Number(x) if x.is_f64() => format!("{:.6}", x.as_f64().unwrap_or(f64::NAN)),
+            Value::Number(x) if x.is_f64() => {
+                let f = x.as_f64().unwrap_or(f64::NAN);
+                if f.abs() < 1e6 {
+                    format!("{f:.6}")
+                } else {
+                    format!("{f:.6e}")
+                }
+            }
             Value::Bool(b) => if *b { "yes" } else { "no" }.to_string(),
             other => other.to_string(),
         };

@@ -7,3 +7,5 @@ mod formats;
 mod harness;
 mod hull;
 mod hull3d;
+mod stats;
+mod triangulate;
