@@ -79,7 +79,7 @@ fn check_output(v: &Value, points: &[[f64; 2]]) -> Vec<[u32; 3]> {
             s["min_angle_deg"].as_f64().expect("min angle"),
             s["max_angle_deg"].as_f64().expect("max angle"),
         );
-        assert!(0.0 < lo && lo <= 60.0 && 60.0 <= hi && hi < 180.0, "{s}");
+        assert!(lo > 0.0 && lo <= 60.0 && (60.0..180.0).contains(&hi), "{s}");
     }
     tris.iter().map(|t| canonical(t)).collect()
 }
