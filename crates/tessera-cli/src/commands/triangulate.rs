@@ -179,21 +179,19 @@ impl Config {
     }
 }
 
-/// The library's greedy size limit, said before the work starts.
-fn check_greedy_size(config: &Config, set: &PointSet, distinct: usize) -> Result<()> {
+/// The library's greedy size limit as a clear message (the library refuses big inputs after
+/// the cheap checks, so collinear sets of any size still work).
+fn greedy_error(config: &Config, set: &PointSet, err: tessera::Error) -> CliError {
     let greedy = config.method == MethodArg::Greedy
         || (config.method == MethodArg::Lawson && config.from == FromArg::Greedy);
-    let limit = tessera::triangulate::greedy::MAX_POINTS;
-    if greedy && distinct > limit {
-        return Err(CliError::input(
+    match err {
+        tessera::Error::InvalidArgument { what } if greedy => CliError::input(
             set.name.clone(),
-            format!(
-                "the greedy triangulation takes at most {limit} distinct points (quadratic time and memory), this file has {distinct}"
-            ),
+            format!("{what} (its time and memory grow quadratically)"),
             "use --method delaunay (or scan, split, incremental) for big inputs",
-        ));
+        ),
+        other => set.lib_error(other),
     }
-    Ok(())
 }
 
 /// Runs `tessera triangulate`.
@@ -238,9 +236,7 @@ pub fn run(config: Config) -> Result<()> {
     };
     let points = coords.into_2d();
     let located = &set;
-    let dups = tessera::input::duplicates(&points);
-    check_greedy_size(&config, located, points.len() - dups.len())?;
-    let (tri, flips) = compute(&config, &points).map_err(|e| located.lib_error(e))?;
+    let (tri, flips) = compute(&config, &points).map_err(|e| greedy_error(&config, located, e))?;
     report_duplicates(&config, located, tri.duplicates());
     if tri.triangles().is_empty() {
         note(

@@ -350,6 +350,10 @@ pub fn render3(
     out
 }
 
+/// At most this many triangles are drawn (about 40 bytes each); past it the picture shows the
+/// points and the hull and says why, since a million triangles at 1000 px is a solid blot.
+pub const MAX_TRIANGLES: usize = 200_000;
+
 /// A 2D triangulation picture: triangles (indices, counter-clockwise), the boundary and the
 /// points; optionally each triangle filled by its smallest angle.
 pub struct TriangleScene<'a> {
@@ -402,13 +406,23 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
         scene.triangles.len(),
         scene.hull.len()
     );
+    let drawn = scene.triangles.len() <= MAX_TRIANGLES;
+    if !drawn {
+        let _ = write!(
+            info,
+            " (triangles not drawn: more than {MAX_TRIANGLES}; points and hull shown)"
+        );
+    }
     lines.push(info);
     let f = Frame::new(b, lines.len());
-    let mut out = String::with_capacity(48 * scene.triangles.len() + 64 * chosen.len() + 4096);
+    let mut out = String::with_capacity(
+        if drawn { 48 * scene.triangles.len() } else { 0 } + 64 * chosen.len() + 4096,
+    );
     header(&mut out, &f);
     let corners = |t: &[u32; 3]| t.map(|i| pts[i as usize]);
     let stroke_w = (1.2 * (2000.0 / scene.triangles.len().max(1) as f64).sqrt()).clamp(0.25, 1.0);
-    match scene.min_angles {
+    match scene.min_angles.filter(|_| drawn) {
+        _ if !drawn => {}
         Some(angles) => {
             let _ = writeln!(
                 out,
@@ -457,7 +471,7 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
         r##"<line x1="8" y1="{y:.0}" x2="26" y2="{y:.0}" stroke="#d1495b" stroke-width="3"/><text x="30" y="{:.0}" font-size="12" fill="#333333">convex hull</text>"##,
         y + 4.0
     );
-    if scene.min_angles.is_some() {
+    if scene.min_angles.is_some() && drawn {
         // A colour bar: smallest angle of the triangle, 0° to 60°.
         let (x0, y0, w, h) = (150.0, y - 6.0, 180.0, 12.0);
         let _ = writeln!(
@@ -627,5 +641,21 @@ mod tests {
         assert_eq!(angle_color(0.0), "#d73027");
         assert_eq!(angle_color(60.0), "#1a9850");
         assert_eq!(angle_color(90.0), angle_color(60.0));
+    }
+
+    #[test]
+    fn too_many_triangles_are_said_not_drawn() {
+        let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+        let tris = vec![[0u32, 1, 2]; MAX_TRIANGLES + 1];
+        let svg = render_triangulation(&TriangleScene {
+            points: &pts,
+            triangles: &tris,
+            hull: &[0, 1, 2],
+            min_angles: None,
+            caption: vec![],
+        });
+        assert!(svg.contains("triangles not drawn: more than 200000"));
+        assert!(!svg.contains("class=\"triangles\"") && svg.contains("class=\"hull\""));
+        assert!(svg.len() < 100_000);
     }
 }

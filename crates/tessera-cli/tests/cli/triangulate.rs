@@ -376,10 +376,18 @@ fn greedy_refuses_big_inputs_clearly() {
     env.write("big.txt", &text);
     env.run(&["triangulate", "big.txt", "-m", "greedy"]).fails(
         1,
-        "the greedy triangulation takes at most 5000 distinct points",
+        "the greedy triangulation supports at most 5000 distinct points",
     );
     env.run(&["triangulate", "big.txt", "-m", "lawson", "--from", "greedy"])
         .fails(1, "use --method delaunay");
+    // Collinear input has no triangles to search for: any size works.
+    let text: String = (0..n).map(|i| format!("{i} {}\n", 2 * i)).collect();
+    env.write("line.txt", &text);
+    let v = env
+        .run(&["triangulate", "line.txt", "-q", "-m", "greedy"])
+        .json();
+    assert_eq!(v["triangles"], serde_json::json!([]));
+    assert_eq!(v["hull"].as_array().map(Vec::len), Some(n));
 }
 
 #[test]
