@@ -398,3 +398,49 @@ fn help_has_examples() {
     assert!(run.stdout.contains("Examples:") && run.stdout.contains("--color-by-angle"));
     assert!(run.stdout.contains("delaunay") && run.stdout.contains("lawson"));
 }
+
+/// Small random sets on a 4×4 integer grid: duplicates, collinear and cocircular points almost
+/// everywhere. Every method must give a validated triangulation through the binary.
+#[test]
+fn random_degenerate_small_sets_validate() {
+    let env = TestEnv::new();
+    let mut seed = 0x5eed_u64;
+    let mut next = move |m: u64| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) % m
+    };
+    for case in 0..60 {
+        let n = 1 + next(12) as usize;
+        let pts: Vec<[f64; 2]> = (0..n).map(|_| [next(4) as f64, next(4) as f64]).collect();
+        let text: String = pts.iter().map(|p| format!("{} {}\n", p[0], p[1])).collect();
+        env.write("r.txt", &text);
+        for m in METHODS {
+            let run = env.run(&["triangulate", "r.txt", "-q", "-m", m, "--validate"]);
+            let v = run.json();
+            check_output(&v, &pts);
+            let dups = index_rows(&v, "duplicates");
+            for d in &dups {
+                assert_eq!(pts[d[0] as usize], pts[d[1] as usize], "case {case}");
+            }
+            assert_eq!(
+                v["stats"]["vertices"].as_u64(),
+                Some((n - dups.len()) as u64)
+            );
+        }
+    }
+}
+
+#[test]
+fn standard_input_and_output() {
+    let env = TestEnv::new();
+    let run = env.run_stdin(
+        &["triangulate", "--format", "svg", "-q"],
+        Some(b"0 0\n1 0\n0 1\n1 1\n"),
+    );
+    assert_eq!(run.code, 0, "{run:?}");
+    assert!(run.stdout.starts_with("<svg") && run.stdout.contains("t = 2"));
+    let run = env.run_stdin(&["triangulate", "-q"], Some(b"0 0\n1 0\n0 1\n1 1\n"));
+    assert_eq!(run.json()["triangles"].as_array().map(Vec::len), Some(2));
+}
