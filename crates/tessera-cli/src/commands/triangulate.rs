@@ -89,7 +89,8 @@ fn value_name<T: ValueEnum>(v: &T) -> String {
 pub struct Args {
     #[command(flatten)]
     io: IoArgs,
-    /// The construction: delaunay, scan, split, incremental, greedy, lawson.
+    /// The construction; every one gives a valid triangulation, delaunay and lawson the
+    /// Delaunay one.
     #[arg(short, long, value_enum, default_value_t = MethodArg::Delaunay)]
     method: MethodArg,
     /// With --method lawson: the triangulation the flips start from (default scan).
