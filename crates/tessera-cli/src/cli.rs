@@ -12,11 +12,15 @@ Examples:
   tessera hull points.txt                        hull as json on standard output
   tessera hull points.csv -o hull.svg            a picture of the points and their hull
   cat cloud.ply | tessera hull --3d --format off > hull.off
+  tessera triangulate points.txt -o mesh.svg     the Delaunay triangulation, drawn
+  tessera triangulate points.txt -m lawson --from greedy   flips from the greedy triangulation
+  tessera stats mesh.off                         validate a mesh exactly and print its quality
 
 Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.
 Run `tessera <command> --help` for each command's options and examples.";
 
-/// Exact computational geometry on the command line: convex hulls (2D and 3D) of point files.
+/// Exact computational geometry on the command line: convex hulls (2D and 3D) and
+/// triangulations of point files.
 #[derive(Parser, Debug)]
 #[command(name = "tessera", version, after_help = MAIN_AFTER_HELP, arg_required_else_help = true)]
 pub struct Cli {
@@ -68,7 +72,7 @@ pub struct IoArgs {
 pub enum OutputFormat {
     /// One line of json: the result as indices into the input (the default).
     Json,
-    /// A GeoJSON FeatureCollection: the hull polygon and the points.
+    /// A GeoJSON FeatureCollection: the result's polygons (hull, triangles) and the points.
     Geojson,
     /// A picture.
     Svg,

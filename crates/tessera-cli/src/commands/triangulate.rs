@@ -307,8 +307,7 @@ fn compute(
         MethodArg::Incremental => (triangulate(points, Method::Incremental)?, None),
         MethodArg::Greedy => (triangulate(points, Method::Greedy)?, None),
         MethodArg::Lawson => {
-            let mut tri = triangulate(points, config.from.method())?;
-            let flips = tessera::flip::lawson(&mut tri, points);
+            let (tri, flips) = tessera::triangulate::lawson(points, config.from.method())?;
             (tri, Some(flips))
         }
     })
