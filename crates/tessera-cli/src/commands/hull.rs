@@ -1,6 +1,6 @@
 //! `tessera hull`: the convex hull of a point file, 2D or (with `--3d`) 3D.
 
-use super::note;
+use super::{note, report_duplicates};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
@@ -240,30 +240,6 @@ pub fn run(config: Config) -> Result<()> {
     }
 }
 
-fn report_duplicates(config: &Config, set: &PointSet, dups: &[[u32; 2]]) {
-    let Some(&[dropped, kept]) = dups.first() else {
-        return;
-    };
-    let listed = if config.output.format == OutputFormat::Json
-        || config.output.format == OutputFormat::Geojson
-    {
-        "; listed as \"duplicates\" in the output"
-    } else {
-        ""
-    };
-    note(
-        config.quiet,
-        &format!(
-            "{}: {} duplicate point{} (first: {} repeats {}); each counts once{listed}",
-            set.name,
-            dups.len(),
-            if dups.len() == 1 { "" } else { "s" },
-            set.describe(dropped as usize),
-            set.describe(kept as usize),
-        ),
-    );
-}
-
 fn wrote(config: &Config, what: &str) {
     if let config::Dest::File(p) = &config.output.dest {
         note(config.quiet, &format!("wrote {}: {what}", p.display()));
@@ -306,7 +282,7 @@ fn run_2d(
     // `set` keeps the name and origin for error messages.
     let located = &set;
     let dups = tessera::input::duplicates(&points);
-    report_duplicates(config, located, &dups);
+    report_duplicates(config.quiet, config.output.format, located, &dups);
     let hull =
         tessera::hull::convex_hull_with(&points, options).map_err(|e| located.lib_error(e))?;
     let extras = if with_measures {
@@ -409,7 +385,7 @@ fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: b
     };
     let located = &set;
     let dups = tessera::input::duplicates(&points);
-    report_duplicates(config, located, &dups);
+    report_duplicates(config.quiet, config.output.format, located, &dups);
     let (hull, merged) = hull_3d(&points, algorithm, facets).map_err(|e| located.lib_error(e))?;
     let out = &config.output;
     match out.format {

@@ -6,8 +6,9 @@ pub mod measures;
 pub mod stats;
 pub mod triangulate;
 
-use crate::cli::{Cli, Command};
+use crate::cli::{Cli, Command, OutputFormat};
 use crate::error::Result;
+use crate::io::PointSet;
 
 /// Runs the parsed command line.
 ///
@@ -27,4 +28,28 @@ pub fn note(quiet: bool, text: &str) {
     if !quiet {
         eprintln!("note: {text}");
     }
+}
+
+/// One note about the exact duplicates, naming the first pair by file line; json and geojson
+/// outputs also list them all.
+pub fn report_duplicates(quiet: bool, format: OutputFormat, set: &PointSet, dups: &[[u32; 2]]) {
+    let Some(&[dropped, kept]) = dups.first() else {
+        return;
+    };
+    let listed = if matches!(format, OutputFormat::Json | OutputFormat::Geojson) {
+        "; listed as \"duplicates\" in the output"
+    } else {
+        ""
+    };
+    note(
+        quiet,
+        &format!(
+            "{}: {} duplicate point{} (first: {} repeats {}); each counts once{listed}",
+            set.name,
+            dups.len(),
+            if dups.len() == 1 { "" } else { "s" },
+            set.describe(dropped as usize),
+            set.describe(kept as usize),
+        ),
+    );
 }

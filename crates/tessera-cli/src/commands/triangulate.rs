@@ -1,8 +1,8 @@
 //! `tessera triangulate`: a triangulation of a 2D point file, by any of the library's
 //! constructions (Delaunay by default), with quality statistics.
 
-use super::note;
 use super::stats::stats_json;
+use super::{note, report_duplicates};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
@@ -238,7 +238,12 @@ pub fn run(config: Config) -> Result<()> {
     let points = coords.into_2d();
     let located = &set;
     let (tri, flips) = compute(&config, &points).map_err(|e| greedy_error(&config, located, e))?;
-    report_duplicates(&config, located, tri.duplicates());
+    report_duplicates(
+        config.quiet,
+        config.output.format,
+        located,
+        tri.duplicates(),
+    );
     if tri.triangles().is_empty() {
         note(
             config.quiet,
@@ -267,32 +272,6 @@ pub fn run(config: Config) -> Result<()> {
         );
     }
     Ok(())
-}
-
-/// One note about the exact duplicates, naming the first pair by line.
-pub(crate) fn report_duplicates(config: &Config, set: &PointSet, dups: &[[u32; 2]]) {
-    let Some(&[dropped, kept]) = dups.first() else {
-        return;
-    };
-    let listed = if matches!(
-        config.output.format,
-        OutputFormat::Json | OutputFormat::Geojson
-    ) {
-        "; listed as \"duplicates\" in the output"
-    } else {
-        ""
-    };
-    note(
-        config.quiet,
-        &format!(
-            "{}: {} duplicate point{} (first: {} repeats {}); each counts once{listed}",
-            set.name,
-            dups.len(),
-            if dups.len() == 1 { "" } else { "s" },
-            set.describe(dropped as usize),
-            set.describe(kept as usize),
-        ),
-    );
 }
 
 fn compute(
