@@ -64,6 +64,25 @@ fn number(name: &str, line: u64, tok: &str) -> Result<f64> {
     })
 }
 
+/// Parses x y z from the first three fields (the caller has checked there are enough), checks
+/// they are finite and records the vertex with its line.
+fn push_vertex(
+    name: &str,
+    line: u64,
+    vals: &[&str],
+    points: &mut Vec<[f64; 3]>,
+    origin: &mut Origin,
+) -> Result<()> {
+    let mut p = [0.0; 3];
+    for (c, tok) in p.iter_mut().zip(vals) {
+        *c = number(name, line, tok)?;
+    }
+    check_finite(name, line, points.len(), &p)?;
+    origin.push_line(points.len(), line);
+    points.push(p);
+    Ok(())
+}
+
 fn integer(name: &str, line: u64, tok: &str, what: &str) -> Result<i64> {
     tok.parse::<i64>().map_err(|_| {
         at_line(
@@ -101,13 +120,7 @@ pub fn read_obj(reader: impl Read, name: &str) -> Result<PointSet> {
                         "write vertices as `v x y z`",
                     ));
                 }
-                let mut p = [0.0; 3];
-                for k in 0..3 {
-                    p[k] = number(name, line, vals[k])?;
-                }
-                check_finite(name, line, points.len(), &p)?;
-                origin.push_line(points.len(), line);
-                points.push(p);
+                push_vertex(name, line, &vals, &mut points, &mut origin)?;
             }
             Some("f") => {
                 let mut face = Vec::new();
@@ -248,13 +261,7 @@ pub fn read_off(reader: impl Read, name: &str) -> Result<PointSet> {
                 "write vertices as `x y z`",
             ));
         }
-        let mut p = [0.0; 3];
-        for c in 0..3 {
-            p[c] = number(name, line, vals[c])?;
-        }
-        check_finite(name, line, points.len(), &p)?;
-        origin.push_line(points.len(), line);
-        points.push(p);
+        push_vertex(name, line, &vals, &mut points, &mut origin)?;
     }
     let mut faces = Vec::with_capacity(nf.min(1 << 20) as usize);
     for k in 0..nf {
