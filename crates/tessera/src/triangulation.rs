@@ -84,6 +84,10 @@ pub struct Triangulation {
     duplicates: Vec<[u32; 2]>,
 }
 
+/// The arrays of a [`Triangulation`]: point count, triangles, half-edges, hull, duplicates.
+#[allow(dead_code)] // used by the parallel build (feature `parallel`)
+pub(crate) type Parts = (usize, Vec<[u32; 3]>, Vec<u32>, Vec<u32>, Vec<[u32; 2]>);
+
 impl Triangulation {
     /// Assembles a triangulation from its arrays (no checks beyond debug assertions on the
     /// lengths; see `validate` for the exact check).
@@ -108,6 +112,19 @@ impl Triangulation {
             hull,
             duplicates,
         }
+    }
+
+    /// The arrays back, in the order [`from_parts`](Self::from_parts) takes them: lets the
+    /// parallel build reuse the buffers of its pieces instead of copying them.
+    #[allow(dead_code)] // used by the parallel build (feature `parallel`)
+    pub(crate) fn into_parts(self) -> Parts {
+        (
+            self.points,
+            self.triangles,
+            self.halfedges,
+            self.hull,
+            self.duplicates,
+        )
     }
 
     /// Builds the half-edge structure of a triangle list: `halfedges` by matching each

@@ -27,6 +27,11 @@
 //! Orientation tests are never perturbed: collinear points stay collinear, and collinear
 //! points on the hull boundary are vertices of the triangulation and of [`Triangulation::hull`].
 
+#[cfg(feature = "parallel")]
+mod parallel;
+#[cfg(feature = "parallel")]
+pub use parallel::triangulate_parallel;
+
 use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
 use crate::triangulation::{next, prev, Triangulation, NONE};
 use crate::{Error, Point2};
@@ -83,12 +88,36 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
             found: 0,
         });
     }
-    let duplicates = crate::input::duplicates(points);
+    Ok(triangulate_subset(points, None))
+}
+
+/// The Delaunay triangulation of `points[subset[..]]` (all of `points` when `subset` is
+/// `None`), with vertices, hull and duplicates as indices into `points`; `num_points` is
+/// `points.len()`. The building block of [`triangulate`] and of the parallel version, which
+/// triangulates pieces of one point set without copying or renumbering them.
+///
+/// Preconditions (checked by the callers): coordinates finite, `points.len()` fits `u32`,
+/// `subset` non-empty and strictly increasing, so that among duplicates the kept copy is the
+/// smallest index of the whole set.
+pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> Triangulation {
+    let global = |i: usize| subset.map_or(i as u32, |s| s[i]);
+    let len = subset.map_or(points.len(), <[u32]>::len);
+    let duplicates = match subset {
+        None => crate::input::duplicates(points),
+        Some(s) => {
+            let gathered: Vec<Point2> = s.iter().map(|&i| points[i as usize]).collect();
+            let local = crate::input::duplicates(&gathered);
+            local
+                .into_iter()
+                .map(|[d, k]| [s[d as usize], s[k as usize]])
+                .collect()
+        }
+    };
     let mut dropped = vec![false; points.len()];
     for &[d, _] in &duplicates {
         dropped[d as usize] = true;
     }
-    let order = hilbert_order(points, &dropped);
+    let order = hilbert_order(points, (0..len).map(global), &dropped);
     let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
     drop(dropped);
 
@@ -101,20 +130,14 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
             let (p, q) = (points[a as usize], points[b as usize]);
             cmp_yx(p, q)
         });
-        return Ok(Triangulation::from_parts(
-            points.len(),
-            Vec::new(),
-            Vec::new(),
-            hull,
-            duplicates,
-        ));
+        return Triangulation::from_parts(points.len(), Vec::new(), Vec::new(), hull, duplicates);
     };
     let mut b = Builder::new(&pts, third as u32);
     // Points skipped while looking for the first triangle are collinear with the first two.
     for v in (2..third).chain(third + 1..pts.len()) {
         b.insert(v as u32);
     }
-    Ok(b.finish(points, &order, duplicates))
+    b.finish(points, &order, duplicates)
 }
 
 /// Insertion order of the non-dropped points: a biased randomized insertion order (BRIO:
@@ -122,9 +145,15 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 /// CGAL's multiscale sort, drawn by a hash of the index) with each round sorted along a Hilbert curve over the bounding box. The rounds
 /// keep the expected number of flips per insertion constant, the curve keeps the walks short
 /// and the memory accesses local. The order affects speed only, never the result.
-fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
+fn hilbert_order(
+    points: &[Point2],
+    ids: impl Iterator<Item = u32> + Clone,
+    dropped: &[bool],
+) -> Vec<u32> {
+    let live = ids.filter(|&i| !dropped[i as usize]);
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for (p, _) in points.iter().zip(dropped).filter(|(_, &d)| !d) {
+    for i in live.clone() {
+        let p = points[i as usize];
         for k in 0..2 {
             lo[k] = lo[k].min(p[k]);
             hi[k] = hi[k].max(p[k]);
@@ -142,14 +171,12 @@ fn hilbert_order(points: &[Point2], dropped: &[bool]) -> Vec<u32> {
             0
         }
     };
-    let mut keyed: Vec<u64> = points
-        .iter()
-        .enumerate()
-        .filter(|&(i, _)| !dropped[i])
-        .map(|(i, p)| {
-            let round = ROUNDS - 1 - (mix(i as u64).trailing_zeros() / 3).min(ROUNDS - 1);
+    let mut keyed: Vec<u64> = live
+        .map(|i| {
+            let p = points[i as usize];
+            let round = ROUNDS - 1 - (mix(u64::from(i)).trailing_zeros() / 3).min(ROUNDS - 1);
             let h = hilbert(quant(p[0], 0), quant(p[1], 1));
-            (u64::from(round << 26 | h) << 32) | i as u64
+            (u64::from(round << 26 | h) << 32) | u64::from(i)
         })
         .collect();
     radix_sort_high(&mut keyed);
