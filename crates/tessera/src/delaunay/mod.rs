@@ -31,6 +31,8 @@
 mod parallel;
 #[cfg(feature = "parallel")]
 pub use parallel::triangulate_parallel;
+#[cfg(all(feature = "parallel", feature = "testing"))]
+pub use parallel::triangulate_parallel_from;
 
 use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
 use crate::triangulation::{next, prev, Triangulation, NONE};

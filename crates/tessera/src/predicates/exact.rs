@@ -235,3 +235,35 @@ pub fn cmp_plane_distance(a: Point3, b: Point3, c: Point3, p: Point3, q: Point3)
     let row = |u: Point3, v: Point3| std::array::from_fn(|k| diff(u[k], v[k]));
     det3(&[row(b, a), row(c, a), row(q, p)]).sign()
 }
+
+/// Exact [`crate::predicates::cmp_circle_max_x`], always in big-number arithmetic.
+///
+/// ```
+/// use tessera::predicates::exact;
+/// use std::cmp::Ordering;
+/// assert_eq!(exact::cmp_circle_max_x([5.0, 0.0], [-5.0, 0.0], [3.0, 4.0], 5.0), Ordering::Equal);
+/// ```
+pub fn cmp_circle_max_x(a: Point2, b: Point2, c: Point2, m: f64) -> Ordering {
+    let (bx, by) = (diff(b[0], a[0]), diff(b[1], a[1]));
+    let (cx, cy) = (diff(c[0], a[0]), diff(c[1], a[1]));
+    let mx = diff(m, a[0]);
+    let b2 = square_sum(&[bx.clone(), by.clone()]);
+    let c2 = square_sum(&[cx.clone(), cy.clone()]);
+    let d = det2(&bx, &by, &cx, &cy);
+    let ds = d.sign();
+    if ds == Ordering::Equal {
+        return Ordering::Greater;
+    }
+    let two = Dyadic::from_f64(2.0);
+    let d = &two * &d;
+    let nx = &(&cy * &b2) - &(&by * &c2);
+    let ny = &(&bx * &c2) - &(&cx * &b2);
+    let k = &(&mx * &d) - &nx;
+    let ks = k.sign();
+    if ks != ds {
+        // K = 0 puts the centre on the line; opposite signs put it to the right.
+        return Ordering::Greater;
+    }
+    let q = &(&k * &k) - &square_sum(&[nx, ny]);
+    q.sign().reverse()
+}

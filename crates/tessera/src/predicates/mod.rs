@@ -160,6 +160,10 @@ const ISP_A: f64 = (16.0 + 224.0 * EPS) * EPS;
 /// than a difference of products; see `cmp_dist2`).
 const DIST2_A: f64 = (6.0 + 64.0 * EPS) * EPS;
 const DIST3_A: f64 = (8.0 + 96.0 * EPS) * EPS;
+/// A generous bound for [`cmp_circle_max_x`]'s degree-3 and degree-6 circuits (their error is
+/// below 40 units in the last place of the permanent): only a filter, the exact stage decides
+/// everything it does not clear.
+const CIRCLE_A: f64 = 256.0 * EPS;
 /// Absolute terms for products that underflow. One underflowing product errs by at most
 /// 2⁻¹⁰⁷⁵ in absolute value, and that error is later multiplied by at most the cofactor
 /// magnitude noted at each filter; the terms below exceed those sums by a wide margin while
@@ -650,6 +654,74 @@ pub fn cmp_plane_distance(a: Point3, b: Point3, c: Point3, p: Point3, q: Point3)
     } else {
         expansion::plane_distance_slow(a, b, c, p, q)
     }
+}
+
+/// Compares the rightmost x-coordinate of the circle through `a, b, c` with `m`, exactly.
+///
+/// `Less` when the whole closed disk lies strictly left of the vertical line `x = m`, `Equal`
+/// when the circle touches the line from the left, `Greater` otherwise (it reaches past it).
+/// The orientation of `a, b, c` does not matter. Collinear `a, b, c` (no circle: the limit is
+/// a half-plane) compare `Greater`. For the leftmost x, mirror: `cmp_circle_max_x` of the
+/// points with negated x against `-m`, reversed. O(1).
+///
+/// The polynomial: with `B = b − a`, `C = c − a`, `M = m − a.x`, `D = 2 (B × C)`,
+/// `Nx = C.y |B|² − B.y |C|²`, `Ny = B.x |C|² − C.x |B|²` (the centre is `a + (Nx, Ny) / D`,
+/// the squared radius `(Nx² + Ny²) / D²`) and `K = M·D − Nx`, the disk is left of the line
+/// when `K` has the sign of `D` and `K² − Nx² − Ny² > 0`.
+///
+/// ```
+/// use tessera::predicates::cmp_circle_max_x;
+/// use std::cmp::Ordering;
+/// // The circle through (5, 0), (−5, 0), (3, 4) is centred at the origin with radius 5.
+/// let (a, b, c) = ([5.0, 0.0], [-5.0, 0.0], [3.0, 4.0]);
+/// assert_eq!(cmp_circle_max_x(a, b, c, 5.0), Ordering::Equal);
+/// assert_eq!(cmp_circle_max_x(a, b, c, 5.000000000000001), Ordering::Less);
+/// assert_eq!(cmp_circle_max_x(c, b, a, 4.999999999999999), Ordering::Greater);
+/// ```
+#[inline]
+pub fn cmp_circle_max_x(a: Point2, b: Point2, c: Point2, m: f64) -> Ordering {
+    // Bounds far from overflow and underflow: every product of up to six of these is a normal
+    // number, so the plain f64 evaluation has relative error below ~30 units in the last place
+    // of its permanent, far under CIRCLE_A.
+    const LO: f64 = 1.0 / TWO_100;
+    const HI: f64 = TWO_100;
+    let bx = b[0] - a[0];
+    let by = b[1] - a[1];
+    let cx = c[0] - a[0];
+    let cy = c[1] - a[1];
+    let mx = m - a[0];
+    let in_range = |v: f64| v == 0.0 || (LO..=HI).contains(&v.abs());
+    if in_range(bx) && in_range(by) && in_range(cx) && in_range(cy) && in_range(mx) {
+        let b2 = bx * bx + by * by;
+        let c2 = cx * cx + cy * cy;
+        let d = 2.0 * (bx * cy - by * cx);
+        let nx = cy * b2 - by * c2;
+        let ny = bx * c2 - cx * b2;
+        let k = mx * d - nx;
+        let q = k * k - nx * nx - ny * ny;
+        let pd = 2.0 * ((bx * cy).abs() + (by * cx).abs());
+        let pnx = cy.abs() * b2 + by.abs() * c2;
+        let pny = bx.abs() * c2 + cx.abs() * b2;
+        let pk = mx.abs() * pd + pnx;
+        let pq = pk * pk + pnx * pnx + pny * pny;
+        let (d_sure, k_sure, q_sure) = (
+            d.abs() > CCW_A * pd,
+            k.abs() > CIRCLE_A * pk,
+            q.abs() > CIRCLE_A * pq,
+        );
+        if d_sure && k_sure && (k > 0.0) != (d > 0.0) {
+            // The centre is right of the line.
+            return Ordering::Greater;
+        }
+        if d_sure && k_sure && q_sure {
+            return if q > 0.0 {
+                Ordering::Less
+            } else {
+                Ordering::Greater
+            };
+        }
+    }
+    exact::cmp_circle_max_x(a, b, c, m)
 }
 
 fn sign(v: f64) -> Ordering {

@@ -5,5 +5,6 @@ mod delaunay;
 mod hull;
 mod hull3d;
 mod input;
+mod parallel;
 mod predicates;
 mod triangulation;

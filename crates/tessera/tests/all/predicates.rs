@@ -8,7 +8,7 @@
 //! `cargo test --release -p tessera --test all predicates -- --ignored --nocapture`.
 
 mod gen;
-mod oracle;
+pub(crate) mod oracle;
 
 use gen::{circle65, comb, sphere9, sub, Gen};
 use std::cmp::Ordering;
