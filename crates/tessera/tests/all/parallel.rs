@@ -44,7 +44,7 @@ fn oracle(a: P, b: P, c: P, m: f64) -> Ordering {
     if !gap.is_positive() {
         return Ordering::Greater;
     }
-    (&r2).cmp(&(&gap * &gap))
+    r2.cmp(&(&gap * &gap))
 }
 
 #[test]
