@@ -133,15 +133,6 @@ fn build(points: &[Point2], min_points: usize, seam_share: usize) -> (Triangulat
     (triangulate_subset(points, None), false)
 }
 
-/// A kept triangle's edge on the seam boundary: the twin is found in `DT(S)`.
-struct Border {
-    /// The half-edge in the output (kept side).
-    out: u32,
-    /// Its start and end vertices.
-    from: u32,
-    to: u32,
-}
-
 fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulation> {
     let n = points.len();
     let m = sample_median_x(points);
@@ -168,16 +159,16 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
     if tl.triangles().is_empty() || tr.triangles().is_empty() {
         return None;
     }
-    // Kept: the closed circumdisk is strictly left of the line (L) or right of it or touching
+    // Kept: the closed circumdisk is strictly left of the line (L), or right of it or touching
     // it (R), so no point of the other piece is inside or on the circle.
-    let (keep_l, keep_r) = rayon::join(
+    let (cl, cr) = rayon::join(
         || {
-            keep_flags(points, &tl, |a, b, c| {
+            classify(points, &tl, |a, b, c| {
                 cmp_circle_max_x(a, b, c, m) == Ordering::Less
             })
         },
         || {
-            keep_flags(points, &tr, |a, b, c| {
+            classify(points, &tr, |a, b, c| {
                 let mirror = |p: Point2| [-p[0], p[1]];
                 cmp_circle_max_x(mirror(a), mirror(b), mirror(c), -m) != Ordering::Greater
             })
@@ -186,12 +177,10 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
 
     // The seam's vertices, in increasing index order.
     let mut in_seam = vec![false; n];
-    for (t, keep) in [(&tl, &keep_l), (&tr, &keep_r)] {
-        for (tri, &k) in t.triangles().iter().zip(keep.iter()) {
-            if !k {
-                for &v in tri {
-                    in_seam[v as usize] = true;
-                }
+    for (t, c) in [(&tl, &cl), (&tr, &cr)] {
+        for &d in &c.dropped {
+            for v in t.triangles()[d as usize] {
+                in_seam[v as usize] = true;
             }
         }
         for &v in t.hull() {
@@ -206,38 +195,36 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
     let ts = triangulate_subset(points, Some(&seam));
     drop(seam);
 
-    // Output numbering: kept triangles of L, then of R, then the seam's.
-    let kept_l = keep_l.iter().filter(|&&k| k).count();
-    let kept_r = keep_r.iter().filter(|&&k| k).count();
-    let (pl, pr, ps) = (tl.into_parts(), tr.into_parts(), ts.into_parts());
-    let (mut borders_l, mut borders_r) = (Vec::new(), Vec::new());
-    let ((tri_l, he_l), (tri_r, he_r)) = rayon::join(
-        || compact(&pl.1, &pl.2, &keep_l, 0, &mut borders_l),
-        || compact(&pr.1, &pr.2, &keep_r, kept_l as u32, &mut borders_r),
-    );
-    drop((pl.1, pl.2, pr.1, pr.2, keep_l, keep_r));
-
-    // The seam triangles of DT(S): flood fill from the far side of every border edge.
-    let (s_tri, s_he) = (&ps.1, &ps.2);
+    // The seam triangles of DT(S): a flood fill from the far side of every border edge, never
+    // crossing one. `across` maps each seam-side half-edge of a border to the border (piece,
+    // half-edge in the piece).
+    let (s_tri, s_he) = (ts.triangles(), ts.halfedges());
     let mut edge_of: HashMap<(u32, u32), u32> = HashMap::with_capacity(s_he.len());
     for (t, tri) in s_tri.iter().enumerate() {
         for k in 0..3 {
             edge_of.insert((tri[k], tri[(k + 1) % 3]), (3 * t + k) as u32);
         }
     }
-    // For each half-edge of DT(S) on the seam side of a border: the border's output half-edge.
-    let mut across: HashMap<u32, u32> = HashMap::new();
+    let mut across: HashMap<u32, (usize, u32)> = HashMap::new();
     let mut in_fill = vec![false; s_tri.len()];
     let mut stack = Vec::new();
-    for b in borders_l.iter().chain(&borders_r) {
-        if let Some(&g) = edge_of.get(&(b.to, b.from)) {
-            across.insert(g, b.out);
-            stack.push(g / 3);
+    for (piece, (t, c)) in [(&tl, &cl), (&tr, &cr)].into_iter().enumerate() {
+        for &e in &c.borders {
+            let tri = t.triangles()[(e / 3) as usize];
+            let (from, to) = (tri[(e % 3) as usize], tri[((e + 1) % 3) as usize]);
+            if let Some(&g) = edge_of.get(&(to, from)) {
+                across.insert(g, (piece, e));
+                stack.push(g / 3);
+            }
+            // Otherwise the border is on the hull of L ∪ R: nothing lies beyond it.
         }
-        // Otherwise the border is on the hull of L ∪ R: nothing lies beyond it.
     }
     drop(edge_of);
-    if kept_l + kept_r == 0 {
+    let kept = [
+        tl.triangles().len() - cl.dropped.len(),
+        tr.triangles().len() - cr.dropped.len(),
+    ];
+    if kept == [0, 0] {
         // No border at all: the seam is the whole hull (a region bounded by hull edges only).
         stack.extend(0..s_tri.len() as u32);
     }
@@ -255,21 +242,26 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
     let filled = in_fill.iter().filter(|&&k| k).count();
 
     // The counting identity catches any inconsistency before it reaches the caller.
-    let distinct = n - pl.4.len() - pr.4.len();
-    let total = kept_l + kept_r + filled;
-    if total != 2 * distinct - 2 - ps.3.len() {
+    let distinct = n - tl.duplicates().len() - tr.duplicates().len();
+    let total = kept[0] + kept[1] + filled;
+    if total != 2 * distinct - 2 - ts.hull().len() {
         return None;
     }
 
-    let mut triangles = tri_l;
-    triangles.reserve_exact(total - triangles.len());
-    triangles.extend_from_slice(&tri_r);
-    drop(tri_r);
-    let mut halfedges = he_l;
-    halfedges.reserve_exact(3 * total - halfedges.len());
-    halfedges.extend_from_slice(&he_r);
-    drop(he_r);
-    let base = (kept_l + kept_r) as u32;
+    // Output numbering: kept triangles of L, then of R, then the seam's; each piece is copied
+    // into its own slice of the output on its own thread.
+    let mut triangles = vec![[0u32; 3]; total];
+    let mut halfedges = vec![NONE; 3 * total];
+    let (tri_lr, tri_s) = triangles.split_at_mut(kept[0] + kept[1]);
+    let (he_lr, he_s) = halfedges.split_at_mut(3 * (kept[0] + kept[1]));
+    let (tri_l, tri_r) = tri_lr.split_at_mut(kept[0]);
+    let (he_l, he_r) = he_lr.split_at_mut(3 * kept[0]);
+    let (id_l, id_r) = rayon::join(
+        || compact(&tl, &cl.dropped, 0, tri_l, he_l),
+        || compact(&tr, &cr.dropped, kept[0] as u32, tri_r, he_r),
+    );
+    let ids = [id_l, id_r];
+    let base = (kept[0] + kept[1]) as u32;
     let mut new_id = vec![NONE; s_tri.len()];
     let mut count = base;
     for (t, id) in new_id.iter_mut().enumerate() {
@@ -278,34 +270,152 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
             count += 1;
         }
     }
+    let mut borders = Vec::new();
+    let mut out = 0;
     for (t, tri) in s_tri.iter().enumerate() {
         if !in_fill[t] {
             continue;
         }
-        triangles.push(*tri);
+        tri_s[out] = *tri;
         for e in 3 * t as u32..3 * t as u32 + 3 {
             let f = s_he[e as usize];
-            let twin = if let Some(&out) = across.get(&e) {
-                let here = 3 * new_id[t] + e % 3;
-                halfedges[out as usize] = here;
-                out
+            let here = 3 * new_id[t] + e % 3;
+            he_s[3 * out + (e % 3) as usize] = if let Some(&(piece, g)) = across.get(&e) {
+                let there = 3 * ids[piece][(g / 3) as usize] + g % 3;
+                borders.push((there, here));
+                there
             } else if f == NONE {
                 NONE
             } else if in_fill[(f / 3) as usize] {
                 3 * new_id[(f / 3) as usize] + f % 3
             } else {
+                // A seam triangle next to a dropped one: impossible, but never wrong output.
                 return None;
             };
-            halfedges.push(twin);
         }
+        out += 1;
     }
-    let mut duplicates = pl.4;
-    duplicates.extend_from_slice(&pr.4);
+    for (there, here) in borders {
+        halfedges[there as usize] = here;
+    }
+    let mut duplicates = tl.duplicates().to_vec();
+    duplicates.extend_from_slice(tr.duplicates());
     duplicates.sort_unstable();
-    let hull = ps.3;
+    let hull = ts.hull().to_vec();
     Some(Triangulation::from_parts(
         n, triangles, halfedges, hull, duplicates,
     ))
+}
+
+/// A piece's triangles sorted into kept and dropped.
+struct Classified {
+    /// The dropped triangles (their circles reach the other piece's side).
+    dropped: Vec<u32>,
+    /// The half-edges of kept triangles whose twin is dropped or on the piece's hull.
+    borders: Vec<u32>,
+}
+
+/// Finds the dropped triangles by a flood fill from the piece's hull triangles through dropped
+/// ones, testing only the triangles it reaches. Complete: a triangle whose closed circumdisk
+/// holds a point q of the other side is linked to the hull by the triangles the segment from
+/// q to it crosses, and every one of them holds q in its closed circumdisk too (on the far
+/// side of a Delaunay edge, the cap of one circle lies inside the other's).
+fn classify(
+    points: &[Point2],
+    t: &Triangulation,
+    keep: impl Fn(Point2, Point2, Point2) -> bool,
+) -> Classified {
+    const UNSEEN: u8 = 0;
+    const KEPT: u8 = 1;
+    const DROPPED: u8 = 2;
+    let (tri, he) = (t.triangles(), t.halfedges());
+    let p = |i: u32| points[i as usize];
+    let mut state = vec![UNSEEN; tri.len()];
+    let mut stack: Vec<u32> = he
+        .iter()
+        .enumerate()
+        .filter(|&(_, &f)| f == NONE)
+        .map(|(e, _)| (e / 3) as u32)
+        .collect();
+    let mut seen_kept = Vec::new();
+    let mut dropped = Vec::new();
+    while let Some(t) = stack.pop() {
+        if state[t as usize] != UNSEEN {
+            continue;
+        }
+        let [a, b, c] = tri[t as usize];
+        if keep(p(a), p(b), p(c)) {
+            state[t as usize] = KEPT;
+            seen_kept.push(t);
+            continue;
+        }
+        state[t as usize] = DROPPED;
+        dropped.push(t);
+        for e in 3 * t..3 * t + 3 {
+            let f = he[e as usize];
+            if f != NONE && state[(f / 3) as usize] == UNSEEN {
+                stack.push(f / 3);
+            }
+        }
+    }
+    // Every kept triangle on a border was reached: it is on the hull or next to a dropped one.
+    let mut borders = Vec::new();
+    for t in seen_kept {
+        for e in 3 * t..3 * t + 3 {
+            let f = he[e as usize];
+            if f == NONE || state[(f / 3) as usize] == DROPPED {
+                borders.push(e);
+            }
+        }
+    }
+    dropped.sort_unstable();
+    Classified { dropped, borders }
+}
+
+/// Copies the kept triangles of a piece (all but the sorted `dropped`) into `tri` / `he`,
+/// numbered from `offset`; twins that are not kept become `NONE` (the caller stitches them).
+/// Returns each piece triangle's output number (`NONE` for the dropped).
+fn compact(
+    t: &Triangulation,
+    dropped: &[u32],
+    offset: u32,
+    tri: &mut [[u32; 3]],
+    he: &mut [u32],
+) -> Vec<u32> {
+    let (src, twins) = (t.triangles(), t.halfedges());
+    let mut new_id = vec![NONE; src.len()];
+    let mut next_drop = dropped.iter().peekable();
+    let mut count = offset;
+    for (i, id) in new_id.iter_mut().enumerate() {
+        if next_drop.peek() == Some(&&(i as u32)) {
+            next_drop.next();
+        } else {
+            *id = count;
+            count += 1;
+        }
+    }
+    let mut out = 0;
+    for (i, v) in src.iter().enumerate() {
+        if new_id[i] == NONE {
+            continue;
+        }
+        tri[out] = *v;
+        for k in 0..3 {
+            let f = twins[3 * i + k];
+            he[3 * out + k] = if f == NONE {
+                NONE
+            } else {
+                let g = new_id[(f / 3) as usize];
+                if g == NONE {
+                    NONE
+                } else {
+                    3 * g + f % 3
+                }
+            };
+        }
+        out += 1;
+    }
+    new_id
 }
 
 /// The median x of a sample of about a thousand points (the split need not be exact).
@@ -315,59 +425,4 @@ fn sample_median_x(points: &[Point2]) -> f64 {
     let mid = xs.len() / 2;
     let (_, &mut m, _) = xs.select_nth_unstable_by(mid, f64::total_cmp);
     m
-}
-
-fn keep_flags(
-    points: &[Point2],
-    t: &Triangulation,
-    keep: impl Fn(Point2, Point2, Point2) -> bool,
-) -> Vec<bool> {
-    let p = |i: u32| points[i as usize];
-    t.triangles()
-        .iter()
-        .map(|&[a, b, c]| keep(p(a), p(b), p(c)))
-        .collect()
-}
-
-/// The kept triangles and their twins renumbered from `offset`; half-edges whose twin is not
-/// kept (or on the piece's hull) become `NONE` and are listed in `borders`.
-fn compact(
-    tri: &[[u32; 3]],
-    he: &[u32],
-    keep: &[bool],
-    offset: u32,
-    borders: &mut Vec<Border>,
-) -> (Vec<[u32; 3]>, Vec<u32>) {
-    let mut new_id = vec![NONE; tri.len()];
-    let mut count = offset;
-    for (id, &k) in new_id.iter_mut().zip(keep) {
-        if k {
-            *id = count;
-            count += 1;
-        }
-    }
-    let kept = (count - offset) as usize;
-    let mut out_tri = Vec::with_capacity(kept);
-    let mut out_he = Vec::with_capacity(3 * kept);
-    for (t, v) in tri.iter().enumerate() {
-        if !keep[t] {
-            continue;
-        }
-        out_tri.push(*v);
-        for k in 0..3 {
-            let f = he[3 * t + k];
-            let twin = if f != NONE && keep[(f / 3) as usize] {
-                3 * new_id[(f / 3) as usize] + f % 3
-            } else {
-                borders.push(Border {
-                    out: 3 * new_id[t] + k as u32,
-                    from: v[k],
-                    to: v[(k + 1) % 3],
-                });
-                NONE
-            };
-            out_he.push(twin);
-        }
-    }
-    (out_tri, out_he)
 }
