@@ -32,7 +32,7 @@ mod parallel;
 #[cfg(feature = "parallel")]
 pub use parallel::triangulate_parallel;
 #[cfg(all(feature = "parallel", feature = "testing"))]
-pub use parallel::triangulate_parallel_from;
+pub use parallel::{triangulate_parallel_from, Path};
 
 use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
 use crate::triangulation::{next, prev, Triangulation, NONE};

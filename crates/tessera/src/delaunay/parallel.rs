@@ -88,8 +88,7 @@ pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error>
 
 /// [`triangulate_parallel`] splitting from `min_points` points on (instead of 2¹⁶), so tests
 /// can exercise the seam on small inputs, and with no limit on the seam's size; also says
-/// whether the split was used (`false`: the sequential algorithm ran because a piece was
-/// collinear or the split lopsided).
+/// which way the result was built.
 ///
 /// # Errors
 /// As [`triangulate_parallel`].
@@ -97,7 +96,8 @@ pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error>
 /// ```
 /// # fn main() -> Result<(), tessera::Error> {
 /// let pts = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0], [1.0, 2.0], [3.0, 2.0], [2.0, 1.0]];
-/// let (t, _split) = tessera::delaunay::triangulate_parallel_from(&pts, 4)?;
+/// let (t, path) = tessera::delaunay::triangulate_parallel_from(&pts, 4)?;
+/// assert_eq!(path, tessera::delaunay::Path::Split);
 /// assert_eq!(t.triangles().len(), 8); // 2n − 2 − h = 14 − 2 − 4
 /// # Ok(())
 /// # }
@@ -106,7 +106,7 @@ pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error>
 pub fn triangulate_parallel_from(
     points: &[[f64; 2]],
     min_points: usize,
-) -> Result<(Triangulation, bool), Error> {
+) -> Result<(Triangulation, Path), Error> {
     checked(points)?;
     Ok(build(points, min_points, 1))
 }
@@ -124,16 +124,37 @@ fn checked(points: &[Point2]) -> Result<(), Error> {
 
 /// The split from `min_points` on, unless the seam holds more than `1 / seam_share` of the
 /// points.
-fn build(points: &[Point2], min_points: usize, seam_share: usize) -> (Triangulation, bool) {
-    if points.len() >= min_points.max(8) {
-        if let Some(t) = split_and_stitch(points, seam_share) {
-            return (t, true);
+fn build(points: &[Point2], min_points: usize, seam_share: usize) -> (Triangulation, Path) {
+    let path = if points.len() >= min_points.max(8) {
+        match split_and_stitch(points, seam_share) {
+            Ok(t) => return (t, Path::Split),
+            Err(why) => why,
         }
-    }
-    (triangulate_subset(points, None), false)
+    } else {
+        Path::Small
+    };
+    (triangulate_subset(points, None), path)
 }
 
-fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulation> {
+/// How [`triangulate_parallel_from`] built its result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Path {
+    /// Split, two pieces, seam: the parallel algorithm.
+    Split,
+    /// Sequentially, because there were fewer points than the threshold.
+    Small,
+    /// Sequentially, because the split line left fewer than a quarter of the points on a side.
+    Lopsided,
+    /// Sequentially, because a piece was collinear (it has no triangles to keep).
+    Collinear,
+    /// Sequentially, because the seam held too many points (points on a circle).
+    LargeSeam,
+    /// Sequentially, because the stitched pieces failed the counting identity or a seam
+    /// triangle bordered a dropped one. Never expected: the tests fail on it.
+    Inconsistent,
+}
+
+fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulation, Path> {
     let n = points.len();
     let m = sample_median_x(points);
     let (left, right): (Vec<u32>, Vec<u32>) = {
@@ -149,7 +170,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
         (l, r)
     };
     if left.len() < n / 4 || right.len() < n / 4 {
-        return None;
+        return Err(Path::Lopsided);
     }
     let (tl, tr) = rayon::join(
         || triangulate_subset(points, Some(&left)),
@@ -157,7 +178,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
     );
     drop((left, right));
     if tl.triangles().is_empty() || tr.triangles().is_empty() {
-        return None;
+        return Err(Path::Collinear);
     }
     // Kept: the closed circumdisk is strictly left of the line (L), or right of it or touching
     // it (R), so no point of the other piece is inside or on the circle.
@@ -190,7 +211,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
     let seam: Vec<u32> = (0..n as u32).filter(|&i| in_seam[i as usize]).collect();
     drop(in_seam);
     if seam.len() > n / seam_share {
-        return None;
+        return Err(Path::LargeSeam);
     }
     let ts = triangulate_subset(points, Some(&seam));
     drop(seam);
@@ -245,7 +266,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
     let distinct = n - tl.duplicates().len() - tr.duplicates().len();
     let total = kept[0] + kept[1] + filled;
     if total != 2 * distinct - 2 - ts.hull().len() {
-        return None;
+        return Err(Path::Inconsistent);
     }
 
     // Output numbering: kept triangles of L, then of R, then the seam's; each piece is copied
@@ -290,7 +311,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
                 3 * new_id[(f / 3) as usize] + f % 3
             } else {
                 // A seam triangle next to a dropped one: impossible, but never wrong output.
-                return None;
+                return Err(Path::Inconsistent);
             };
         }
         out += 1;
@@ -302,7 +323,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Option<Triangulatio
     duplicates.extend_from_slice(tr.duplicates());
     duplicates.sort_unstable();
     let hull = ts.hull().to_vec();
-    Some(Triangulation::from_parts(
+    Ok(Triangulation::from_parts(
         n, triangles, halfedges, hull, duplicates,
     ))
 }

@@ -11,7 +11,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 use std::cmp::Ordering;
-use tessera::delaunay::{triangulate, triangulate_parallel, triangulate_parallel_from};
+use tessera::delaunay::{triangulate, triangulate_parallel, triangulate_parallel_from, Path};
 use tessera::predicates::{cmp_circle_max_x, exact};
 use tessera::testing::{gen2, rng::Rng};
 use tessera::validate::{validate, validate_delaunay};
@@ -165,9 +165,10 @@ fn canonical(t: &Triangulation) -> Vec<[u32; 3]> {
 }
 
 /// The split build equals the sequential one and is a valid triangulation; returns whether
-/// the split ran.
+/// the split ran (and fails if it had to fall back for an inconsistency).
 fn same_as_sequential(points: &[P], min: usize) -> bool {
-    let (par, split) = triangulate_parallel_from(points, min).expect("valid input");
+    let (par, path) = triangulate_parallel_from(points, min).expect("valid input");
+    assert_ne!(path, Path::Inconsistent, "n = {}: {points:?}", points.len());
     let seq = triangulate(points).expect("valid input");
     assert_eq!(
         canonical(&par),
@@ -184,7 +185,7 @@ fn same_as_sequential(points: &[P], min: usize) -> bool {
             points.len()
         );
     }
-    split
+    path == Path::Split
 }
 
 type Gen = fn(usize, u64) -> Vec<P>;
@@ -257,8 +258,8 @@ fn split_on_large_sets_is_delaunay() {
         (gen2::grid(150_000, 4), "grid"),
         (gen2::gaussian(120_000, 5), "gaussian"),
     ] {
-        let (par, split) = triangulate_parallel_from(&pts, 1 << 16).expect("valid input");
-        assert!(split, "{name}: split expected");
+        let (par, path) = triangulate_parallel_from(&pts, 1 << 16).expect("valid input");
+        assert_eq!(path, Path::Split, "{name}");
         let seq = triangulate(&pts).expect("valid input");
         assert_eq!(canonical(&par), canonical(&seq), "{name}");
         assert_eq!(par.hull(), seq.hull(), "{name}");
@@ -281,4 +282,21 @@ fn bad_input_is_an_error() {
         triangulate_parallel(&pts).err(),
         Some(tessera::Error::NonFinite { index: 77_777 })
     );
+}
+
+/// Thousands of small integer sets on a 6 × 6 lattice: duplicates, collinear and cocircular
+/// points everywhere, split lines through columns of points.
+#[test]
+fn split_equals_sequential_on_small_lattice_sets() {
+    let mut r = Rng::new(2026);
+    let runs = if cfg!(debug_assertions) { 300 } else { 4000 };
+    let mut splits = 0;
+    for _ in 0..runs {
+        let n = 8 + r.below(56) as usize;
+        let pts: Vec<P> = (0..n)
+            .map(|_| [r.below(6) as f64, r.below(6) as f64])
+            .collect();
+        splits += usize::from(same_as_sequential(&pts, 8));
+    }
+    assert!(splits * 2 > runs, "split used in {splits} of {runs}");
 }
