@@ -24,6 +24,7 @@ Examples:
   tessera triangulate points.txt --method greedy      another construction (scan, split,
                                                       incremental, greedy; lawson flips one to Delaunay)
   tessera triangulate points.txt --method lawson --from split --validate
+  tessera triangulate big.txt --threads 1 -o mesh.json   the sequential Delaunay algorithm
   tessera triangulate terrain.xyz --lift -o terrain.off    a 3D surface mesh from x y z points
   cat points.txt | tessera triangulate --format geojson > mesh.geojson
 
@@ -106,6 +107,10 @@ pub struct Args {
     /// lawson) and fail with the first violation.
     #[arg(long)]
     validate: bool,
+    /// Threads for --method delaunay (default: every core; 1 runs the sequential algorithm).
+    /// The triangulation is the same for every count.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 /// A validated `tessera triangulate` configuration.
@@ -125,6 +130,8 @@ pub struct Config {
     pub lift: bool,
     /// Validate the result.
     pub validate: bool,
+    /// Threads for the Delaunay build (`None`: every core).
+    pub threads: Option<usize>,
     /// No notes, no progress.
     pub quiet: bool,
     /// The command line, for the picture caption.
@@ -169,6 +176,7 @@ impl Config {
             color_by_angle: args.color_by_angle,
             lift: args.lift,
             validate: args.validate,
+            threads: args.threads.map(usize::from),
             quiet: args.io.quiet,
             command_line: config::command_line(),
         })
@@ -280,7 +288,7 @@ fn compute(
 ) -> std::result::Result<(Triangulation, Option<usize>), tessera::Error> {
     use tessera::triangulate::triangulate;
     Ok(match config.method {
-        MethodArg::Delaunay => (tessera::delaunay::triangulate(points)?, None),
+        MethodArg::Delaunay => (delaunay(points, config.threads)?, None),
         MethodArg::Scan => (triangulate(points, Method::Scan)?, None),
         MethodArg::Split => (triangulate(points, Method::Split)?, None),
         MethodArg::Incremental => (triangulate(points, Method::Incremental)?, None),
@@ -290,6 +298,22 @@ fn compute(
             (tri, Some(flips))
         }
     })
+}
+
+/// The Delaunay triangulation on `threads` threads (every core by default).
+fn delaunay(
+    points: &[[f64; 2]],
+    threads: Option<usize>,
+) -> std::result::Result<Triangulation, tessera::Error> {
+    match threads {
+        Some(1) => tessera::delaunay::triangulate(points),
+        None => tessera::delaunay::triangulate_parallel(points),
+        Some(k) => match rayon::ThreadPoolBuilder::new().num_threads(k).build() {
+            Ok(pool) => pool.install(|| tessera::delaunay::triangulate_parallel(points)),
+            // No threads to be had: the sequential algorithm gives the same triangulation.
+            Err(_) => tessera::delaunay::triangulate(points),
+        },
+    }
 }
 
 fn validate(

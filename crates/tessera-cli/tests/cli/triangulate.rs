@@ -444,3 +444,43 @@ fn standard_input_and_output() {
     let run = env.run_stdin(&["triangulate", "-q"], Some(b"0 0\n1 0\n0 1\n1 1\n"));
     assert_eq!(run.json()["triangles"].as_array().map(Vec::len), Some(2));
 }
+
+#[test]
+fn threads_give_the_same_triangulation() {
+    // Big enough (> 2^16 points) for the parallel build to split the set.
+    let env = TestEnv::new();
+    let mut text = String::new();
+    let (mut x, mut points) = (12345u64, Vec::new());
+    for _ in 0..70_000 {
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let p = [next(), next()];
+        text.push_str(&format!("{} {}\n", p[0], p[1]));
+        points.push(p);
+    }
+    let input = env.write("big.txt", text);
+    let p = input.to_str().expect("utf-8 path");
+    let mut seen = Vec::new();
+    for threads in [None, Some("1"), Some("2"), Some("3")] {
+        let mut args = vec!["triangulate", p, "-q"];
+        if let Some(t) = threads {
+            args.extend(["--threads", t]);
+        }
+        let v = env.run(&args).json();
+        let tris: BTreeSet<[u32; 3]> = check_output(&v, &points)
+            .into_iter()
+            .map(|t| canonical(&t))
+            .collect();
+        seen.push((tris, indices(&v, "hull")));
+    }
+    assert!(
+        seen.windows(2).all(|w| w[0] == w[1]),
+        "same for every thread count"
+    );
+    env.run(&["triangulate", p, "--threads", "0"])
+        .fails(2, "--threads");
+}
