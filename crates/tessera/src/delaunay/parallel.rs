@@ -269,41 +269,47 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
         return Err(Path::Inconsistent);
     }
 
-    // Output numbering: kept triangles of L, then of R, then the seam's; each piece is copied
-    // into its own slice of the output on its own thread.
-    let mut triangles = vec![[0u32; 3]; total];
-    let mut halfedges = vec![NONE; 3 * total];
-    let (tri_lr, tri_s) = triangles.split_at_mut(kept[0] + kept[1]);
-    let (he_lr, he_s) = halfedges.split_at_mut(3 * (kept[0] + kept[1]));
-    let (tri_l, tri_r) = tri_lr.split_at_mut(kept[0]);
-    let (he_l, he_r) = he_lr.split_at_mut(3 * kept[0]);
-    let (id_l, id_r) = rayon::join(
-        || compact(&tl, &cl.dropped, 0, tri_l, he_l),
-        || compact(&tr, &cr.dropped, kept[0] as u32, tri_r, he_r),
+    // In place: L's arrays become the output, R's triangles follow them (ids shifted by L's
+    // count), and the seam triangles take the dropped triangles' slots, then the end; slots
+    // left over are filled with the last triangles. Nothing is renumbered but those.
+    let len_l = tl.triangles().len() as u32;
+    let (_, mut triangles, mut halfedges, _, mut duplicates) = tl.into_parts();
+    let (_, tri_r, he_r, _, dups_r) = tr.into_parts();
+    triangles.reserve_exact(total.saturating_sub(triangles.len()).max(tri_r.len()));
+    halfedges.reserve_exact(3 * total.saturating_sub(triangles.len()).max(tri_r.len()));
+    triangles.extend_from_slice(&tri_r);
+    drop(tri_r);
+    let shift = 3 * len_l;
+    halfedges.extend(
+        he_r.iter()
+            .map(|&f| if f == NONE { NONE } else { f + shift }),
     );
-    let ids = [id_l, id_r];
-    let base = (kept[0] + kept[1]) as u32;
+    drop(he_r);
+    let mut holes: Vec<u32> = cl.dropped.clone();
+    holes.extend(cr.dropped.iter().map(|&t| t + len_l));
+    // Final ids of the seam triangles: the holes in order, then new slots at the end.
     let mut new_id = vec![NONE; s_tri.len()];
-    let mut count = base;
+    let mut slots = holes.iter().copied().chain(triangles.len() as u32..);
     for (t, id) in new_id.iter_mut().enumerate() {
         if in_fill[t] {
-            *id = count;
-            count += 1;
+            *id = slots.next().unwrap_or(NONE);
         }
     }
-    let mut borders = Vec::new();
-    let mut out = 0;
+    let end = (triangles.len() + filled.saturating_sub(holes.len())) as u32;
+    triangles.resize(end as usize, [NONE; 3]);
+    halfedges.resize(3 * end as usize, NONE);
     for (t, tri) in s_tri.iter().enumerate() {
         if !in_fill[t] {
             continue;
         }
-        tri_s[out] = *tri;
+        let id = new_id[t];
+        triangles[id as usize] = *tri;
         for e in 3 * t as u32..3 * t as u32 + 3 {
             let f = s_he[e as usize];
-            let here = 3 * new_id[t] + e % 3;
-            he_s[3 * out + (e % 3) as usize] = if let Some(&(piece, g)) = across.get(&e) {
-                let there = 3 * ids[piece][(g / 3) as usize] + g % 3;
-                borders.push((there, here));
+            let here = 3 * id + e % 3;
+            halfedges[here as usize] = if let Some(&(piece, g)) = across.get(&e) {
+                let there = g + if piece == 0 { 0 } else { shift };
+                halfedges[there as usize] = here;
                 there
             } else if f == NONE {
                 NONE
@@ -314,13 +320,43 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
                 return Err(Path::Inconsistent);
             };
         }
-        out += 1;
     }
-    for (there, here) in borders {
-        halfedges[there as usize] = here;
+    // Borders whose dropped twin found no seam triangle would point at stale slots.
+    for (piece, c) in [&cl, &cr].into_iter().enumerate() {
+        for &e in &c.borders {
+            let e = e + if piece == 0 { 0 } else { shift };
+            let f = halfedges[e as usize];
+            if f != NONE && halfedges[f as usize] != e {
+                return Err(Path::Inconsistent);
+            }
+        }
     }
-    let mut duplicates = tl.duplicates().to_vec();
-    duplicates.extend_from_slice(tr.duplicates());
+    // Fewer seam triangles than holes: move the last triangles into the remaining holes.
+    let mut spare: Vec<u32> = holes.get(filled..).unwrap_or(&[]).to_vec();
+    spare.sort_unstable();
+    let mut spare = std::collections::VecDeque::from(spare);
+    while let Some(&hole) = spare.front() {
+        let last = triangles.len() as u32 - 1;
+        if spare.back() == Some(&last) {
+            spare.pop_back();
+        } else {
+            spare.pop_front();
+            triangles[hole as usize] = triangles[last as usize];
+            for k in 0..3 {
+                let f = halfedges[(3 * last + k) as usize];
+                halfedges[(3 * hole + k) as usize] = f;
+                if f != NONE {
+                    halfedges[f as usize] = 3 * hole + k;
+                }
+            }
+        }
+        triangles.truncate(last as usize);
+        halfedges.truncate(3 * last as usize);
+    }
+    if triangles.len() != total {
+        return Err(Path::Inconsistent);
+    }
+    duplicates.extend_from_slice(&dups_r);
     duplicates.sort_unstable();
     let hull = ts.hull().to_vec();
     Ok(Triangulation::from_parts(
@@ -391,52 +427,6 @@ fn classify(
     }
     dropped.sort_unstable();
     Classified { dropped, borders }
-}
-
-/// Copies the kept triangles of a piece (all but the sorted `dropped`) into `tri` / `he`,
-/// numbered from `offset`; twins that are not kept become `NONE` (the caller stitches them).
-/// Returns each piece triangle's output number (`NONE` for the dropped).
-fn compact(
-    t: &Triangulation,
-    dropped: &[u32],
-    offset: u32,
-    tri: &mut [[u32; 3]],
-    he: &mut [u32],
-) -> Vec<u32> {
-    let (src, twins) = (t.triangles(), t.halfedges());
-    let mut new_id = vec![NONE; src.len()];
-    let mut next_drop = dropped.iter().peekable();
-    let mut count = offset;
-    for (i, id) in new_id.iter_mut().enumerate() {
-        if next_drop.peek() == Some(&&(i as u32)) {
-            next_drop.next();
-        } else {
-            *id = count;
-            count += 1;
-        }
-    }
-    let mut out = 0;
-    for (i, v) in src.iter().enumerate() {
-        if new_id[i] == NONE {
-            continue;
-        }
-        tri[out] = *v;
-        for k in 0..3 {
-            let f = twins[3 * i + k];
-            he[3 * out + k] = if f == NONE {
-                NONE
-            } else {
-                let g = new_id[(f / 3) as usize];
-                if g == NONE {
-                    NONE
-                } else {
-                    3 * g + f % 3
-                }
-            };
-        }
-        out += 1;
-    }
-    new_id
 }
 
 /// The median x of a sample of about a thousand points (the split need not be exact).
