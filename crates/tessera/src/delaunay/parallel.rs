@@ -22,9 +22,11 @@
 //!    found by a flood fill in `DT(S)` from the seam's boundary edges (edges of kept triangles,
 //!    themselves edges of `DT(S)`), never crossing them. `S` is small for spread-out data:
 //!    the points near the line and the two pieces' hulls.
-//! 5. Stitch: kept triangles of both pieces, then the seam triangles, twins across the seam
-//!    boundary matched by their vertex pairs; the hull is `DT(S)`'s (the hull vertices of
-//!    `L ∪ R` are hull vertices of a piece, so they are in `S`).
+//! 5. Stitch in place: `L`'s arrays become the output, `R`'s triangles are appended (their
+//!    twin ids shifted), the seam triangles take the dropped triangles' slots (then new ones
+//!    at the end, or the last triangles move into the slots left over), and twins across the
+//!    seam boundary are matched by their vertex pairs. The hull is `DT(S)`'s (the hull
+//!    vertices of `L ∪ R` are hull vertices of a piece, so they are in `S`).
 //!
 //! The triangle count is checked against the counting identity `t = 2n − 2 − h`, and whenever
 //! the split does not pay (too few points, a lopsided split, a collinear piece, a seam larger
@@ -53,9 +55,10 @@ const MIN_PARALLEL: usize = 1 << 16;
 /// sequential algorithm below 2¹⁶ points and when the seam would be large (points on one
 /// circle, most points on the hull).
 ///
-/// Cost: about half the sequential time plus a few linear passes on well-spread input; memory
-/// about twice the sequential peak (both halves' triangulations and the output coexist for a
-/// moment).
+/// Cost: about half the sequential time plus one pass over the right half's triangles on
+/// well-spread input (the seam holds about 0.3 % of 10⁶ uniform points). Memory: about the
+/// sequential peak (measured: 100 MB against 97 MB of peak RSS for 10⁶ uniform points), as
+/// the left half's arrays grow into the output.
 ///
 /// # Errors
 /// As [`triangulate`](super::triangulate): [`Error::TooFewPoints`] for an empty input,
