@@ -8,11 +8,9 @@ use crate::io::{self, detect, InputFormat};
 use crate::progress::Progress;
 use clap::ValueEnum;
 use serde_json::{json, Value};
-use std::collections::HashMap;
 use std::io::Read;
 use std::path::PathBuf;
 use tessera::quality::Stats;
-use tessera::triangulation::NONE;
 use tessera::Triangulation;
 
 /// The `--help` epilogue.
@@ -293,80 +291,6 @@ fn read_mesh(config: &Config, bytes: &[u8]) -> Result<Input> {
     })
 }
 
-/// The opposite of every half-edge (half-edge `3t + k` runs `t[k] → t[(k + 1) % 3]`), `NONE`
-/// when no triangle has the reversed edge. Pure bookkeeping on indices; the exact validation
-/// decides whether the result is a triangulation.
-fn halfedges(triangles: &[[u32; 3]]) -> Vec<u32> {
-    let mut by_edge: HashMap<(u32, u32), u32> = HashMap::with_capacity(3 * triangles.len());
-    let mut out = vec![NONE; 3 * triangles.len()];
-    for (t, tri) in triangles.iter().enumerate() {
-        for k in 0..3 {
-            let e = (3 * t + k) as u32;
-            let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            match by_edge.get(&(b, a)) {
-                Some(&o) if out[o as usize] == NONE => {
-                    out[o as usize] = e;
-                    out[e as usize] = o;
-                }
-                _ => {}
-            }
-            by_edge.entry((a, b)).or_insert(e);
-        }
-    }
-    out
-}
-
-/// The boundary cycle from the unpaired half-edges, starting at the lowest boundary vertex
-/// (smallest y, then x: a comparison of coordinates). For no triangles: the distinct points in
-/// (y, x) order, which is the order along the line when they are collinear.
-fn boundary(
-    points: &[[f64; 2]],
-    triangles: &[[u32; 3]],
-    half: &[u32],
-    dups: &[[u32; 2]],
-) -> Vec<u32> {
-    let lower = |i: u32, j: u32| {
-        let (p, q) = (points[i as usize], points[j as usize]);
-        (p[1], p[0]).partial_cmp(&(q[1], q[0])) == Some(std::cmp::Ordering::Less)
-    };
-    if triangles.is_empty() {
-        let mut dropped = vec![false; points.len()];
-        for &[d, _] in dups {
-            dropped[d as usize] = true;
-        }
-        let mut v: Vec<u32> = (0..points.len() as u32)
-            .filter(|&i| !dropped[i as usize])
-            .collect();
-        v.sort_by(|&i, &j| {
-            let (p, q) = (points[i as usize], points[j as usize]);
-            (p[1], p[0])
-                .partial_cmp(&(q[1], q[0]))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
-        return v;
-    }
-    let mut next: HashMap<u32, u32> = HashMap::new();
-    for (e, &o) in half.iter().enumerate() {
-        if o == NONE {
-            let t = triangles[e / 3];
-            next.entry(t[e % 3]).or_insert(t[(e % 3 + 1) % 3]);
-        }
-    }
-    let Some(&start) = next.keys().reduce(|a, b| if lower(*b, *a) { b } else { a }) else {
-        return Vec::new();
-    };
-    let mut cycle = vec![start];
-    let mut v = start;
-    while let Some(&w) = next.get(&v) {
-        if w == start || cycle.len() > next.len() {
-            break;
-        }
-        cycle.push(w);
-        v = w;
-    }
-    cycle
-}
-
 /// Runs `tessera stats`.
 ///
 /// # Errors
@@ -403,11 +327,10 @@ pub fn run(config: Config) -> Result<()> {
             "give the point file the triangulation was computed from",
         ));
     }
-    let duplicates = input
+    if input
         .duplicates
-        .unwrap_or_else(|| tessera::input::duplicates(&input.points));
-    if duplicates
         .iter()
+        .flatten()
         .any(|d| d.iter().any(|&i| i as usize >= n))
     {
         return Err(CliError::input(
@@ -416,19 +339,30 @@ pub fn run(config: Config) -> Result<()> {
             "give the point file the triangulation was computed from",
         ));
     }
-    let half = halfedges(&input.triangles);
-    let hull = match input.hull {
-        Some(h) => h,
-        None => boundary(&input.points, &input.triangles, &half, &duplicates),
-    };
-    let tri = Triangulation::from_parts(n, input.triangles, half, hull, duplicates);
-    tessera::validate::validate(&input.points, &tri).map_err(|v| {
+    let invalid = |what: String| {
         CliError::input(
             input.name.clone(),
-            format!("not a valid triangulation: {v}"),
+            format!("not a valid triangulation: {what}"),
             "fix the file (triangles must be counter-clockwise and cover the convex hull)",
         )
-    })?;
+    };
+    let tri =
+        Triangulation::from_triangles(&input.points, input.triangles).map_err(|e| match e {
+            tessera::Error::InvalidArgument { what } => invalid(what),
+            other => invalid(other.to_string()),
+        })?;
+    // A tessera json states its hull and duplicates: the validation checks those, as written.
+    let tri = match (input.hull, input.duplicates) {
+        (None, None) => tri,
+        (hull, dups) => Triangulation::from_parts(
+            n,
+            tri.triangles().to_vec(),
+            tri.halfedges().to_vec(),
+            hull.unwrap_or_else(|| tri.hull().to_vec()),
+            dups.unwrap_or_else(|| tri.duplicates().to_vec()),
+        ),
+    };
+    tessera::validate::validate(&input.points, &tri).map_err(|v| invalid(v.to_string()))?;
     let delaunay = tessera::validate::validate_delaunay(&input.points, &tri).is_ok();
     let stats = tessera::quality::stats(&input.points, &tri);
     let mut v = stats_json(&stats, None);
