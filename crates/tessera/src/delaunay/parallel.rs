@@ -35,7 +35,7 @@
 
 use super::triangulate_subset;
 use crate::predicates::cmp_circle_max_x;
-use crate::triangulation::{Triangulation, NONE};
+use crate::triangulation::{next, Triangulation, NONE};
 use crate::{Error, Point2};
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -160,10 +160,11 @@ pub enum Path {
 fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulation, Path> {
     let n = points.len();
     let m = sample_median_x(points);
-    let (left, right): (Vec<u32>, Vec<u32>) = {
-        let mut l = Vec::with_capacity(n / 2 + n / 16);
-        let mut r = Vec::with_capacity(n / 2 + n / 16);
-        for (i, p) in points.iter().enumerate() {
+    // Each thread splits half of the indices; the parts are joined in increasing order.
+    let part = |from: usize, to: usize| -> (Vec<u32>, Vec<u32>) {
+        let (mut l, mut r) = (Vec::with_capacity((to - from) / 2 + n / 32), Vec::new());
+        r.reserve(l.capacity());
+        for (i, p) in (from..to).zip(&points[from..to]) {
             if p[0] < m {
                 l.push(i as u32);
             } else {
@@ -172,6 +173,8 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
         }
         (l, r)
     };
+    let ((la, ra), (lb, rb)) = rayon::join(|| part(0, n / 2), || part(n / 2, n));
+    let (left, right) = rayon::join(|| [la, lb].concat(), || [ra, rb].concat());
     if left.len() < n / 4 || right.len() < n / 4 {
         return Err(Path::Lopsided);
     }
@@ -278,16 +281,23 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     let len_l = tl.triangles().len() as u32;
     let (_, mut triangles, mut halfedges, _, mut duplicates) = tl.into_parts();
     let (_, tri_r, he_r, _, dups_r) = tr.into_parts();
-    triangles.reserve_exact(total.saturating_sub(triangles.len()).max(tri_r.len()));
-    halfedges.reserve_exact(3 * total.saturating_sub(triangles.len()).max(tri_r.len()));
-    triangles.extend_from_slice(&tri_r);
-    drop(tri_r);
+    let grow = total.saturating_sub(triangles.len()).max(tri_r.len());
     let shift = 3 * len_l;
-    halfedges.extend(
-        he_r.iter()
-            .map(|&f| if f == NONE { NONE } else { f + shift }),
+    // The two arrays are copied on two threads.
+    rayon::join(
+        || {
+            triangles.reserve_exact(grow);
+            triangles.extend_from_slice(&tri_r);
+        },
+        || {
+            halfedges.reserve_exact(3 * grow);
+            halfedges.extend(
+                he_r.iter()
+                    .map(|&f| if f == NONE { NONE } else { f + shift }),
+            );
+        },
     );
-    drop(he_r);
+    drop((tri_r, he_r));
     let mut holes: Vec<u32> = cl.dropped.clone();
     holes.extend(cr.dropped.iter().map(|&t| t + len_l));
     // Final ids of the seam triangles: the holes in order, then new slots at the end.
@@ -391,12 +401,7 @@ fn classify(
     let (tri, he) = (t.triangles(), t.halfedges());
     let p = |i: u32| points[i as usize];
     let mut state = vec![UNSEEN; tri.len()];
-    let mut stack: Vec<u32> = he
-        .iter()
-        .enumerate()
-        .filter(|&(_, &f)| f == NONE)
-        .map(|(e, _)| (e / 3) as u32)
-        .collect();
+    let mut stack = hull_triangles(he);
     let mut seen_kept = Vec::new();
     let mut dropped = Vec::new();
     while let Some(t) = stack.pop() {
@@ -430,6 +435,35 @@ fn classify(
     }
     dropped.sort_unstable();
     Classified { dropped, borders }
+}
+
+/// The triangles along the hull: one hull half-edge found by a scan (hull triangles are common
+/// enough that it ends early), then the others by turning around each hull vertex, so the
+/// cost is the hull vertices' degrees, not a pass over the arrays.
+fn hull_triangles(he: &[u32]) -> Vec<u32> {
+    let Some(first) = he.iter().position(|&f| f == NONE) else {
+        return Vec::new();
+    };
+    let first = first as u32;
+    let mut out = Vec::new();
+    let mut e = first;
+    // At most one step per half-edge: a guard against any broken structure.
+    let mut budget = he.len();
+    loop {
+        out.push(e / 3);
+        // The next hull half-edge starts where e ends: turn around that vertex through the
+        // triangles until the boundary.
+        let mut f = next(e);
+        while he[f as usize] != NONE && budget > 0 {
+            f = next(he[f as usize]);
+            budget -= 1;
+        }
+        e = f;
+        if e == first || budget == 0 {
+            break;
+        }
+    }
+    out
 }
 
 /// The median x of a sample of about a thousand points (the split need not be exact).
