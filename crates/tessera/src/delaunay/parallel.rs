@@ -23,8 +23,8 @@
 //!    themselves edges of `DT(S)`), never crossing them. `S` is small for spread-out data:
 //!    the points near the line and the two pieces' hulls.
 //! 5. Stitch in place: `L`'s arrays become the output, `R`'s triangles are appended (their
-//!    twin ids shifted), the seam triangles take the dropped triangles' slots (then new ones
-//!    at the end, or the last triangles move into the slots left over), and twins across the
+//!    twin ids shifted), the seam triangles take the dropped triangles' slots, then new ones
+//!    at the end (there are always more: see the counting argument in the code), and twins across the
 //!    seam boundary are matched by their vertex pairs. The hull is `DT(S)`'s (the hull
 //!    vertices of `L ∪ R` are hull vertices of a piece, so they are in `S`).
 //!
@@ -276,8 +276,8 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     }
 
     // In place: L's arrays become the output, R's triangles follow them (ids shifted by L's
-    // count), and the seam triangles take the dropped triangles' slots, then the end; slots
-    // left over are filled with the last triangles. Nothing is renumbered but those.
+    // count), and the seam triangles take the dropped triangles' slots, then the end. Nothing
+    // is renumbered but those.
     let len_l = tl.triangles().len() as u32;
     let (_, mut triangles, mut halfedges, _, mut duplicates) = tl.into_parts();
     let (_, tri_r, he_r, _, dups_r) = tr.into_parts();
@@ -300,6 +300,11 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     drop((tri_r, he_r));
     let mut holes: Vec<u32> = cl.dropped.clone();
     holes.extend(cr.dropped.iter().map(|&t| t + len_l));
+    // filled − holes = total − |L's| − |R's| = 2 + h_L + h_R − h ≥ 2 (the counting identity;
+    // every hull vertex of L ∪ R is one of a piece): the seam fills every hole and more.
+    if filled < holes.len() {
+        return Err(Path::Inconsistent);
+    }
     // Final ids of the seam triangles: the holes in order, then new slots at the end.
     let mut new_id = vec![NONE; s_tri.len()];
     let mut slots = holes.iter().copied().chain(triangles.len() as u32..);
@@ -343,28 +348,6 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
                 return Err(Path::Inconsistent);
             }
         }
-    }
-    // Fewer seam triangles than holes: move the last triangles into the remaining holes.
-    let mut spare: Vec<u32> = holes.get(filled..).unwrap_or(&[]).to_vec();
-    spare.sort_unstable();
-    let mut spare = std::collections::VecDeque::from(spare);
-    while let Some(&hole) = spare.front() {
-        let last = triangles.len() as u32 - 1;
-        if spare.back() == Some(&last) {
-            spare.pop_back();
-        } else {
-            spare.pop_front();
-            triangles[hole as usize] = triangles[last as usize];
-            for k in 0..3 {
-                let f = halfedges[(3 * last + k) as usize];
-                halfedges[(3 * hole + k) as usize] = f;
-                if f != NONE {
-                    halfedges[f as usize] = 3 * hole + k;
-                }
-            }
-        }
-        triangles.truncate(last as usize);
-        halfedges.truncate(3 * last as usize);
     }
     if triangles.len() != total {
         return Err(Path::Inconsistent);
