@@ -98,10 +98,13 @@ pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error>
 ///
 /// ```
 /// # fn main() -> Result<(), tessera::Error> {
-/// let pts = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0], [1.0, 2.0], [3.0, 2.0], [2.0, 1.0]];
-/// let (t, path) = tessera::delaunay::triangulate_parallel_from(&pts, 4)?;
+/// let pts = [
+///     [0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0], [1.0, 2.0], [3.0, 2.5],
+///     [2.5, 1.0], [1.5, 3.0], [0.5, 1.0], [3.5, 3.5],
+/// ];
+/// let (t, path) = tessera::delaunay::triangulate_parallel_from(&pts, 8)?;
 /// assert_eq!(path, tessera::delaunay::Path::Split);
-/// assert_eq!(t.triangles().len(), 8); // 2n − 2 − h = 14 − 2 − 4
+/// assert_eq!(t.triangles().len(), 14); // 2n − 2 − h = 20 − 2 − 4
 /// # Ok(())
 /// # }
 /// ```
