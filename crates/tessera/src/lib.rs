@@ -32,6 +32,7 @@ pub mod hull;
 pub mod hull3d;
 pub mod input;
 pub mod point;
+pub mod polygon;
 pub mod predicates;
 pub mod quality;
 #[cfg(feature = "testing")]

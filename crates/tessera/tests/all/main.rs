@@ -6,5 +6,6 @@ mod hull;
 mod hull3d;
 mod input;
 mod parallel;
+mod polygon;
 mod predicates;
 mod triangulation;

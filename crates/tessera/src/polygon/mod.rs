@@ -1,0 +1,136 @@
+//! Triangulation of simple polygons with holes: [`triangulate`].
+//!
+//! ## Algorithm
+//!
+//! 1. **Check**: every ring has three distinct vertices and an area, no two edges cross or
+//!    overlap (they may share end points: rings touching at vertices; an exact segment test on
+//!    a grid of edge buckets), every hole lies inside the outer ring and outside the others.
+//! 2. **Holes become bridges**: holes are taken by their leftmost vertex `h`, left to right;
+//!    each is joined to the polygon built so far by the shortest segment from `h` to a vertex
+//!    that lies in that vertex's interior angle and crosses no edge (or, where the hole
+//!    touches it, at the shared point). The polygon is now one weakly simple ring whose bridge
+//!    vertices appear twice.
+//! 3. **Ear clipping**: a vertex whose corner is strictly convex and whose triangle holds no
+//!    other vertex of the ring (inside, or on the closing diagonal), and no copy of a corner
+//!    whose edges enter the triangle, is an ear; it is cut off and the walk goes on from its
+//!    neighbour; zero-width spikes left by a cut (a lobe of a pinched ring closed) are removed.
+//!    Candidates are found in a grid of the vertices.
+//!
+//! Every decision is an exact [`orient2d`], [`cmp_dist2`] or coordinate comparison, so
+//! collinear vertices, vertices a few ulps off an edge, and huge or tiny coordinates are
+//! handled alike.
+
+mod check;
+mod earclip;
+
+use crate::predicates::{cmp_dist2, orient2d, Orientation};
+use crate::{Error, Point2};
+
+/// Triangulates the polygon whose outer boundary is `rings[0]` and whose holes are the other
+/// rings, as counter-clockwise triangles of indices into the rings flattened in order (ring 0's
+/// vertices first).
+///
+/// Rings may be given in either orientation. A vertex equal to the previous one (such as a
+/// repeated closing vertex) is skipped, and so are zero-width spikes (`a → b → a`, common in map
+/// data); holes with no area are ignored. Rings may touch each other or themselves at
+/// vertices (OGC-valid polygons whose holes touch the shell, pinched rings whose lobes turn
+/// the same way), but edges must not cross or overlap. With n used vertices and k holes there
+/// are n + 2k − 2 triangles (n − 2 without holes), two fewer for every point where a hole
+/// touches the rest, every one strictly counter-clockwise: vertices where the boundary goes
+/// straight on are corners of triangles too. Where rings touch, a triangle may use either
+/// ring's copy of the shared point.
+///
+/// Complexity: O(n log n) for the checks and typically O(n) more for the ear clipping on
+/// well-shaped input (a grid of vertices finds the candidates), O(n²) in the worst case;
+/// O(k · n) per hole for the bridges in the worst case.
+///
+/// # Errors
+/// [`Error::TooFewPoints`] for a ring of fewer than 3 distinct vertices or no ring,
+/// [`Error::NonFinite`] naming the flattened index, [`Error::Degenerate`] for a ring with no
+/// area, [`Error::InvalidArgument`] naming the ring and vertices when edges cross or touch,
+/// or a hole is outside the outer ring or inside another hole.
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::polygon::triangulate;
+/// // A square with a square hole: 8 vertices, 1 hole, 8 + 2 − 2 = 8 triangles.
+/// let outer = vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+/// let hole = vec![[1.0, 1.0], [1.0, 3.0], [3.0, 3.0], [3.0, 1.0]];
+/// let tris = triangulate(&[outer, hole])?;
+/// assert_eq!(tris.len(), 8);
+/// // An L shape, clockwise, with a vertex in the middle of an edge.
+/// let l = vec![[0.0, 0.0], [0.0, 2.0], [1.0, 2.0], [1.0, 1.0], [2.0, 1.0], [2.0, 0.0], [1.0, 0.0]];
+/// assert_eq!(triangulate(&[l])?.len(), 5);
+/// // A bow tie is not a simple polygon.
+/// let bow = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
+/// assert!(triangulate(&[bow]).is_err());
+/// # Ok(())
+/// # }
+/// ```
+pub fn triangulate(rings: &[Vec<Point2>]) -> Result<Vec<[u32; 3]>, Error> {
+    let flat: Vec<Point2> = rings.iter().flatten().copied().collect();
+    crate::input::check_points(&flat)?;
+    if rings.is_empty() {
+        return Err(Error::TooFewPoints {
+            needed: 3,
+            found: 0,
+        });
+    }
+    let rings = check::rings(rings, &flat)?;
+    check::simple(&rings, &flat)?;
+    check::nesting(&rings, &flat)?;
+    earclip::triangulate(&rings, &flat)
+}
+
+/// A ring after the checks: its vertices (flattened indices, consecutive duplicates skipped),
+/// counter-clockwise for the outer ring and clockwise for holes.
+#[derive(Debug, Clone)]
+pub(crate) struct Ring {
+    /// The ring's position in the caller's list (skipped degenerate holes leave gaps).
+    pub(crate) index: usize,
+    pub(crate) vertices: Vec<u32>,
+}
+
+/// Does `h` lie strictly inside the interior angle at `v`, between the edges `prev → v` and
+/// `v → next` of a ring whose interior is on the left?
+pub(crate) fn in_corner(prev: Point2, v: Point2, next: Point2, h: Point2) -> bool {
+    let left_of_out = orient2d(v, next, h) == Orientation::Ccw;
+    let left_of_in = orient2d(prev, v, h) == Orientation::Ccw;
+    if orient2d(prev, v, next) == Orientation::Ccw {
+        left_of_out && left_of_in
+    } else {
+        left_of_out || left_of_in
+    }
+}
+
+/// Do the closed segments `ab` and `cd` share a point?
+pub(crate) fn segments_meet(a: Point2, b: Point2, c: Point2, d: Point2) -> bool {
+    let o1 = orient2d(a, b, c);
+    let o2 = orient2d(a, b, d);
+    let o3 = orient2d(c, d, a);
+    let o4 = orient2d(c, d, b);
+    use Orientation::Collinear as Z;
+    if o1 != o2 && o3 != o4 && o1 != Z && o2 != Z && o3 != Z && o4 != Z {
+        return true;
+    }
+    (o1 == Z && on_segment(a, b, c))
+        || (o2 == Z && on_segment(a, b, d))
+        || (o3 == Z && on_segment(c, d, a))
+        || (o4 == Z && on_segment(c, d, b))
+}
+
+/// For `p` collinear with `a` and `b`: is it on the closed segment `ab`? (Coordinates only.)
+pub(crate) fn on_segment(a: Point2, b: Point2, p: Point2) -> bool {
+    let within = |k: usize| a[k].min(b[k]) <= p[k] && p[k] <= a[k].max(b[k]);
+    within(0) && within(1)
+}
+
+/// Is `p` on the closed segment `ab` (exactly)?
+pub(crate) fn point_on_segment(a: Point2, b: Point2, p: Point2) -> bool {
+    orient2d(a, b, p) == Orientation::Collinear && on_segment(a, b, p)
+}
+
+/// Orders candidates by their distance from `h`, exactly.
+pub(crate) fn closer(h: Point2, p: Point2, q: Point2) -> std::cmp::Ordering {
+    cmp_dist2(h, p, h, q)
+}

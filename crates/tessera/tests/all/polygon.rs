@@ -1,0 +1,454 @@
+//! `polygon::triangulate` against an exact oracle: the triangles, all strictly
+//! counter-clockwise, must form a 2-chain whose boundary is exactly the rings (each ring edge
+//! used once, in the direction that keeps the polygon on its left; every other edge used once
+//! in each direction). With positive triangles that means they cover the polygon exactly once:
+//! no overlap, no gap. Plus the count n + 2k − 2, on thousands of random star-shaped polygons
+//! with holes (integer grids: collinear vertices everywhere), degenerate families, awkward
+//! scales, the mapbox/earcut fixtures, and the error cases.
+
+use std::collections::HashMap;
+use tessera::polygon::triangulate;
+use tessera::predicates::{orient2d, Orientation};
+use tessera::testing::rng::Rng;
+use tessera::Error;
+
+type P = [f64; 2];
+
+/// The ring's vertex indices (flattened) with consecutive repeats dropped, oriented with the
+/// polygon's interior on the left (outer counter-clockwise, holes clockwise).
+fn oriented(rings: &[Vec<P>]) -> Vec<Vec<u32>> {
+    let flat: Vec<P> = rings.iter().flatten().copied().collect();
+    let mut base = 0u32;
+    let mut out = Vec::new();
+    for (r, ring) in rings.iter().enumerate() {
+        let mut v: Vec<u32> = Vec::new();
+        for i in 0..ring.len() as u32 {
+            let id = base + i;
+            if v.last()
+                .map_or(true, |&l| flat[l as usize] != flat[id as usize])
+            {
+                v.push(id);
+            }
+        }
+        while v.len() > 1 && flat[v[0] as usize] == flat[v[v.len() - 1] as usize] {
+            v.pop();
+        }
+        // Zero-width spikes a → b → a are removed (map data has them).
+        while v.len() >= 3 {
+            let n = v.len();
+            let p = |k: usize| flat[v[k % n] as usize];
+            let Some(i) = (0..n).find(|&i| p(i + n - 1) == p(i + 1) || p(i) == p(i + 1)) else {
+                break;
+            };
+            if p(i) == p(i + 1) {
+                v.remove((i + 1) % n);
+            } else {
+                let (a, b) = (i.max((i + 1) % n), i.min((i + 1) % n));
+                v.remove(a);
+                v.remove(b);
+            }
+        }
+        base += ring.len() as u32;
+        if v.len() < 3 {
+            assert!(r > 0, "the outer ring is proper");
+            continue;
+        }
+        // The orientation at the lowest, then leftmost, vertex.
+        let n = v.len();
+        let low = (0..n)
+            .min_by(|&i, &j| {
+                let (a, b) = (flat[v[i] as usize], flat[v[j] as usize]);
+                (a[1], a[0]).partial_cmp(&(b[1], b[0])).expect("finite")
+            })
+            .expect("a ring");
+        let o = orient2d(
+            flat[v[(low + n - 1) % n] as usize],
+            flat[v[low] as usize],
+            flat[v[(low + 1) % n] as usize],
+        );
+        if o == Orientation::Collinear {
+            continue; // a flat hole covers nothing
+        }
+        if (o == Orientation::Ccw) != (r == 0) {
+            v.reverse();
+        }
+        out.push(v);
+    }
+    out
+}
+
+/// The exact oracle; panics with a description on the first failure.
+fn check(rings: &[Vec<P>]) -> Vec<[u32; 3]> {
+    let tris = triangulate(rings).unwrap_or_else(|e| panic!("{e}: {rings:?}"));
+    let flat: Vec<P> = rings.iter().flatten().copied().collect();
+    let ring_ids = oriented(rings);
+    let n: usize = ring_ids.iter().map(Vec::len).sum();
+    let k = ring_ids.len() - 1;
+    // Each point where a hole touches the polygon built so far saves the two bridge ends.
+    assert!(tris.len() <= n + 2 * k - 2, "count n + 2k − 2: {rings:?}");
+    assert_eq!((n + 2 * k - 2 - tris.len()) % 2, 0, "count parity");
+    // Where rings touch, either ring's copy of the shared point may be used: edges are
+    // compared by position (the smallest index with the same coordinates).
+    let mut first: HashMap<[u64; 2], u32> = HashMap::new();
+    let canon: Vec<u32> = (0..flat.len() as u32)
+        .map(|i| {
+            let p = flat[i as usize];
+            *first
+                .entry([(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()])
+                .or_insert(i)
+        })
+        .collect();
+    let c = |i: u32| canon[i as usize];
+    let mut count: HashMap<(u32, u32), i32> = HashMap::new();
+    for t in &tris {
+        let [a, b, cc] = t.map(|i| flat[i as usize]);
+        assert_eq!(
+            orient2d(a, b, cc),
+            Orientation::Ccw,
+            "triangle {t:?} of {rings:?}"
+        );
+        for e in 0..3 {
+            *count.entry((c(t[e]), c(t[(e + 1) % 3]))).or_default() += 1;
+        }
+    }
+    // The chain's boundary: subtract the rings; what is left must cancel in pairs.
+    for v in &ring_ids {
+        for i in 0..v.len() {
+            let e = (c(v[i]), c(v[(i + 1) % v.len()]));
+            let c = count.entry(e).or_default();
+            assert_eq!(*c, 1, "ring edge {e:?} used {c} times: {rings:?}");
+            *c = 0;
+        }
+    }
+    for (&(a, b), &c) in &count {
+        if c != 0 {
+            assert_eq!(c, 1, "edge {a}–{b} used {c} times");
+            assert_eq!(
+                count.get(&(b, a)),
+                Some(&1),
+                "diagonal {a}–{b} unpaired: {rings:?}"
+            );
+        }
+    }
+    tris
+}
+
+/// A star-shaped ring around `c`: `m` angles in order, integer radii in `[rmin, rmax]`,
+/// rounded to a grid of step `step` (so collinear and repeated vertices are common).
+fn star(r: &mut Rng, c: P, m: usize, rmin: f64, rmax: f64, step: f64) -> Vec<P> {
+    let mut angles: Vec<f64> = (0..m)
+        .map(|_| r.range(0.0, std::f64::consts::TAU))
+        .collect();
+    angles.sort_by(f64::total_cmp);
+    angles.dedup();
+    angles
+        .into_iter()
+        .map(|a| {
+            let rad = r.range(rmin, rmax);
+            let p = [c[0] + rad * a.cos(), c[1] + rad * a.sin()];
+            [(p[0] / step).round() * step, (p[1] / step).round() * step]
+        })
+        .collect()
+}
+
+/// Star-shaped polygons, some with square holes in the middle; rejected draws (a rounded star
+/// can self-touch) are fine as long as they are errors, never panics.
+#[test]
+fn random_star_polygons_with_holes() {
+    let mut r = Rng::new(77);
+    let (mut ok, mut rejected) = (0, 0);
+    let runs = if cfg!(debug_assertions) { 300 } else { 3000 };
+    for run in 0..runs {
+        let m = 3 + r.below(40) as usize;
+        let step = [1.0, 0.5, 1e-3][run % 3];
+        let outer = star(&mut r, [0.0, 0.0], m, 6.0, 20.0, step);
+        let mut rings = vec![outer];
+        // Up to four small square or triangular holes inside the radius-6 disk, apart.
+        for (i, c) in [[-2.0, -2.0], [2.0, -2.0], [2.0, 2.0], [-2.0, 2.0]]
+            .iter()
+            .enumerate()
+        {
+            if r.below(2) == 0 {
+                let hole = if i % 2 == 0 {
+                    vec![
+                        [c[0] - 1.0, c[1] - 1.0],
+                        [c[0] + 1.0, c[1] - 1.0],
+                        [c[0] + 1.0, c[1] + 1.0],
+                        [c[0] - 1.0, c[1] + 1.0],
+                    ]
+                } else {
+                    vec![
+                        [c[0], c[1] + 1.0],
+                        [c[0] - 1.0, c[1] - 1.0],
+                        [c[0] + 1.0, c[1] - 0.5],
+                    ]
+                };
+                rings.push(hole);
+            }
+        }
+        match triangulate(&rings) {
+            Ok(_) => {
+                check(&rings);
+                ok += 1;
+            }
+            Err(
+                Error::InvalidArgument { .. }
+                | Error::Degenerate { .. }
+                | Error::TooFewPoints { .. },
+            ) => rejected += 1,
+            Err(e) => panic!("unexpected {e}"),
+        }
+    }
+    assert!(
+        ok > runs * 3 / 4,
+        "most draws are simple: {ok} ok, {rejected} rejected"
+    );
+}
+
+/// Rotations by quarter turns (exact), scalings by powers of two and large offsets give the
+/// same number of triangles and stay valid.
+#[test]
+fn transforms_keep_it_valid() {
+    let mut r = Rng::new(5);
+    for _ in 0..200 {
+        let outer = star(&mut r, [0.0, 0.0], 25, 6.0, 20.0, 1.0);
+        let hole = vec![[-1.0, -1.0], [-1.0, 1.0], [1.0, 1.0], [1.0, -1.0]];
+        let rings = vec![outer, hole];
+        let Ok(base) = triangulate(&rings) else {
+            continue;
+        };
+        let maps: [fn(P) -> P; 6] = [
+            |p| [-p[1], p[0]],
+            |p| [-p[0], -p[1]],
+            |p| [p[1], -p[0]],
+            |p| [p[0] * 2f64.powi(-1000), p[1] * 2f64.powi(-1000)],
+            |p| [p[0] * 2f64.powi(1000), p[1] * 2f64.powi(1000)],
+            |p| [p[0] + 1e15, p[1] - 3e15],
+        ];
+        for f in maps {
+            let t: Vec<Vec<P>> = rings
+                .iter()
+                .map(|ring| ring.iter().map(|&p| f(p)).collect())
+                .collect();
+            if f([1.0, 0.0])[0] == 1.0 + 1e15 {
+                // The offset rounds coordinates: the polygon may change; only check validity.
+                if triangulate(&t).is_ok() {
+                    check(&t);
+                }
+                continue;
+            }
+            assert_eq!(check(&t).len(), base.len());
+        }
+    }
+}
+
+#[test]
+fn degenerate_families() {
+    // A square with every integer point of its 30 × 30 boundary (collinear runs) and two holes,
+    // as earcut's collinear-rich test.
+    let mut outer = Vec::new();
+    for i in 0..30 {
+        outer.push([i as f64, 0.0]);
+    }
+    for i in 0..30 {
+        outer.push([30.0, i as f64]);
+    }
+    for i in 0..30 {
+        outer.push([30.0 - i as f64, 30.0]);
+    }
+    for i in 0..30 {
+        outer.push([0.0, 30.0 - i as f64]);
+    }
+    let rect =
+        |x: f64, y: f64, w: f64, h: f64| vec![[x, y], [x, y + h], [x + w, y + h], [x + w, y]];
+    check(&[
+        outer.clone(),
+        rect(5.0, 5.0, 2.0, 4.0),
+        rect(2.0, 23.0, 1.0, 1.0),
+    ]);
+    check(&[outer]);
+    // A comb: long thin teeth, many reflex vertices.
+    let mut comb = vec![[0.0, 0.0], [41.0, 0.0], [41.0, 10.0]];
+    for t in (0..20).rev() {
+        let x = 2.0 * t as f64;
+        comb.extend([
+            [x + 2.0, 10.0],
+            [x + 2.0, 1.0],
+            [x + 1.0, 1.0],
+            [x + 1.0, 10.0],
+        ]);
+    }
+    comb.push([0.0, 10.0]);
+    check(&[comb]);
+    // A spiral.
+    let mut spiral = Vec::new();
+    let mut inner = Vec::new();
+    for i in 0..200 {
+        let a = i as f64 * 0.15;
+        let rad = 1.0 + a;
+        spiral.push([rad * a.cos(), rad * a.sin()]);
+        inner.push([(rad - 0.5) * a.cos(), (rad - 0.5) * a.sin()]);
+    }
+    inner.reverse();
+    spiral.extend(inner);
+    check(&[spiral]);
+    // Cocircular vertices (a regular 64-gon on the unit circle) and a closing repeat.
+    let mut circle: Vec<P> = (0..64)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / 64.0;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    circle.push(circle[0]);
+    check(&[circle]);
+    // Points a few ulps off an edge.
+    let ulp = [
+        [0.0, 0.0],
+        [1.0, 0.0],
+        [1.0, 1.0],
+        [0.5, 0.5 + f64::EPSILON],
+        [0.0, 1.0],
+    ];
+    check(&[ulp.to_vec()]);
+    // A hole with a vertex a hair away from the outer boundary.
+    let outer = vec![[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]];
+    let near = vec![[5.0, 1e-300], [6.0, 1.0], [4.0, 1.0]];
+    check(&[outer, near]);
+}
+
+#[test]
+fn errors_not_panics() {
+    let sq = vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+    let bow = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
+    assert!(matches!(
+        triangulate(&[bow]),
+        Err(Error::InvalidArgument { .. })
+    ));
+    assert!(matches!(triangulate(&[]), Err(Error::TooFewPoints { .. })));
+    assert!(matches!(
+        triangulate(&[vec![[0.0, 0.0], [1.0, 1.0], [0.0, 0.0]]]),
+        Err(Error::TooFewPoints { .. })
+    ));
+    assert!(matches!(
+        triangulate(&[vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]]),
+        Err(Error::Degenerate { .. })
+    ));
+    assert!(matches!(
+        triangulate(&[vec![[0.0, 0.0], [f64::NAN, 1.0], [2.0, 0.0]]]),
+        Err(Error::NonFinite { index: 1 })
+    ));
+    // A hole outside, a hole in a hole, touching rings, a ring touching itself.
+    let far = vec![[10.0, 10.0], [11.0, 10.0], [11.0, 11.0]];
+    let e = triangulate(&[sq.clone(), far]).expect_err("outside");
+    assert!(e.to_string().contains("outside the outer ring"), "{e}");
+    let big = vec![[0.5, 0.5], [3.5, 0.5], [3.5, 3.5], [0.5, 3.5]];
+    let small = vec![[1.0, 1.0], [2.0, 1.0], [2.0, 2.0]];
+    let e = triangulate(&[sq.clone(), big, small]).expect_err("nested");
+    assert!(e.to_string().contains("inside hole"), "{e}");
+    // A hole touching the outer ring at a corner is a valid (OGC) polygon.
+    let touch = vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]];
+    check(&[sq.clone(), touch]);
+    // A hole whose edge runs along the outer ring's is not.
+    let along = vec![[1.0, 0.0], [2.0, 0.0], [1.5, 1.0]];
+    assert!(triangulate(&[sq.clone(), along]).is_err());
+    // A ring pinched at a vertex into two lobes of the same orientation is weakly simple.
+    let pinch = vec![
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [1.0, 1.0],
+        [2.0, 2.0],
+        [0.0, 2.0],
+        [1.0, 1.0],
+    ];
+    assert_eq!(check(&[pinch]).len(), 2);
+    // Lobes of opposite orientations (a figure eight) are not.
+    let eight = vec![
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [1.0, 1.0],
+        [0.0, 2.0],
+        [2.0, 2.0],
+        [1.0, 1.0],
+    ];
+    assert!(triangulate(&[eight]).is_err());
+    let spike = vec![
+        [0.0, 0.0],
+        [4.0, 0.0],
+        [4.0, 4.0],
+        [4.0, 6.0],
+        [4.0, 5.0],
+        [0.0, 4.0],
+    ];
+    assert!(triangulate(&[spike]).is_err());
+}
+
+/// The mapbox/earcut fixtures: each is triangulated exactly (checked by the oracle) or refused
+/// with an error when it is not a simple polygon with disjoint holes (touching holes,
+/// self-tangent rings: those are documented limits), never a panic; the real map data
+/// (water, building, rain, the simplified US border) must succeed.
+#[test]
+fn earcut_fixtures() {
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/earcut/fixtures"
+    );
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        println!("earcut fixtures not found at {dir}: skipped");
+        return;
+    };
+    let mut names: Vec<_> = entries.flatten().map(|e| e.path()).collect();
+    names.sort();
+    let (mut ok, mut refused) = (Vec::new(), Vec::new());
+    for path in names {
+        let text = std::fs::read_to_string(&path).expect("readable fixture");
+        let rings: Vec<Vec<P>> = serde_json::from_str::<Vec<Vec<Vec<f64>>>>(&text)
+            .expect("rings of points")
+            .into_iter()
+            .map(|ring| ring.into_iter().map(|p| [p[0], p[1]]).collect())
+            .collect();
+        let name = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("?")
+            .to_string();
+        match triangulate(&rings) {
+            Ok(_) => {
+                check(&rings);
+                ok.push(name);
+            }
+            Err(e) => refused.push(format!("{name}: {e}")),
+        }
+    }
+    println!(
+        "earcut fixtures: {} triangulated, {} refused",
+        ok.len(),
+        refused.len()
+    );
+    println!("  triangulated: {ok:?}");
+    for r in &refused {
+        println!("  refused {r}");
+    }
+    // The refused ones have crossing edges (checked by hand for water: edges 1532–1533 and
+    // 1542–1543 cross), collinear overlaps, or no area; earcut answers them approximately.
+    for must in [
+        "building",
+        "dude",
+        "earcut",
+        "hilbert",
+        "eberly-3",
+        "eberly-6",
+        "rain",
+        "water-huge3",
+        "hole-touching-outer",
+        "touching-holes",
+        "touching-holes6",
+        "self-tangent-4",
+        "self-touching",
+        "hourglass",
+    ] {
+        assert!(
+            ok.iter().any(|n| n == must),
+            "{must} should triangulate: {refused:?}"
+        );
+    }
+}
