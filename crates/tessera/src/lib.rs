@@ -26,6 +26,7 @@
 #![warn(missing_docs)]
 
 pub mod delaunay;
+mod emst;
 mod error;
 pub mod flip;
 pub mod hull;
@@ -41,6 +42,7 @@ pub mod triangulate;
 pub mod triangulation;
 pub mod validate;
 
+pub use emst::emst;
 pub use error::Error;
 pub use point::{Point2, Point3};
 pub use triangulation::Triangulation;

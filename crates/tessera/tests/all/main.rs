@@ -2,6 +2,7 @@
 
 mod constructions;
 mod delaunay;
+mod emst;
 mod hull;
 mod hull3d;
 mod input;
