@@ -1,9 +1,11 @@
 //! # tessera-bench — tessera side by side with its peers
 //!
-//! Every library under comparison is wrapped in a [`HullPeer`] adapter (as in spade's
-//! `delaunay_compare`): a name and one call from plain `[f64; D]` points to a hull size. The
-//! `report` binary runs every adapter on every [`Dist2`]/[`Dist3`] distribution and size in one
-//! process, checks that the hull sizes agree, and writes `BENCHMARKS.md` (see [`markdown`]).
+//! Every library under comparison is wrapped in a [`Peer`] adapter (as in spade's
+//! `delaunay_compare`): a name and one call from plain `[f64; D]` points to a count — the hull
+//! size for hulls, the number of triangles for triangulations. The `report` binary runs every
+//! adapter on every [`Dist2`]/[`Dist3`] distribution and size in one process, checks that the
+//! counts agree, measures peak heap with [`alloc::Counting`], and writes `BENCHMARKS.md` (see
+//! [`markdown`]).
 //!
 //! The crate is not a default workspace member, so `cargo test` never compiles the peers:
 //!
@@ -21,18 +23,25 @@
 //! }
 //! ```
 
+use tessera::testing::rng::Rng;
 use tessera::testing::{gen2 as dist2, gen3 as dist3};
+pub mod alloc;
 pub mod markdown;
 pub mod peers;
 pub mod timing;
 
-pub use peers::{peer2, peer3, peers2, peers3};
+pub use peers::{delaunay_peers, peer2, peer3, peers2, peers3, seed_peers, tri_peer};
 
-/// One timed call prepared by [`HullPeer::prepare`]: computes the hull and returns the number
-/// of hull vertices, or a one-line reason why the peer could not.
+/// One timed call prepared by [`Peer::prepare`]: computes the hull (triangulation) and
+/// returns the number of hull vertices (triangles), or a one-line reason why the peer could
+/// not.
 pub type Run<'a> = Box<dyn FnMut() -> Result<usize, String> + 'a>;
 
-/// What a [`HullPeer`] is, which decides how the report treats its hull size.
+/// One call prepared by [`Peer::prepare_once`] for the peak-memory measurement: everything
+/// the peer needs as input is already allocated, so the heap the call adds is its own.
+pub type Once<'a> = Box<dyn FnOnce() -> Result<usize, String> + 'a>;
+
+/// What a [`Peer`] is, which decides how the report treats its hull size.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     /// A tessera algorithm: exact, so its hull size is the reference and any disagreement
@@ -42,13 +51,17 @@ pub enum Kind {
     Peer,
     /// Not a hull: one pass over the points, the memory-bandwidth floor.
     Floor,
+    /// A tessera call that returns a count of something else (Lawson's flips), shown next to
+    /// its time and not compared with the others.
+    Flips,
 }
 
-/// An adapter around one convex hull implementation for `D`-dimensional points.
+/// An adapter around one implementation under test (a convex hull or a triangulation of
+/// `D`-dimensional points).
 ///
 /// Converting the points to the peer's own type happens in [`prepare`](Self::prepare),
 /// outside the timed call; whatever the peer copies or allocates itself is timed.
-pub trait HullPeer<const D: usize>: Sync {
+pub trait Peer<const D: usize>: Sync {
     /// A stable identifier for the command line (`--child`) and for [`peer2`]/[`peer3`].
     fn id(&self) -> &'static str;
     /// The name shown in the report, including the crate and its algorithm.
@@ -60,12 +73,26 @@ pub trait HullPeer<const D: usize>: Sync {
     fn may_hang(&self, dist: &str) -> bool;
     /// Converts `points` to the peer's input type and returns the timed call.
     fn prepare<'a>(&'a self, points: &'a [[f64; D]]) -> Run<'a>;
+    /// One call for the peak-heap measurement. The default is [`prepare`](Self::prepare)'s
+    /// call; a peer that consumes its input by value builds that input here, outside the call,
+    /// so that the copy it takes ownership of counts as input, not as the peer's memory.
+    fn prepare_once<'a>(&'a self, points: &'a [[f64; D]]) -> Once<'a> {
+        let mut run = self.prepare(points);
+        Box::new(move || run())
+    }
+    /// Why the peer does not accept `n` points (a documented limit), if it does not.
+    fn refuses(&self, n: usize) -> Option<String> {
+        let _ = n;
+        None
+    }
 }
 
 /// A 2D hull adapter: `name` + `fn(&[[f64; 2]]) -> hull size`.
-pub type Hull2Peer = dyn HullPeer<2>;
+pub type Hull2Peer = dyn Peer<2>;
 /// A 3D hull adapter: `name` + `fn(&[[f64; 3]]) -> number of hull vertices`.
-pub type Hull3Peer = dyn HullPeer<3>;
+pub type Hull3Peer = dyn Peer<3>;
+/// A 2D triangulation adapter: `name` + `fn(&[[f64; 2]]) -> number of triangles`.
+pub type TriPeer = dyn Peer<2>;
 
 /// The 2D point distributions of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,16 +107,27 @@ pub enum Dist2 {
     Circle,
     /// A shuffled integer grid (collinear everywhere; hull size at most 6).
     Grid,
+    /// 100 gaussian clusters ([`clustered`]).
+    Clustered,
 }
 
 impl Dist2 {
-    /// Every 2D distribution, in report order.
+    /// The 2D hull suite's distributions, in report order.
     pub const ALL: [Dist2; 5] = [
         Dist2::Uniform,
         Dist2::Gaussian,
         Dist2::Disk,
         Dist2::Circle,
         Dist2::Grid,
+    ];
+
+    /// The Delaunay suite's distributions, in report order.
+    pub const DELAUNAY: [Dist2; 5] = [
+        Dist2::Uniform,
+        Dist2::Gaussian,
+        Dist2::Clustered,
+        Dist2::Grid,
+        Dist2::Circle,
     ];
 
     /// The lowercase name used on the command line and in the report.
@@ -100,12 +138,22 @@ impl Dist2 {
             Dist2::Disk => "disk",
             Dist2::Circle => "circle",
             Dist2::Grid => "grid",
+            Dist2::Clustered => "clustered",
         }
     }
 
     /// The distribution called `name`, if any.
+    ///
+    /// ```
+    /// use tessera_bench::Dist2;
+    /// assert_eq!(Dist2::from_name("clustered"), Some(Dist2::Clustered));
+    /// assert_eq!(Dist2::from_name("cube"), None);
+    /// ```
     pub fn from_name(name: &str) -> Option<Dist2> {
-        Dist2::ALL.into_iter().find(|d| d.name() == name)
+        Dist2::ALL
+            .into_iter()
+            .chain(Dist2::DELAUNAY)
+            .find(|d| d.name() == name)
     }
 
     /// `n` points of this distribution; equal seeds give equal points.
@@ -121,8 +169,33 @@ impl Dist2 {
             Dist2::Disk => dist2::disk(n, seed),
             Dist2::Circle => dist2::circle(n, seed),
             Dist2::Grid => dist2::grid(n, seed),
+            Dist2::Clustered => clustered(n, seed),
         }
     }
+}
+
+/// The number of clusters of [`clustered`].
+pub const CLUSTERS: usize = 100;
+
+/// `n` points in [`CLUSTERS`] gaussian clusters: centres uniform in the unit square, each point
+/// a centre (chosen uniformly) plus a normal offset with standard deviation 0.01, so clusters
+/// are dense, unequal and sometimes overlap — the case where a walk from the previous point
+/// keeps jumping between far-apart dense regions unless the insertion order is spatial.
+///
+/// ```
+/// let pts = tessera_bench::clustered(1000, 3);
+/// assert_eq!(pts.len(), 1000);
+/// assert_eq!(pts, tessera_bench::clustered(1000, 3));
+/// ```
+pub fn clustered(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let centres: Vec<[f64; 2]> = (0..CLUSTERS).map(|_| [r.f64(), r.f64()]).collect();
+    (0..n)
+        .map(|_| {
+            let c = centres[r.below(CLUSTERS as u64) as usize];
+            [c[0] + 0.01 * r.gaussian(), c[1] + 0.01 * r.gaussian()]
+        })
+        .collect()
 }
 
 /// The 3D point distributions of the report.

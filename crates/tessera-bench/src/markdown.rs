@@ -67,7 +67,8 @@ pub struct Row {
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Suite {
-    /// `"hull2"` or `"hull3"`.
+    /// `"hull2"`, `"hull3"`, `"delaunay"` (side by side) or `"seeds"` (tessera's
+    /// constructions).
     pub problem: &'static str,
     /// The distribution's name.
     pub dist: &'static str,
@@ -90,7 +91,8 @@ impl Suite {
         self.sizes.iter().position(|&m| m == n)
     }
 
-    /// The exact hull size at column `col`: the baseline's if it finished, else that of any
+    /// The exact count (hull size, number of triangles) at column `col`: the baseline's if it
+    /// finished, else that of any
     /// other tessera row, else the size most peers agree on (marked `false`: not known to be
     /// exact); `None` when nothing finished or the peers are split evenly.
     pub fn reference_size(&self, col: usize) -> Option<(usize, bool)> {
@@ -150,8 +152,48 @@ pub struct RunInfo {
     pub limit: Duration,
     /// Whether this was a `--quick` smoke run.
     pub quick: bool,
+    /// The options of this run that every per-table command repeats (`--quick`,
+    /// `--max-n`, `--limit`), each with a leading space; empty for a default run.
+    pub options: String,
     /// How often each call was repeated, as a phrase ("5–11 times or about 2 s").
     pub repetition: String,
+}
+
+/// The peak heap of one triangulation call, measured in a child process with
+/// [`crate::alloc::Counting`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Memory {
+    /// The peer's id.
+    pub id: &'static str,
+    /// The peer's display name.
+    pub name: &'static str,
+    /// The distribution.
+    pub dist: &'static str,
+    /// The number of input points.
+    pub n: usize,
+    /// The peak heap the call added on top of its input (bytes) and the number of
+    /// triangles; or why it was not measured.
+    pub outcome: Result<(usize, usize), String>,
+}
+
+/// The Delaunay output's own size in bytes per input point: about 2n triangles of three
+/// `u32` (24 B/pt) plus their 6n `u32` half-edge twins (24 B/pt).
+pub const OUTPUT_BYTES_PER_POINT: f64 = 48.0;
+
+impl Memory {
+    /// Bytes per input point beyond the input, and beyond input and
+    /// [`OUTPUT_BYTES_PER_POINT`].
+    ///
+    /// ```
+    /// use tessera_bench::markdown::Memory;
+    /// let m = Memory { id: "t", name: "t", dist: "uniform", n: 1000, outcome: Ok((80_000, 1990)) };
+    /// assert_eq!(m.per_point(), Some((80.0, 32.0)));
+    /// ```
+    pub fn per_point(&self) -> Option<(f64, f64)> {
+        let (bytes, _) = self.outcome.as_ref().ok()?;
+        let b = *bytes as f64 / self.n.max(1) as f64;
+        Some((b, b - OUTPUT_BYTES_PER_POINT))
+    }
 }
 
 /// A whole report.
@@ -161,6 +203,8 @@ pub struct Report {
     pub info: RunInfo,
     /// Every (problem, distribution).
     pub suites: Vec<Suite>,
+    /// Peak heap of the Delaunay columns (empty when not measured).
+    pub memory: Vec<Memory>,
 }
 
 impl Report {
@@ -244,6 +288,29 @@ fn significant(v: f64) -> String {
     }
 }
 
+/// What a problem's count is: hull vertices or triangles.
+fn count_label(problem: &str) -> &'static str {
+    match problem {
+        "delaunay" | "seeds" => "triangles",
+        _ => "hull size",
+    }
+}
+
+/// The `report` command (run from the repository root) before its options.
+pub const COMMAND: &str =
+    "cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report --";
+
+/// The command that reproduces one table: this run's common options, then `selection`.
+///
+/// ```
+/// use tessera_bench::markdown::{reproduce, RunInfo};
+/// let info = RunInfo { options: " --quick".into(), ..Default::default() };
+/// assert!(reproduce(&info, "--only seeds").ends_with("--bin report -- --quick --only seeds"));
+/// ```
+pub fn reproduce(info: &RunInfo, selection: &str) -> String {
+    format!("{COMMAND}{} {selection}", info.options)
+}
+
 fn ratio(peer: Duration, base: Duration) -> String {
     let r = peer.as_secs_f64() / base.as_secs_f64().max(1e-12);
     if r >= 10.0 {
@@ -257,6 +324,8 @@ fn problem_title(problem: &str) -> &'static str {
     match problem {
         "hull2" => "2D convex hull",
         "hull3" => "3D convex hull",
+        "delaunay" => "Delaunay triangulation",
+        "seeds" => "Seed constructions (`triangulate::triangulate`)",
         _ => "other",
     }
 }
@@ -339,27 +408,111 @@ pub fn render(report: &Report) -> String {
          (plus the repetition budget and 10 s for generating the points); \
          peers that may take very long run in a child process.\n\
          * The *floor* row is one pass over the points (bounding box): the memory-bandwidth \
-         limit any hull algorithm must pay.\n",
+         limit any hull algorithm must pay.\n\
+         * Delaunay tables: the ratio is to `delaunay::triangulate` (single-threaded), in the \
+         seed table to `Method::Delaunay`. *triangles* is tessera's count, 2n − 2 − h for n \
+         distinct points of which h lie on the hull boundary — the same for every \
+         triangulation of the points — so the last column flags a peer whose output is not a \
+         triangulation of all the points, and a tessera row that disagrees is a bug.\n\
+         * Each table's own command is under its title (the whole report: above).\n",
         info.repetition
     );
     render_goals(&mut out, report);
     render_peers(&mut out);
-    for problem in ["hull2", "hull3"] {
+    for problem in ["hull2", "hull3", "delaunay", "seeds"] {
         let suites: Vec<&Suite> = report
             .suites
             .iter()
             .filter(|s| s.problem == problem)
             .collect();
-        if suites.is_empty() {
+        if suites.is_empty() && !(problem == "delaunay" && !report.memory.is_empty()) {
             continue;
         }
         let _ = writeln!(out, "## {}\n", problem_title(problem));
         for suite in &suites {
-            render_suite(&mut out, suite);
+            render_suite(&mut out, info, suite);
         }
-        render_scaling(&mut out, &suites);
+        if problem == "delaunay" {
+            render_memory(&mut out, info, &report.memory);
+        }
+        // The seed table has one distribution: its rows already are the scaling.
+        if problem != "seeds" {
+            render_scaling(&mut out, &suites);
+        }
     }
     out
+}
+
+/// What a reader must know to read one table.
+fn suite_note(suite: &Suite) -> Option<String> {
+    match (suite.problem, suite.dist) {
+        ("delaunay", "circle") => Some(
+            "Every point is on the hull and all are nearly cocircular: the worst case for \
+             algorithms that sweep or walk the hull. spade and delaunator run in a child \
+             process stopped at the time limit; a larger size is skipped after a timeout or \
+             when the growth so far predicts one (their growth exponents are in the scaling \
+             table)."
+                .into(),
+        ),
+        ("delaunay", "grid") => Some(
+            "Integer lattice, shuffled: every unit square's four corners are cocircular, so \
+             the Delaunay triangulation is not unique; counts still agree (2n − 2 − h)."
+                .into(),
+        ),
+        ("delaunay", "clustered") => Some(format!(
+            "{} gaussian clusters (σ = 0.01) with centres uniform in the unit square \
+             (`tessera_bench::clustered`).",
+            crate::CLUSTERS
+        )),
+        ("seeds", _) => Some(format!(
+            "Uniform points. `Method::Greedy` refuses more than `greedy::MAX_POINTS` = {} \
+             points; `Method::Lawson` is the scan followed by Lawson's flips, and the flips \
+             row times `triangulate::lawson(points, Method::Scan)` and shows how many flips it \
+             made. The slow constructions run in a child process stopped at the time limit.",
+            tessera::triangulate::greedy::MAX_POINTS
+        )),
+        _ => None,
+    }
+}
+
+fn render_memory(out: &mut String, info: &RunInfo, memory: &[Memory]) {
+    let Some(first) = memory.first() else {
+        return;
+    };
+    let _ = writeln!(
+        out,
+        "### Delaunay triangulation — peak heap, n = {} {} points\n",
+        size_label(first.n),
+        first.dist
+    );
+    let _ = writeln!(out, "`{}`\n", reproduce(info, "--only memory"));
+    let _ = writeln!(
+        out,
+        "Measured in a child process with a counting global allocator: the largest net heap \
+         growth during one call, over every thread, on top of the input already in memory \
+         ({} B/pt as `[f64; 2]` or the peer's own point type; spade's by-value input is built \
+         before the call). *Beyond input + output* subtracts tessera's output size, {} B/pt \
+         (2n triangles of three `u32` and 6n `u32` half-edge twins), from every row; the \
+         peers' own outputs differ (spade keeps a full DCEL).\n",
+        16, OUTPUT_BYTES_PER_POINT
+    );
+    let _ = writeln!(
+        out,
+        "| implementation | peak heap added | B/pt beyond input | B/pt beyond input + output (48 B/pt) | triangles |\n|---|---:|---:|---:|---:|"
+    );
+    for m in memory {
+        let (b, bo) = m.per_point().unwrap_or((f64::NAN, f64::NAN));
+        let _ = match &m.outcome {
+            Ok((bytes, tris)) => writeln!(
+                out,
+                "| {} | {:.1} MiB | {b:.1} | {bo:.1} | {tris} |",
+                escape(m.name),
+                *bytes as f64 / (1024.0 * 1024.0)
+            ),
+            Err(e) => writeln!(out, "| {} | {} | — | — | — |", escape(m.name), escape(e)),
+        };
+    }
+    out.push('\n');
 }
 
 /// The highest one-minute load average seen at the start or end of the run, when it is above
@@ -373,7 +526,7 @@ fn busy(info: &RunInfo) -> Option<f64> {
     (load > info.cores.max(1) as f64 / 2.0).then_some(load)
 }
 
-fn render_suite(out: &mut String, suite: &Suite) {
+fn render_suite(out: &mut String, info: &RunInfo, suite: &Suite) {
     // Error messages become numbered notes under the table so that cells stay short.
     let mut notes: Vec<String> = Vec::new();
     let _ = writeln!(
@@ -382,13 +535,22 @@ fn render_suite(out: &mut String, suite: &Suite) {
         problem_title(suite.problem),
         suite.dist
     );
+    let selection = match suite.problem {
+        "seeds" => "--only seeds".to_string(),
+        p => format!("--only {p} --dist {}", suite.dist),
+    };
+    let _ = writeln!(out, "`{}`\n", reproduce(info, &selection));
+    if let Some(note) = suite_note(suite) {
+        let _ = writeln!(out, "{note}\n");
+    }
+    let label = count_label(suite.problem);
     let mut header = String::from("| implementation |");
     let mut rule = String::from("|---|");
     for &n in &suite.sizes {
         let _ = write!(header, " n = {} |", size_label(n));
         rule.push_str("---:|");
     }
-    header.push_str(" hull size differs |");
+    let _ = write!(header, " {label} differ |");
     rule.push_str("---|");
     let _ = writeln!(out, "{header}\n{rule}");
     for row in &suite.rows {
@@ -399,11 +561,16 @@ fn render_suite(out: &mut String, suite: &Suite) {
             let text = match cell {
                 Outcome::Done(s) => {
                     let base = suite.median(suite.baseline, n);
-                    match base {
+                    let time = match base {
                         Some(b) if row.id != suite.baseline => {
                             format!("{} ({})", ms(s.median), ratio(s.median, b))
                         }
                         _ => ms(s.median),
+                    };
+                    if row.kind == Kind::Flips {
+                        format!("{time}, {} flips", s.size)
+                    } else {
+                        time
                     }
                 }
                 Outcome::Failed(e) => {
@@ -416,16 +583,18 @@ fn render_suite(out: &mut String, suite: &Suite) {
                 Outcome::Skipped(why) => escape(why),
             };
             let _ = write!(line, " {text} |");
-            if let (Outcome::Done(s), Some((exact, _)), false) =
-                (cell, suite.reference_size(col), row.kind == Kind::Floor)
-            {
+            if let (Outcome::Done(s), Some((exact, _)), false) = (
+                cell,
+                suite.reference_size(col),
+                matches!(row.kind, Kind::Floor | Kind::Flips),
+            ) {
                 if s.size != exact {
                     differs.push(format!("{}: {} (exact {})", size_label(n), s.size, exact));
                 }
             }
         }
         let diff = match (row.kind, differs.is_empty()) {
-            (Kind::Floor, _) => "—".to_string(),
+            (Kind::Floor | Kind::Flips, _) => "—".to_string(),
             (_, true) => "no".to_string(),
             (Kind::Tessera, false) => format!("**BUG** {}", differs.join("; ")),
             (Kind::Peer, false) => differs.join("; "),
@@ -433,7 +602,7 @@ fn render_suite(out: &mut String, suite: &Suite) {
         let _ = writeln!(line, " {diff} |");
         out.push_str(&line);
     }
-    let mut sizes_line = String::from("| *hull size* |");
+    let mut sizes_line = format!("| *{label}* |");
     for col in 0..suite.sizes.len() {
         let text = match suite.reference_size(col) {
             Some((s, true)) => s.to_string(),
@@ -570,7 +739,7 @@ pub struct Goal {
 /// ```
 /// // An empty report measured nothing.
 /// let goals = tessera_bench::markdown::goals(&Default::default());
-/// assert_eq!(goals.len(), 4);
+/// assert_eq!(goals.len(), 9);
 /// assert!(goals.iter().all(|g| g.met.is_none()));
 /// ```
 pub fn goals(report: &Report) -> Vec<Goal> {
@@ -715,7 +884,214 @@ pub fn goals(report: &Report) -> Vec<Goal> {
         },
         met: s.map(|_| gw.len() >= 2),
     });
+    delaunay_goals(report, &mut out);
     out
+}
+
+/// The faster of the Delaunay peers at `n` among those whose triangle count is tessera's
+/// (a proper triangulation of all the points), and a note for each peer that is not.
+fn fastest_delaunay_peer(
+    suite: &Suite,
+    n: usize,
+) -> (Option<(&'static str, Duration)>, Vec<String>) {
+    let Some(col) = suite.column(n) else {
+        return (None, Vec::new());
+    };
+    let exact = suite.reference_size(col).map(|(v, _)| v);
+    let mut best: Option<(&'static str, Duration)> = None;
+    let mut notes = Vec::new();
+    for row in suite.rows.iter().filter(|r| r.kind == Kind::Peer) {
+        match &row.cells[col] {
+            Outcome::Done(smp) if Some(smp.size) == exact => {
+                if best.is_none_or(|(_, b)| smp.median < b) {
+                    best = Some((row.name, smp.median));
+                }
+            }
+            Outcome::Done(smp) => notes.push(format!(
+                "{} {} with {} triangles (exact {})",
+                row.name,
+                seconds(smp.median),
+                smp.size,
+                exact.unwrap_or(0)
+            )),
+            Outcome::Failed(e) => notes.push(format!("{}: error ({e})", row.name)),
+            Outcome::Skipped(w) => notes.push(format!("{}: {w}", row.name)),
+        }
+    }
+    (best, notes)
+}
+
+fn with_notes(text: String, notes: &[String]) -> String {
+    if notes.is_empty() {
+        text
+    } else {
+        format!("{text}; {}", notes.join("; "))
+    }
+}
+
+/// The Delaunay goals of issue 3.
+fn delaunay_goals(report: &Report, out: &mut Vec<Goal>) {
+    const SEQ: &str = "tessera-delaunay";
+    const PAR: &str = "tessera-parallel";
+    let n = 1_000_000;
+
+    // Speed on uniform points against the faster peer.
+    let text = "Delaunay of 10⁶ uniform points (single-threaded) ≥ 2× faster than the faster of spade and delaunator";
+    let s = report.suite("delaunay", "uniform");
+    out.push(match (s, s.and_then(|s| s.median(SEQ, n))) {
+        (Some(s), Some(t)) => {
+            let (best, notes) = fastest_delaunay_peer(s, n);
+            match best {
+                Some((name, b)) => Goal {
+                    goal: text.into(),
+                    measured: with_notes(
+                        format!(
+                            "tessera {}, {name} {}: {}",
+                            seconds(t),
+                            seconds(b),
+                            faster(t, b)
+                        ),
+                        &notes,
+                    ),
+                    met: Some(b.as_secs_f64() >= 2.0 * t.as_secs_f64()),
+                },
+                None => Goal {
+                    goal: text.into(),
+                    measured: with_notes(
+                        format!(
+                            "tessera {}; no peer finished with the exact count",
+                            seconds(t)
+                        ),
+                        &notes,
+                    ),
+                    met: None,
+                },
+            }
+        }
+        _ => not_measured(text, s, SEQ, n),
+    });
+
+    // No slower than the faster peer on the harder distributions.
+    let text = "Delaunay of 10⁶ gaussian, clustered and grid points no slower than the faster of spade and delaunator";
+    let mut parts = Vec::new();
+    let mut met: Option<bool> = None;
+    for dist in ["gaussian", "clustered", "grid"] {
+        let s = report.suite("delaunay", dist);
+        match (s, s.and_then(|s| s.median(SEQ, n))) {
+            (Some(s), Some(t)) => {
+                let (best, notes) = fastest_delaunay_peer(s, n);
+                let ok = best.is_none_or(|(_, b)| t <= b);
+                met = Some(met.unwrap_or(true) && ok);
+                parts.push(with_notes(
+                    match best {
+                        Some((name, b)) => format!(
+                            "{dist}: tessera {}, {name} {} ({})",
+                            seconds(t),
+                            seconds(b),
+                            faster(t, b)
+                        ),
+                        None => format!("{dist}: tessera {}, no peer finished", seconds(t)),
+                    },
+                    &notes,
+                ));
+            }
+            _ => {
+                let g = not_measured(text, s, SEQ, n);
+                if g.met == Some(false) {
+                    met = Some(false);
+                }
+                parts.push(format!("{dist}: {}", g.measured));
+            }
+        }
+    }
+    out.push(Goal {
+        goal: text.into(),
+        measured: parts.join("; "),
+        met,
+    });
+
+    // Points on a circle against tessera's own uniform time.
+    let text = "Delaunay of 10⁶ points on a circle within 2× of tessera's uniform time";
+    let c = report.suite("delaunay", "circle");
+    let u = report.suite("delaunay", "uniform");
+    out.push(
+        match (
+            c.and_then(|s| s.median(SEQ, n)),
+            u.and_then(|s| s.median(SEQ, n)),
+        ) {
+            (Some(tc), Some(tu)) => Goal {
+                goal: text.into(),
+                measured: format!(
+                    "circle {}, uniform {}: ×{:.2}",
+                    seconds(tc),
+                    seconds(tu),
+                    tc.as_secs_f64() / tu.as_secs_f64().max(1e-12)
+                ),
+                met: Some(tc.as_secs_f64() <= 2.0 * tu.as_secs_f64()),
+            },
+            (None, _) => not_measured(text, c, SEQ, n),
+            (_, None) => not_measured(text, u, SEQ, n),
+        },
+    );
+
+    // The parallel build against the sequential one.
+    let n7 = 10_000_000;
+    let text =
+        "triangulate_parallel on 10⁷ uniform points ≥ 1.7× faster than triangulate (2 cores)";
+    out.push(
+        match (
+            u.and_then(|s| s.median(SEQ, n7)),
+            u.and_then(|s| s.median(PAR, n7)),
+        ) {
+            (Some(ts), Some(tp)) => Goal {
+                goal: text.into(),
+                measured: format!(
+                    "triangulate {}, triangulate_parallel {}: ×{:.2} on {} cores",
+                    seconds(ts),
+                    seconds(tp),
+                    ts.as_secs_f64() / tp.as_secs_f64().max(1e-12),
+                    report.info.cores
+                ),
+                met: Some(ts.as_secs_f64() >= 1.7 * tp.as_secs_f64()),
+            },
+            (None, _) => not_measured(text, u, SEQ, n7),
+            (_, None) => not_measured(text, u, PAR, n7),
+        },
+    );
+
+    // Peak heap.
+    let text =
+        "Delaunay peak heap ≤ 40 B/point beyond the input (16 B/pt) and the output (48 B/pt)";
+    let tessera = report.memory.iter().find(|m| m.id == SEQ);
+    let all: Vec<String> = report
+        .memory
+        .iter()
+        .map(|m| match m.per_point() {
+            Some((b, bo)) => format!(
+                "{} {b:.1} B/pt beyond input, {bo:.1} beyond input + output",
+                m.name
+            ),
+            None => format!(
+                "{}: {}",
+                m.name,
+                m.outcome.as_ref().err().map_or("—", |e| e.as_str())
+            ),
+        })
+        .collect();
+    out.push(Goal {
+        goal: text.into(),
+        measured: if all.is_empty() {
+            "not measured: this run did not include the memory measurement".into()
+        } else {
+            format!(
+                "n = {} {}: {}",
+                size_label(report.memory[0].n),
+                report.memory[0].dist,
+                all.join("; ")
+            )
+        },
+        met: tessera.map(|m| m.per_point().is_some_and(|(_, bo)| bo <= 40.0)),
+    });
 }
 
 /// "2.50× faster" or "2.50× slower": `ours` against `theirs`.
@@ -762,7 +1138,7 @@ fn render_peers(out: &mut String) {
     let _ = writeln!(
         out,
         "\nNot included: `qhull` (bindings to the C library) needs libclang for bindgen at \
-         build time; `spade` and `delaunator` compute Delaunay triangulations, not hulls.\n"
+         build time. `spade` and `delaunator` are peers of the Delaunay suite only.\n"
     );
 }
 

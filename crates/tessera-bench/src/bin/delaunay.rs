@@ -46,11 +46,9 @@ fn main() {
                 Err("skipped (> 20 s)".to_string())
             } else {
                 measure(&policy, &mut || {
-                    spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(
-                        spade_pts.clone(),
-                    )
-                    .map(|t| t.num_inner_faces())
-                    .map_err(|e| format!("{e:?}"))
+                    spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(spade_pts.clone())
+                        .map(|t| t.num_inner_faces())
+                        .map_err(|e| format!("{e:?}"))
                 })
             };
             let del = if name == "circle" && n > 10_000 {
@@ -65,10 +63,9 @@ fn main() {
                 Err(e) => e.clone(),
             };
             let ratio = |s: &Result<tessera_bench::timing::Sample, String>| match (s, &ours) {
-                (Ok(s), Ok(o)) => format!(
-                    " (×{:.2})",
-                    s.median.as_secs_f64() / o.median.as_secs_f64()
-                ),
+                (Ok(s), Ok(o)) => {
+                    format!(" (×{:.2})", s.median.as_secs_f64() / o.median.as_secs_f64())
+                }
                 _ => String::new(),
             };
             let size = |s: &Result<tessera_bench::timing::Sample, String>| {

@@ -1,39 +1,55 @@
 //! Runs every benchmark suite in one process and writes `BENCHMARKS.md`.
 //!
 //! ```text
-//! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- [--quick] [--only hull2|hull3]
-//!     [--max-n N] [--limit SECONDS] [--out FILE]
+//! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- [--quick]
+//!     [--only hull2,hull3,delaunay,memory,seeds] [--dist LIST] [--max-n N] [--limit SECONDS] [--out FILE]
 //! ```
 //!
 //! Peers that may take very long on a distribution (gift wrapping on circles, the 3D crates
-//! on spheres) run in a child process of this same binary (`--child ...`) that is killed at
-//! the time limit.
+//! on spheres, spade and delaunator on circles, the slow triangulation constructions) run in
+//! a child process of this same binary (`--child ...`) that is killed at the time limit. Peak
+//! heap is measured in a child process too (`--child-mem ...`), with the counting allocator
+//! installed below.
 
 use std::io::Read as _;
 use std::process::{Command, ExitCode, Stdio};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
-use tessera_bench::markdown::{self, Outcome, Report, Row, RunInfo, Suite};
+use tessera_bench::alloc;
+use tessera_bench::markdown::{self, Memory, Outcome, Report, Row, RunInfo, Suite};
 use tessera_bench::timing::{self, Policy, Sample};
-use tessera_bench::{seed_for, Dist2, Dist3, HullPeer};
+use tessera_bench::{seed_for, Dist2, Dist3, Peer};
+
+// Counts only inside `alloc::peak_during` (the `--child-mem` processes); elsewhere one
+// relaxed load per allocation.
+#[global_allocator]
+static ALLOC: alloc::Counting = alloc::Counting;
 
 const USAGE: &str =
-    "usage: report [--quick] [--only hull2|hull3] [--max-n N] [--limit SECONDS] [--out FILE]
+    "usage: report [--quick] [--only LIST] [--dist LIST] [--max-n N] [--limit SECONDS] [--out FILE]
 
   --quick        sizes up to 10^5, 3-5 runs per measurement: a smoke test of the harness
-  --only P       run only the 2D (hull2) or the 3D (hull3) suite
-  --dist LIST    only these distributions, comma-separated
-                 (uniform,gaussian,disk,circle,grid for 2D; cube,sphere for 3D)
-  --max-n N      largest point count (default 10^7 in 2D, 10^6 in 3D; 10^5 with --quick)
+  --only LIST    only these suites, comma-separated: hull2 (2D hulls), hull3 (3D hulls),
+                 delaunay (tessera, triangulate_parallel, spade, delaunator side by side),
+                 memory (peak heap of the Delaunay columns), seeds (triangulate::Method)
+  --dist LIST    only these distributions, comma-separated (uniform,gaussian,disk,circle,grid
+                 for hull2; cube,sphere for hull3; uniform,gaussian,clustered,grid,circle for
+                 delaunay; memory and seeds use uniform)
+  --max-n N      largest point count (default 10^7 for hull2 and uniform delaunay, 10^6 for
+                 hull3, the other delaunay distributions, seeds and memory; 10^5 with --quick)
   --limit S      per-call time limit in seconds (default 20; 5 with --quick)
   --out FILE     where to write the report (default BENCHMARKS.md at the workspace root)
 
-example: cargo run --release -p tessera-bench --bin report -- --quick --out /tmp/bench.md";
+example: cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- \\
+           --quick --only delaunay --out /tmp/bench.md";
+
+/// The suites of `--only`, in report order.
+const SUITES: [&str; 5] = ["hull2", "hull3", "delaunay", "memory", "seeds"];
 
 /// The resolved command line.
 struct Config {
     quick: bool,
-    hull2: bool,
-    hull3: bool,
+    /// The selected entries of [`SUITES`].
+    suites: Vec<&'static str>,
     max_n: Option<usize>,
     dists: Option<Vec<String>>,
     limit: Duration,
@@ -52,6 +68,10 @@ fn default_out() -> String {
 }
 
 impl Config {
+    fn runs(&self, suite: &str) -> bool {
+        self.suites.contains(&suite)
+    }
+
     fn wants(&self, dist: &str) -> bool {
         self.dists
             .as_ref()
@@ -62,8 +82,7 @@ impl Config {
 fn parse(args: &[String]) -> Result<Config, String> {
     let mut cfg = Config {
         quick: false,
-        hull2: true,
-        hull3: true,
+        suites: SUITES.to_vec(),
         max_n: None,
         dists: None,
         limit: Duration::ZERO,
@@ -80,11 +99,20 @@ fn parse(args: &[String]) -> Result<Config, String> {
         };
         match a.as_str() {
             "--quick" => cfg.quick = true,
-            "--only" => match value("--only")?.as_str() {
-                "hull2" => cfg.hull3 = false,
-                "hull3" => cfg.hull2 = false,
-                other => return Err(format!("--only takes hull2 or hull3, not {other:?}")),
-            },
+            "--only" => {
+                let list = value("--only")?;
+                let mut chosen = Vec::new();
+                for name in list.split(',') {
+                    let known = SUITES.iter().find(|s| **s == name).ok_or_else(|| {
+                        format!(
+                            "--only: unknown suite {name:?} (one of {})",
+                            SUITES.join(", ")
+                        )
+                    })?;
+                    chosen.push(*known);
+                }
+                cfg.suites = SUITES.into_iter().filter(|s| chosen.contains(s)).collect();
+            }
             "--max-n" => {
                 let v = value("--max-n")?;
                 let n = parse_count(&v).ok_or_else(|| format!("--max-n: {v:?} is not a count"))?;
@@ -144,8 +172,10 @@ fn sizes(max: usize) -> Vec<usize> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.first().map(String::as_str) == Some("--child") {
-        return child(&args[1..]);
+    match args.first().map(String::as_str) {
+        Some("--child") => return child(&args[1..]),
+        Some("--child-mem") => return child_mem(&args[1..]),
+        _ => {}
     }
     let cfg = match parse(&args) {
         Ok(c) => c,
@@ -166,9 +196,12 @@ fn main() -> ExitCode {
     let started = Instant::now();
     let mut info = machine_info(&cfg, &policy);
     let mut report = Report::default();
-    let default_max = |full: usize| if cfg.quick { 100_000 } else { full };
-    if cfg.hull2 {
-        let max = cfg.max_n.unwrap_or(default_max(10_000_000));
+    let default_max = |full: usize| {
+        let quick = if cfg.quick { 100_000 } else { full };
+        cfg.max_n.unwrap_or(quick.min(full))
+    };
+    if cfg.runs("hull2") {
+        let max = default_max(10_000_000);
         for dist in Dist2::ALL.into_iter().filter(|d| cfg.wants(d.name())) {
             let suite = run_suite(
                 "hull2",
@@ -183,8 +216,8 @@ fn main() -> ExitCode {
             report.suites.push(suite);
         }
     }
-    if cfg.hull3 {
-        let max = cfg.max_n.unwrap_or(default_max(1_000_000));
+    if cfg.runs("hull3") {
+        let max = default_max(1_000_000);
         for dist in Dist3::ALL.into_iter().filter(|d| cfg.wants(d.name())) {
             let suite = run_suite(
                 "hull3",
@@ -198,6 +231,62 @@ fn main() -> ExitCode {
             );
             report.suites.push(suite);
         }
+    }
+    if cfg.runs("delaunay") {
+        for dist in Dist2::DELAUNAY.into_iter().filter(|d| cfg.wants(d.name())) {
+            // The scaling to 10^7 on uniform points; 10^6 is enough to compare the rest.
+            let full = if dist == Dist2::Uniform {
+                10_000_000
+            } else {
+                1_000_000
+            };
+            let suite = run_suite(
+                "delaunay",
+                dist.name(),
+                &sizes(default_max(full)),
+                "tessera-delaunay",
+                &tessera_bench::delaunay_peers(),
+                |n| dist.points(n, seed_for(dist.name(), n)),
+                &cfg,
+                &policy,
+            );
+            report.suites.push(suite);
+        }
+    }
+    if cfg.runs("memory") {
+        let n = default_max(1_000_000);
+        for peer in tessera_bench::delaunay_peers() {
+            let outcome = memory_in_child(peer.id(), "uniform", n, &cfg);
+            match &outcome {
+                Ok((bytes, tris)) => eprintln!(
+                    "memory  uniform n={n:<9} {:<36} {:.1} B/pt, {tris} triangles",
+                    peer.name(),
+                    *bytes as f64 / n as f64
+                ),
+                Err(e) => eprintln!("memory  uniform n={n:<9} {:<36} {e}", peer.name()),
+            }
+            report.memory.push(Memory {
+                id: peer.id(),
+                name: peer.name(),
+                dist: "uniform",
+                n,
+                outcome,
+            });
+        }
+    }
+    if cfg.runs("seeds") {
+        let dist = Dist2::Uniform;
+        let suite = run_suite(
+            "seeds",
+            dist.name(),
+            &sizes(default_max(1_000_000)),
+            "seed-delaunay",
+            &tessera_bench::seed_peers(),
+            |n| dist.points(n, seed_for(dist.name(), n)),
+            &cfg,
+            &policy,
+        );
+        report.suites.push(suite);
     }
     info.wall = started.elapsed();
     info.load.1 = loadavg();
@@ -225,7 +314,7 @@ fn run_suite<const D: usize>(
     dist: &'static str,
     sizes: &[usize],
     baseline: &'static str,
-    peers: &[Box<dyn HullPeer<D>>],
+    peers: &[Box<dyn Peer<D>>],
     generate: impl Fn(usize) -> Vec<[f64; D]>,
     cfg: &Config,
     policy: &Policy,
@@ -246,6 +335,8 @@ fn run_suite<const D: usize>(
         for (k, peer) in peers.iter().enumerate() {
             let outcome = if let Some(why) = &given_up[k] {
                 Outcome::Skipped(why.clone())
+            } else if let Some(why) = peer.refuses(n) {
+                Outcome::Skipped(why)
             } else if let Some(est) =
                 // Predictions from small, noisy timings are rough: skip only clear cases and
                 // leave the rest to the child-process timeout or to one long in-process run.
@@ -257,7 +348,7 @@ fn run_suite<const D: usize>(
                     cfg.limit.as_secs_f64()
                 ))
             } else if peer.may_hang(dist) {
-                in_child(problem, peer.id(), dist, n, cfg, policy)
+                timed_in_child(problem, peer.id(), dist, n, cfg, policy)
             } else {
                 match timing::measure(policy, &mut peer.prepare(&points)) {
                     Ok(s) => Outcome::Done(s),
@@ -295,7 +386,7 @@ fn run_suite<const D: usize>(
 fn describe(o: &Outcome) -> String {
     match o {
         Outcome::Done(s) => format!(
-            "{} ms (min {} ms, {} runs), hull size {}",
+            "{} ms (min {} ms, {} runs), count {}",
             markdown::ms(s.median),
             markdown::ms(s.min),
             s.runs,
@@ -306,9 +397,9 @@ fn describe(o: &Outcome) -> String {
     }
 }
 
-/// Runs one measurement in a child process of this binary, killing it at the time limit
-/// (plus the repetition budget and time to generate the points).
-fn in_child(
+/// Runs one timing in a child process of this binary, killing it at the time limit (plus the
+/// repetition budget and time to generate the points).
+fn timed_in_child(
     problem: &str,
     id: &str,
     dist: &str,
@@ -316,20 +407,58 @@ fn in_child(
     cfg: &Config,
     policy: &Policy,
 ) -> Outcome {
-    let exe = match std::env::current_exe() {
-        Ok(e) => e,
-        Err(e) => return Outcome::Failed(format!("cannot find own executable: {e}")),
-    };
-    let mut cmd = Command::new(exe);
-    cmd.args(["--child", problem, id, dist, &n.to_string()]);
+    let mut args = vec!["--child", problem, id, dist];
+    let n = n.to_string();
+    args.push(&n);
     if cfg.quick {
-        cmd.arg("--quick");
+        args.push("--quick");
     }
-    let mut child = match cmd.stdout(Stdio::piped()).stdin(Stdio::null()).spawn() {
-        Ok(c) => c,
-        Err(e) => return Outcome::Failed(format!("cannot start child process: {e}")),
-    };
-    let deadline = Instant::now() + cfg.limit + policy.budget + Duration::from_secs(10);
+    let patience = cfg.limit + policy.budget + Duration::from_secs(10);
+    match in_child(&args, patience) {
+        Ok((status, text)) => parse_child_line(text.trim()).unwrap_or_else(|| {
+            Outcome::Failed(format!("child process ended with {status} and no result"))
+        }),
+        Err(ChildError::Timeout) => {
+            Outcome::Skipped(format!("timeout (> {:.0} s)", cfg.limit.as_secs_f64()))
+        }
+        Err(ChildError::Other(e)) => Outcome::Failed(e),
+    }
+}
+
+/// Measures the peak heap of one call in a child process (so the parent's heap, its peers'
+/// caches and other threads do not count), stopped at the time limit plus 10 s for
+/// generating the points.
+fn memory_in_child(id: &str, dist: &str, n: usize, cfg: &Config) -> Result<(usize, usize), String> {
+    let n = n.to_string();
+    let patience = cfg.limit + Duration::from_secs(10);
+    match in_child(&["--child-mem", id, dist, &n], patience) {
+        Ok((status, text)) => parse_mem_line(text.trim())
+            .unwrap_or_else(|| Err(format!("child process ended with {status} and no result"))),
+        Err(ChildError::Timeout) => Err(format!("timeout (> {:.0} s)", cfg.limit.as_secs_f64())),
+        Err(ChildError::Other(e)) => Err(e),
+    }
+}
+
+enum ChildError {
+    Timeout,
+    Other(String),
+}
+
+/// Runs this binary with `args`, killing it after `patience`; returns its exit status and
+/// standard output.
+fn in_child(
+    args: &[&str],
+    patience: Duration,
+) -> Result<(std::process::ExitStatus, String), ChildError> {
+    let exe = std::env::current_exe()
+        .map_err(|e| ChildError::Other(format!("cannot find own executable: {e}")))?;
+    let mut child = Command::new(exe)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stdin(Stdio::null())
+        .spawn()
+        .map_err(|e| ChildError::Other(format!("cannot start child process: {e}")))?;
+    let deadline = Instant::now() + patience;
     let status = loop {
         match child.try_wait() {
             Ok(Some(status)) => break status,
@@ -337,20 +466,50 @@ fn in_child(
                 // The child is ours; kill it by its handle and reap it.
                 let _ = child.kill();
                 let _ = child.wait();
-                return Outcome::Skipped(format!("timeout (> {:.0} s)", cfg.limit.as_secs_f64()));
+                return Err(ChildError::Timeout);
             }
             Ok(None) => std::thread::sleep(Duration::from_millis(20)),
-            Err(e) => return Outcome::Failed(format!("waiting for child: {e}")),
+            Err(e) => return Err(ChildError::Other(format!("waiting for child: {e}"))),
         }
     };
     let mut text = String::new();
     if let Some(mut out) = child.stdout.take() {
         let _ = out.read_to_string(&mut text);
     }
-    match parse_child_line(text.trim()) {
-        Some(o) => o,
-        None => Outcome::Failed(format!("child process ended with {status} and no result")),
+    Ok((status, text))
+}
+
+/// Memory child protocol: one line, `mem PEAK_BYTES COUNT` or `err MESSAGE`.
+fn parse_mem_line(line: &str) -> Option<Result<(usize, usize), String>> {
+    if let Some(msg) = line.strip_prefix("err ") {
+        return Some(Err(msg.to_string()));
     }
+    let mut it = line.strip_prefix("mem ")?.split_whitespace();
+    let bytes = it.next()?.parse().ok()?;
+    let count = it.next()?.parse().ok()?;
+    it.next().is_none().then_some(Ok((bytes, count)))
+}
+
+/// `--child-mem PEER DIST N`: regenerates the point set and measures one call's peak heap.
+fn child_mem(args: &[String]) -> ExitCode {
+    match run_child_mem(args) {
+        Ok((bytes, count)) => println!("mem {bytes} {count}"),
+        Err(e) => println!("err {}", e.replace('\n', " ")),
+    }
+    ExitCode::SUCCESS
+}
+
+fn run_child_mem(args: &[String]) -> Result<(usize, usize), String> {
+    let [id, dist, n] = args else {
+        return Err("--child-mem needs PEER DIST N".into());
+    };
+    let n = parse_count(n).ok_or("bad N")?;
+    let d = Dist2::from_name(dist).ok_or("unknown 2D distribution")?;
+    let peer = tessera_bench::tri_peer(id).ok_or("unknown triangulation peer")?;
+    let points = d.points(n, seed_for(dist, n));
+    let once = peer.prepare_once(&points);
+    let (count, peak) = alloc::peak_during(once);
+    Ok((peak, count?))
 }
 
 /// Child protocol: one line, `ok MEDIAN_NS MIN_NS RUNS SIZE` or `err MESSAGE`.
@@ -413,12 +572,17 @@ fn run_child(args: &[String]) -> Result<Sample, String> {
             let peer = tessera_bench::peer3(id).ok_or("unknown 3D peer")?;
             measure_owned(peer.as_ref(), &d.points(n, seed), &policy)
         }
+        "delaunay" | "seeds" => {
+            let d = Dist2::from_name(dist).ok_or("unknown 2D distribution")?;
+            let peer = tessera_bench::tri_peer(id).ok_or("unknown triangulation peer")?;
+            measure_owned(peer.as_ref(), &d.points(n, seed), &policy)
+        }
         other => Err(format!("unknown problem {other}")),
     }
 }
 
 fn measure_owned<const D: usize>(
-    peer: &dyn HullPeer<D>,
+    peer: &dyn Peer<D>,
     points: &[[f64; D]],
     policy: &Policy,
 ) -> Result<Sample, String> {
@@ -449,8 +613,7 @@ fn machine_info(cfg: &Config, policy: &Policy) -> RunInfo {
         .map(|s| s.trim().to_string())
         .filter(|s| !s.is_empty())
         .unwrap_or_else(|| "unknown".into());
-    let mut command =
-        String::from("cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report --");
+    let mut command = String::from(markdown::COMMAND);
     for a in &cfg.args {
         command.push(' ');
         command.push_str(a);
@@ -466,6 +629,7 @@ fn machine_info(cfg: &Config, policy: &Policy) -> RunInfo {
         wall: Duration::ZERO,
         limit: cfg.limit,
         quick: cfg.quick,
+        options: common_options(&cfg.args),
         repetition: format!(
             "{}–{} times or until about {:.1} s are spent",
             policy.min_runs,
@@ -473,6 +637,22 @@ fn machine_info(cfg: &Config, policy: &Policy) -> RunInfo {
             policy.budget.as_secs_f64()
         ),
     }
+}
+
+/// The options every per-table command repeats: all but the suite, distribution and output
+/// selections.
+fn common_options(args: &[String]) -> String {
+    let mut out = String::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if matches!(a.as_str(), "--only" | "--dist" | "--out") {
+            it.next();
+            continue;
+        }
+        out.push(' ');
+        out.push_str(a);
+    }
+    out
 }
 
 fn loadavg() -> String {
@@ -530,10 +710,27 @@ mod tests {
             "--quick", "--only", "hull3", "--dist", "sphere",
         ]))
         .unwrap();
-        assert!(cfg.quick && cfg.hull3 && !cfg.hull2);
+        assert!(cfg.quick && cfg.runs("hull3") && !cfg.runs("hull2"));
         assert!(cfg.wants("sphere") && !cfg.wants("cube"));
         assert_eq!(cfg.limit, Duration::from_secs(5));
         assert!(parse(&strings(&["--only", "hull4"])).is_err());
+        assert!(parse(&strings(&["--only", "delaunay,"])).is_err());
+        let cfg = parse(&strings(&[
+            "--only",
+            "seeds,delaunay",
+            "--dist",
+            "clustered",
+        ]))
+        .unwrap();
+        assert_eq!(cfg.suites, vec!["delaunay", "seeds"]);
+        assert!(cfg.wants("clustered") && !cfg.wants("uniform"));
+        assert_eq!(parse(&[]).unwrap().suites, SUITES.to_vec());
+        assert_eq!(
+            common_options(&strings(&[
+                "--quick", "--only", "memory", "--limit", "3", "--out", "x"
+            ])),
+            " --quick --limit 3"
+        );
         assert!(parse(&strings(&["--limit", "-3"])).is_err());
         assert!(parse(&strings(&["--max-n"])).is_err());
         assert!(parse(&strings(&["--dist", "cube,torus"])).is_err());
@@ -559,6 +756,43 @@ mod tests {
         assert_eq!(parse_child_line("garbage"), None);
         assert!(run_child(&strings(&["hull3", "nope", "cube", "10"])).is_err());
         assert!(run_child(&strings(&["hull2"])).is_err());
+        let t = run_child(&strings(&[
+            "delaunay",
+            "spade",
+            "clustered",
+            "1000",
+            "--quick",
+        ]))
+        .unwrap();
+        assert!(t.size > 1900 && t.size < 2000, "{t:?}");
+        // Any two triangulations of one point set have the same number of triangles.
+        let g = run_child(&strings(&["seeds", "greedy", "uniform", "1000", "--quick"])).unwrap();
+        let d = run_child(&strings(&[
+            "delaunay",
+            "tessera-parallel",
+            "uniform",
+            "1000",
+        ]))
+        .unwrap();
+        assert_eq!(g.size, d.size);
+    }
+
+    #[test]
+    fn memory_protocol() {
+        assert_eq!(parse_mem_line("mem 4800 1990"), Some(Ok((4800, 1990))));
+        assert_eq!(parse_mem_line("err boom"), Some(Err("boom".into())));
+        assert_eq!(parse_mem_line("mem 1"), None);
+        assert_eq!(parse_mem_line("mem 1 2 3"), None);
+        // The test binary has the counting allocator too: a real triangulation allocates.
+        let (peak, count) =
+            run_child_mem(&strings(&["tessera-delaunay", "uniform", "10000"])).unwrap();
+        assert!(count > 19_900 && count < 20_000, "{count}");
+        // At least the output's 48 B/pt, and far less than a megabyte per point.
+        assert!(
+            peak >= 48 * 10_000 - 4096 && peak < 10_000 * 1_000_000,
+            "{peak}"
+        );
+        assert!(run_child_mem(&strings(&["nope", "uniform", "10"])).is_err());
     }
 
     #[test]

@@ -1,12 +1,12 @@
 //! The `chull` crate: an n-dimensional quickhull over `Vec<f64>` points with a distance
 //! threshold.
 
-use crate::{HullPeer, Kind, Run};
+use crate::{Kind, Peer, Run};
 
 /// `chull::ConvexHull::try_new` with the threshold its README uses (`200 ε`).
 pub(super) struct Chull;
 
-impl HullPeer<3> for Chull {
+impl Peer<3> for Chull {
     fn id(&self) -> &'static str {
         "chull"
     }

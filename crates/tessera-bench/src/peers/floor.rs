@@ -1,12 +1,12 @@
 //! The memory-bandwidth floor: one pass over the points computing their bounding box, the
 //! least work any hull algorithm must do.
 
-use crate::{HullPeer, Kind, Run};
+use crate::{Kind, Peer, Run};
 
 /// One pass over `D`-dimensional points (bounding box).
 pub(super) struct Floor<const D: usize>;
 
-impl<const D: usize> HullPeer<D> for Floor<D> {
+impl<const D: usize> Peer<D> for Floor<D> {
     fn id(&self) -> &'static str {
         "floor"
     }

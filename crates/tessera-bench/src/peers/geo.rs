@@ -1,6 +1,6 @@
 //! geo: `ConvexHull` (quickhull over geo's robust orientation kernel) and `graham_hull`.
 
-use crate::{Hull2Peer, HullPeer, Kind, Run};
+use crate::{Hull2Peer, Kind, Peer, Run};
 use geo::algorithm::convex_hull::graham_hull;
 use geo::{ConvexHull, Coord, MultiPoint, Point};
 
@@ -12,7 +12,7 @@ pub(super) fn peers() -> Vec<Box<Hull2Peer>> {
 /// `MultiPoint::convex_hull`, geo's default (quickhull).
 struct GeoQuickhull;
 
-impl HullPeer<2> for GeoQuickhull {
+impl Peer<2> for GeoQuickhull {
     fn id(&self) -> &'static str {
         "geo-quickhull"
     }
@@ -38,7 +38,7 @@ impl HullPeer<2> for GeoQuickhull {
 /// `graham_hull(points, include_on_hull = false)`.
 struct GeoGraham;
 
-impl HullPeer<2> for GeoGraham {
+impl Peer<2> for GeoGraham {
     fn id(&self) -> &'static str {
         "geo-graham"
     }

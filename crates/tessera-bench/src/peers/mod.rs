@@ -4,13 +4,15 @@
 //! so a peer that panics on some input shows up in the report instead of ending it.
 
 mod chull;
+mod delaunator;
 mod floor;
 mod geo;
 mod parry;
 mod quickhull;
+mod spade;
 mod tessera;
 
-use crate::{Hull2Peer, Hull3Peer};
+use crate::{Hull2Peer, Hull3Peer, TriPeer};
 
 /// Every 2D adapter, in report order: tessera's algorithms (Auto first), the peers, the floor.
 ///
@@ -44,7 +46,7 @@ pub fn peers3() -> Vec<Box<Hull3Peer>> {
     out
 }
 
-/// The 2D adapter with this [`id`](crate::HullPeer::id).
+/// The 2D adapter with this [`id`](crate::Peer::id).
 ///
 /// ```
 /// assert!(tessera_bench::peer2("geo-quickhull").is_some());
@@ -54,13 +56,54 @@ pub fn peer2(id: &str) -> Option<Box<Hull2Peer>> {
     peers2().into_iter().find(|p| p.id() == id)
 }
 
-/// The 3D adapter with this [`id`](crate::HullPeer::id).
+/// The 3D adapter with this [`id`](crate::Peer::id).
 ///
 /// ```
 /// assert!(tessera_bench::peer3("parry3d").is_some());
 /// ```
 pub fn peer3(id: &str) -> Option<Box<Hull3Peer>> {
     peers3().into_iter().find(|p| p.id() == id)
+}
+
+/// The Delaunay suite's columns, in report order: tessera's `triangulate` (the baseline),
+/// `triangulate_parallel`, spade's bulk load, delaunator.
+///
+/// ```
+/// let peers = tessera_bench::delaunay_peers();
+/// assert_eq!(peers[0].id(), "tessera-delaunay");
+/// assert_eq!(peers.len(), 4);
+/// ```
+pub fn delaunay_peers() -> Vec<Box<TriPeer>> {
+    let mut out = tessera::delaunay_peers();
+    out.push(Box::new(spade::SpadeBulk));
+    out.push(Box::new(delaunator::Delaunator));
+    out
+}
+
+/// The seed-construction table's rows: every `tessera::triangulate::Method` (`Delaunay`
+/// first, the baseline) and Lawson's flip count from the scan.
+///
+/// ```
+/// let peers = tessera_bench::seed_peers();
+/// assert_eq!(peers[0].id(), "seed-delaunay");
+/// assert!(peers.iter().any(|p| p.refuses(1_000_000).is_some()));
+/// ```
+pub fn seed_peers() -> Vec<Box<TriPeer>> {
+    tessera::seed_peers()
+}
+
+/// The triangulation adapter (Delaunay column or seed construction) with this id.
+///
+/// ```
+/// assert!(tessera_bench::tri_peer("spade").is_some());
+/// assert!(tessera_bench::tri_peer("lawson-flips").is_some());
+/// assert!(tessera_bench::tri_peer("geo-quickhull").is_none());
+/// ```
+pub fn tri_peer(id: &str) -> Option<Box<TriPeer>> {
+    delaunay_peers()
+        .into_iter()
+        .chain(seed_peers())
+        .find(|p| p.id() == id)
 }
 
 /// The peer crates: (crate, what is called, what to know when reading the numbers).
@@ -89,6 +132,16 @@ pub const PEER_CRATES: &[(&str, &str, &str)] = &[
         "chull",
         "`ConvexHull::try_new(points, 200 ε, None)`",
         "n-dimensional quickhull over `Vec<f64>` points with a distance threshold",
+    ),
+    (
+        "spade",
+        "`DelaunayTriangulation::<Point2<f64>>::bulk_load`",
+        "exact predicates (robust); takes its points by value, so the timed call includes copying them; triangles = `num_inner_faces`",
+    ),
+    (
+        "delaunator",
+        "`triangulate(&[Point])`",
+        "sweep-hull with an exact orientation test and a floating-point in-circle test",
     ),
 ];
 
@@ -204,8 +257,80 @@ mod tests {
                 // tessera's 3D hull may still be a stub on this branch: it must then say so.
                 crate::Kind::Tessera => assert!(matches!(size, Ok(8) | Err(_)), "{size:?}"),
                 crate::Kind::Peer => assert_eq!(size, Ok(8), "{}", peer.name()),
+                crate::Kind::Flips => unreachable!("no 3D adapter counts flips"),
             }
         }
+    }
+
+    #[test]
+    fn triangulation_ids_are_unique_and_found() {
+        let mut ids: Vec<&str> = delaunay_peers()
+            .iter()
+            .chain(seed_peers().iter())
+            .map(|p| p.id())
+            .collect();
+        let n = ids.len();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), n);
+        for id in ids {
+            assert_eq!(tri_peer(id).map(|p| p.id()), Some(id));
+        }
+    }
+
+    /// The square with its interior points, edge midpoint and duplicate corner: n = 8
+    /// distinct points, h = 5 on the boundary, so every triangulation has 2n − 2 − h = 9
+    /// triangles.
+    #[test]
+    fn every_triangulation_counts_2n_minus_2_minus_h() {
+        let pts = square();
+        for peer in delaunay_peers().into_iter().chain(seed_peers()) {
+            let count = peer.prepare(&pts)();
+            let once = peer.prepare_once(&pts)();
+            assert_eq!(count, once, "{}", peer.name());
+            match peer.kind() {
+                // Lawson from the scan: the fan around the lowest corner needs flips.
+                crate::Kind::Flips => assert!(matches!(count, Ok(f) if f > 0), "{count:?}"),
+                _ => assert_eq!(count, Ok(9), "{}", peer.name()),
+            }
+        }
+    }
+
+    #[test]
+    fn every_triangulation_agrees_on_random_sets() {
+        for dist in crate::Dist2::DELAUNAY {
+            let pts = dist.points(300, 11);
+            let expect = tri_peer("tessera-delaunay").map(|p| p.prepare(&pts)());
+            assert!(
+                matches!(expect, Some(Ok(t)) if t > 300),
+                "{dist:?}: {expect:?}"
+            );
+            for peer in delaunay_peers().into_iter().chain(seed_peers()) {
+                if peer.kind() != crate::Kind::Flips {
+                    assert_eq!(
+                        Some(peer.prepare(&pts)()),
+                        expect,
+                        "{} on {dist:?}",
+                        peer.name()
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn greedy_states_its_limit() {
+        let greedy = tri_peer("greedy").expect("greedy is registered");
+        let max = ::tessera::triangulate::greedy::MAX_POINTS;
+        assert!(greedy.refuses(max).is_none());
+        let why = greedy.refuses(max + 1).unwrap_or_default();
+        assert!(
+            why.contains("MAX_POINTS") && why.contains(&max.to_string()),
+            "{why}"
+        );
+        assert!(tri_peer("scan")
+            .and_then(|p| p.refuses(usize::MAX))
+            .is_none());
     }
 
     #[test]

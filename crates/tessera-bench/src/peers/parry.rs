@@ -1,11 +1,11 @@
 //! parry (f64 builds): `transformation::convex_hull` in 2D and 3D.
 
-use crate::{HullPeer, Kind, Run};
+use crate::{Kind, Peer, Run};
 
 /// `parry2d_f64::transformation::convex_hull_idx`.
 pub(super) struct Parry2;
 
-impl HullPeer<2> for Parry2 {
+impl Peer<2> for Parry2 {
     fn id(&self) -> &'static str {
         "parry2d"
     }
@@ -33,7 +33,7 @@ impl HullPeer<2> for Parry2 {
 /// `parry3d_f64::transformation::try_convex_hull`.
 pub(super) struct Parry3;
 
-impl HullPeer<3> for Parry3 {
+impl Peer<3> for Parry3 {
     fn id(&self) -> &'static str {
         "parry3d"
     }

@@ -3,13 +3,13 @@
 //! The conversion to f32 loses precision: hull sizes may differ from the exact ones, and the
 //! report shows where.
 
-use crate::{HullPeer, Kind, Run};
+use crate::{Kind, Peer, Run};
 use glam::{Vec2, Vec3A};
 
 /// `quickhull::ConvexHull2d::from_points`.
 pub(super) struct Quickhull2;
 
-impl HullPeer<2> for Quickhull2 {
+impl Peer<2> for Quickhull2 {
     fn id(&self) -> &'static str {
         "quickhull2d"
     }
@@ -38,7 +38,7 @@ impl HullPeer<2> for Quickhull2 {
 /// `quickhull::ConvexTriangleMesh::try_from_points` (triangulated hull, no face merging).
 pub(super) struct Quickhull3;
 
-impl HullPeer<3> for Quickhull3 {
+impl Peer<3> for Quickhull3 {
     fn id(&self) -> &'static str {
         "quickhull3d"
     }

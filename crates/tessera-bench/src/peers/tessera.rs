@@ -1,6 +1,7 @@
-//! tessera itself: every 2D `hull::Algorithm` and the 3D hull.
+//! tessera itself: every 2D `hull::Algorithm`, the 3D hull, the Delaunay triangulation
+//! (sequential and parallel) and every `triangulate::Method`.
 
-use crate::{Hull2Peer, Hull3Peer, HullPeer, Kind, Run};
+use crate::{Hull2Peer, Hull3Peer, Kind, Peer, Run, TriPeer};
 use tessera::hull::{self, Algorithm};
 
 /// One `tessera::hull::Algorithm`.
@@ -46,7 +47,7 @@ pub(super) fn hull2_peers() -> Vec<Box<Hull2Peer>> {
         .collect()
 }
 
-impl HullPeer<2> for Hull2 {
+impl Peer<2> for Hull2 {
     fn id(&self) -> &'static str {
         self.id
     }
@@ -104,7 +105,7 @@ fn hull3_variants() -> Vec<Box<Hull3Peer>> {
     ]
 }
 
-impl HullPeer<3> for Hull3 {
+impl Peer<3> for Hull3 {
     fn id(&self) -> &'static str {
         self.id
     }
@@ -124,4 +125,110 @@ impl HullPeer<3> for Hull3 {
                 .map_err(|e| e.to_string())
         })
     }
+}
+
+/// One of tessera's triangulation calls; `call` returns the number of triangles (or, for
+/// [`Kind::Flips`], of flips).
+struct Tri {
+    id: &'static str,
+    name: &'static str,
+    kind: Kind,
+    slow: bool,
+    call: fn(&[[f64; 2]]) -> Result<usize, tessera::Error>,
+}
+
+impl Peer<2> for Tri {
+    fn id(&self) -> &'static str {
+        self.id
+    }
+    fn name(&self) -> &'static str {
+        self.name
+    }
+    fn kind(&self) -> Kind {
+        self.kind
+    }
+    fn may_hang(&self, _dist: &str) -> bool {
+        self.slow
+    }
+    fn prepare<'a>(&'a self, points: &'a [[f64; 2]]) -> Run<'a> {
+        Box::new(move || {
+            super::guarded(self.name, || (self.call)(points))?.map_err(|e| e.to_string())
+        })
+    }
+    fn refuses(&self, n: usize) -> Option<String> {
+        (self.id == "greedy" && n > greedy::MAX_POINTS).then(|| {
+            format!(
+                "refused: n > greedy::MAX_POINTS = {} (O(n²) memory)",
+                greedy::MAX_POINTS
+            )
+        })
+    }
+}
+
+use tessera::triangulate::{self, greedy, Method};
+
+fn count(t: tessera::Triangulation) -> usize {
+    t.triangles().len()
+}
+
+/// The Delaunay suite's tessera columns: `delaunay::triangulate` first (the baseline), then
+/// `triangulate_parallel`.
+pub(super) fn delaunay_peers() -> Vec<Box<TriPeer>> {
+    vec![
+        Box::new(Tri {
+            id: "tessera-delaunay",
+            name: "tessera triangulate",
+            kind: Kind::Tessera,
+            slow: false,
+            call: |p| tessera::delaunay::triangulate(p).map(count),
+        }),
+        Box::new(Tri {
+            id: "tessera-parallel",
+            name: "tessera triangulate_parallel",
+            kind: Kind::Tessera,
+            slow: false,
+            call: |p| tessera::delaunay::triangulate_parallel(p).map(count),
+        }),
+    ]
+}
+
+/// Every `triangulate::Method` (Delaunay first, the baseline of the seed table) and
+/// Lawson's flip count from the scan. The slow constructions run in child processes.
+pub(super) fn seed_peers() -> Vec<Box<TriPeer>> {
+    let method = |id, name, slow, call| -> Box<TriPeer> {
+        Box::new(Tri {
+            id,
+            name,
+            kind: Kind::Tessera,
+            slow,
+            call,
+        })
+    };
+    vec![
+        method("seed-delaunay", "Method::Delaunay", false, |p| {
+            triangulate::triangulate(p, Method::Delaunay).map(count)
+        }),
+        method("scan", "Method::Scan", false, |p| {
+            triangulate::triangulate(p, Method::Scan).map(count)
+        }),
+        method("split", "Method::Split", true, |p| {
+            triangulate::triangulate(p, Method::Split).map(count)
+        }),
+        method("incremental", "Method::Incremental", true, |p| {
+            triangulate::triangulate(p, Method::Incremental).map(count)
+        }),
+        method("greedy", "Method::Greedy", true, |p| {
+            triangulate::triangulate(p, Method::Greedy).map(count)
+        }),
+        method("lawson", "Method::Lawson", true, |p| {
+            triangulate::triangulate(p, Method::Lawson).map(count)
+        }),
+        Box::new(Tri {
+            id: "lawson-flips",
+            name: "lawson(points, Method::Scan): flips",
+            kind: Kind::Flips,
+            slow: true,
+            call: |p| triangulate::lawson(p, Method::Scan).map(|(_, flips)| flips),
+        }),
+    ]
 }
