@@ -1,13 +1,7 @@
 //! Peak heap of one call: a counting global allocator.
 //!
-//! A binary opts in with
-//!
-//! ```ignore
-//! #[global_allocator]
-//! static ALLOC: tessera_bench::alloc::Counting = tessera_bench::alloc::Counting;
-//! ```
-//!
-//! and measures with [`peak_during`]. Counting is off until a measurement starts, so timed
+//! A binary opts in by installing [`Counting`] as its global allocator and measures with
+//! [`peak_during`]. Counting is off until a measurement starts, so timed
 //! calls in the same binary pay one relaxed load per allocation and nothing else. While on,
 //! the counter is the *net* heap growth since the start (frees of older blocks make it go
 //! down, possibly below zero), and the peak is its maximum: exactly the heap the call needed
@@ -21,6 +15,26 @@ static NET: AtomicIsize = AtomicIsize::new(0);
 static PEAK: AtomicIsize = AtomicIsize::new(0);
 
 /// The system allocator, counting net growth and its peak while a measurement runs.
+///
+/// ```
+/// use tessera_bench::alloc::{peak_during, Counting};
+///
+/// #[global_allocator]
+/// static ALLOC: Counting = Counting;
+///
+/// fn main() {
+///     let before = vec![1u8; 1 << 20];
+///     let (len, peak) = peak_during(|| {
+///         let mut v: Vec<u64> = Vec::with_capacity(1 << 17); // 1 MiB
+///         v.push(1);
+///         drop(before); // freeing older memory lowers the net growth
+///         v.len()
+///     });
+///     assert_eq!(len, 1);
+///     // The peak was reached before the old megabyte was freed.
+///     assert!(peak >= 1 << 20 && peak < (1 << 20) + 4096, "{peak}");
+/// }
+/// ```
 pub struct Counting;
 
 fn grow(bytes: usize) {

@@ -77,8 +77,7 @@ pub trait Peer<const D: usize>: Sync {
     /// call; a peer that consumes its input by value builds that input here, outside the call,
     /// so that the copy it takes ownership of counts as input, not as the peer's memory.
     fn prepare_once<'a>(&'a self, points: &'a [[f64; D]]) -> Once<'a> {
-        let mut run = self.prepare(points);
-        Box::new(move || run())
+        Box::new(self.prepare(points))
     }
     /// Why the peer does not accept `n` points (a documented limit), if it does not.
     fn refuses(&self, n: usize) -> Option<String> {

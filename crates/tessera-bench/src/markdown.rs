@@ -425,7 +425,8 @@ pub fn render(report: &Report) -> String {
             .iter()
             .filter(|s| s.problem == problem)
             .collect();
-        if suites.is_empty() && !(problem == "delaunay" && !report.memory.is_empty()) {
+        let memory_here = problem == "delaunay" && !report.memory.is_empty();
+        if suites.is_empty() && !memory_here {
             continue;
         }
         let _ = writeln!(out, "## {}\n", problem_title(problem));
@@ -1242,13 +1243,224 @@ mod tests {
                 ..RunInfo::default()
             },
             suites: vec![hull2, circle, cube],
+            memory: Vec::new(),
         }
+    }
+
+    fn tri_row(id: &'static str, kind: Kind, cells: Vec<Outcome>) -> Row {
+        Row {
+            id,
+            name: id,
+            kind,
+            cells,
+        }
+    }
+
+    /// The Delaunay suites at 10^6 (and 10^7 for uniform) with the peak heap.
+    fn delaunay_report() -> Report {
+        let suite = |dist, sizes: Vec<usize>, rows| Suite {
+            problem: "delaunay",
+            dist,
+            sizes,
+            baseline: "tessera-delaunay",
+            rows,
+        };
+        let uniform = suite(
+            "uniform",
+            vec![1_000_000, 10_000_000],
+            vec![
+                tri_row(
+                    "tessera-delaunay",
+                    Kind::Tessera,
+                    vec![done(200, 1999), done(2400, 19999)],
+                ),
+                tri_row(
+                    "tessera-parallel",
+                    Kind::Tessera,
+                    vec![done(150, 1999), done(1200, 19999)],
+                ),
+                tri_row(
+                    "spade",
+                    Kind::Peer,
+                    vec![done(500, 1999), done(6000, 19999)],
+                ),
+                tri_row(
+                    "delaunator",
+                    Kind::Peer,
+                    vec![done(450, 1999), done(5000, 19999)],
+                ),
+            ],
+        );
+        let grid = suite(
+            "grid",
+            vec![1_000_000],
+            vec![
+                tri_row("tessera-delaunay", Kind::Tessera, vec![done(300, 1980)]),
+                tri_row("spade", Kind::Peer, vec![done(500, 1980)]),
+                // A faster peer with the wrong count does not count as the faster peer.
+                tri_row("delaunator", Kind::Peer, vec![done(100, 1970)]),
+            ],
+        );
+        let gaussian = suite(
+            "gaussian",
+            vec![1_000_000],
+            vec![
+                tri_row("tessera-delaunay", Kind::Tessera, vec![done(300, 1990)]),
+                tri_row("spade", Kind::Peer, vec![done(250, 1990)]),
+            ],
+        );
+        let circle = suite(
+            "circle",
+            vec![1_000_000],
+            vec![
+                tri_row("tessera-delaunay", Kind::Tessera, vec![done(500, 998)]),
+                tri_row(
+                    "delaunator",
+                    Kind::Peer,
+                    vec![Outcome::Skipped("timeout (> 20 s)".into())],
+                ),
+            ],
+        );
+        let seeds = Suite {
+            problem: "seeds",
+            dist: "uniform",
+            sizes: vec![1000],
+            baseline: "seed-delaunay",
+            rows: vec![
+                tri_row("seed-delaunay", Kind::Tessera, vec![done(1, 1977)]),
+                tri_row("scan", Kind::Tessera, vec![done(1, 1976)]),
+                tri_row("lawson-flips", Kind::Flips, vec![done(2, 5636)]),
+                tri_row(
+                    "greedy",
+                    Kind::Tessera,
+                    vec![Outcome::Skipped("refused: n > 5000".into())],
+                ),
+            ],
+        };
+        let mem = |id, bytes: usize| Memory {
+            id,
+            name: id,
+            dist: "uniform",
+            n: 1_000_000,
+            outcome: Ok((bytes, 1999)),
+        };
+        Report {
+            info: RunInfo {
+                cores: 2,
+                options: " --limit 30".into(),
+                ..RunInfo::default()
+            },
+            suites: vec![uniform, gaussian, grid, circle, seeds],
+            memory: vec![
+                mem("tessera-delaunay", 80_000_000),
+                mem("spade", 136_000_000),
+                Memory {
+                    outcome: Err("timeout (> 20 s)".into()),
+                    ..mem("delaunator", 0)
+                },
+            ],
+        }
+    }
+
+    #[test]
+    fn delaunay_goals_are_checked_against_the_numbers() {
+        let g = goals(&delaunay_report());
+        assert_eq!(g.len(), 9);
+        // 200 ms against delaunator's 450 ms: 2.25×.
+        assert_eq!(g[4].met, Some(true), "{}", g[4].measured);
+        assert!(
+            g[4].measured.contains("delaunator 0.450 s: 2.25× faster"),
+            "{}",
+            g[4].measured
+        );
+        // gaussian: spade is faster; grid: delaunator's wrong count is named, spade compared.
+        assert_eq!(g[5].met, Some(false));
+        assert!(
+            g[5].measured
+                .contains("gaussian: tessera 0.300 s, spade 0.250 s"),
+            "{}",
+            g[5].measured
+        );
+        assert!(g[5]
+            .measured
+            .contains("delaunator 0.100 s with 1970 triangles (exact 1980)"));
+        assert!(
+            g[5].measured.contains("clustered: not measured"),
+            "{}",
+            g[5].measured
+        );
+        // Circle 500 ms against uniform 200 ms: ×2.5.
+        assert_eq!(g[6].met, Some(false));
+        assert!(g[6].measured.contains("×2.50"), "{}", g[6].measured);
+        // 2400 / 1200 = ×2.
+        assert_eq!(g[7].met, Some(true));
+        assert!(
+            g[7].measured.contains("×2.00 on 2 cores"),
+            "{}",
+            g[7].measured
+        );
+        // 80 B/pt − 48 = 32 ≤ 40.
+        assert_eq!(g[8].met, Some(true));
+        assert!(
+            g[8].measured
+                .contains("tessera-delaunay 80.0 B/pt beyond input, 32.0"),
+            "{}",
+            g[8].measured
+        );
+        assert!(
+            g[8].measured.contains("delaunator: timeout"),
+            "{}",
+            g[8].measured
+        );
+    }
+
+    #[test]
+    fn delaunay_tables_show_counts_flips_memory_and_commands() {
+        let md = render(&delaunay_report());
+        assert!(md.contains("## Delaunay triangulation"), "{md}");
+        assert!(md.contains("| *triangles* | 1999 | 19999 |"), "{md}");
+        assert!(md.contains("triangles differ |"));
+        assert!(
+            md.contains("| delaunator | 100 (×0.33) | 10⁶: 1970 (exact 1980) |"),
+            "{md}"
+        );
+        assert!(
+            md.contains("--bin report -- --limit 30 --only delaunay --dist grid`"),
+            "{md}"
+        );
+        assert!(md.contains("--bin report -- --limit 30 --only seeds`"));
+        assert!(md.contains("--bin report -- --limit 30 --only memory`"));
+        // The scan's wrong count in the seed table is a bug; the flips row is not compared.
+        assert!(
+            md.contains("| scan | 1.00 (×1.00) | **BUG** 10³: 1976 (exact 1977) |"),
+            "{md}"
+        );
+        assert!(
+            md.contains("| lawson-flips | 2.00 (×2.00), 5636 flips | — |"),
+            "{md}"
+        );
+        assert!(md.contains("refused: n > 5000"));
+        assert!(
+            md.contains("| tessera-delaunay | 76.3 MiB | 80.0 | 32.0 | 1999 |"),
+            "{md}"
+        );
+        assert!(
+            md.contains("| delaunator | timeout (> 20 s) | — | — | — |"),
+            "{md}"
+        );
+        assert!(md.contains("peak heap, n = 10⁶ uniform points"));
+        // Scaling for the Delaunay suite, none for the seed table.
+        assert!(md.contains("### Delaunay triangulation — scaling per algorithm"));
+        assert!(!md.contains("Seed constructions (`triangulate::triangulate`) — scaling"));
+        assert!(md.contains("greedy::MAX_POINTS"));
     }
 
     #[test]
     fn goals_are_checked_against_the_numbers() {
         let g = goals(&report());
-        assert_eq!(g.len(), 4);
+        assert_eq!(g.len(), 9);
+        // No Delaunay suite in this report: nothing measured.
+        assert!(g[4..].iter().all(|g| g.met.is_none()), "{g:?}");
         // 500 ms vs 100 ms: five times faster.
         assert_eq!(g[0].met, Some(true));
         assert!(g[0].measured.contains("5.00×"), "{}", g[0].measured);

@@ -1,6 +1,7 @@
 //! Delaunay triangulation side by side: tessera vs spade (bulk load) vs delaunator, one process,
-//! the same seeded point sets, medians. A preview for issue 3 (not yet part of BENCHMARKS.md's
-//! generator): prints a markdown table to stdout.
+//! the same seeded point sets, medians: a quick preview that prints one markdown table to
+//! stdout. The full comparison (distributions, parallel column, peak heap, timeouts, goals)
+//! is `report --only delaunay,memory`, written into BENCHMARKS.md.
 //!
 //! ```sh
 //! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin delaunay -- [MAX_N]

@@ -784,14 +784,13 @@ mod tests {
         assert_eq!(parse_mem_line("mem 1"), None);
         assert_eq!(parse_mem_line("mem 1 2 3"), None);
         // The test binary has the counting allocator too: a real triangulation allocates.
+        // Other tests run on other threads meanwhile, so the bounds leave room for their
+        // few kilobytes.
         let (peak, count) =
-            run_child_mem(&strings(&["tessera-delaunay", "uniform", "10000"])).unwrap();
-        assert!(count > 19_900 && count < 20_000, "{count}");
-        // At least the output's 48 B/pt, and far less than a megabyte per point.
-        assert!(
-            peak >= 48 * 10_000 - 4096 && peak < 10_000 * 1_000_000,
-            "{peak}"
-        );
+            run_child_mem(&strings(&["tessera-delaunay", "uniform", "100000"])).unwrap();
+        assert!((199_900..200_000).contains(&count), "{count}");
+        // At least most of the output's 48 B/pt, and far less than a kilobyte per point.
+        assert!((40 * 100_000..1000 * 100_000).contains(&peak), "{peak}");
         assert!(run_child_mem(&strings(&["nope", "uniform", "10"])).is_err());
     }
 

@@ -301,8 +301,9 @@ mod tests {
         for dist in crate::Dist2::DELAUNAY {
             let pts = dist.points(300, 11);
             let expect = tri_peer("tessera-delaunay").map(|p| p.prepare(&pts)());
+            // Between n − 2 (every point on the hull) and 2n − 5.
             assert!(
-                matches!(expect, Some(Ok(t)) if t > 300),
+                matches!(expect, Some(Ok(t)) if (298..=595).contains(&t)),
                 "{dist:?}: {expect:?}"
             );
             for peer in delaunay_peers().into_iter().chain(seed_peers()) {
