@@ -10,7 +10,7 @@
 //! The crate is not a default workspace member, so `cargo test` never compiles the peers:
 //!
 //! ```text
-//! cargo run --release -p tessera-bench --bin report -- --quick
+//! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- --quick
 //! ```
 //!
 //! ```

@@ -448,8 +448,8 @@ pub fn render(report: &Report) -> String {
 fn suite_note(suite: &Suite) -> Option<String> {
     match (suite.problem, suite.dist) {
         ("delaunay", "circle") => Some(
-            "Every point is on the hull and all are nearly cocircular: the worst case for \
-             algorithms that sweep or walk the hull. spade and delaunator run in a child \
+            "Points on the unit circle rounded to f64: nearly all on the hull and all nearly \
+             cocircular, the worst case for algorithms that sweep or walk the hull. spade and delaunator run in a child \
              process stopped at the time limit; a larger size is skipped after a timeout or \
              when the growth so far predicts one (their growth exponents are in the scaling \
              table)."
@@ -467,7 +467,7 @@ fn suite_note(suite: &Suite) -> Option<String> {
         )),
         ("seeds", _) => Some(format!(
             "Uniform points. `Method::Greedy` refuses more than `greedy::MAX_POINTS` = {} \
-             points; `Method::Lawson` is the scan followed by Lawson's flips, and the flips \
+             points (it sorts all n(n − 1)/2 pairs); `Method::Lawson` is the scan followed by Lawson's flips, and the flips \
              row times `triangulate::lawson(points, Method::Scan)` and shows how many flips it \
              made. The slow constructions run in a child process stopped at the time limit.",
             tessera::triangulate::greedy::MAX_POINTS

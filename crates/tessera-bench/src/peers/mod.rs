@@ -325,10 +325,7 @@ mod tests {
         let max = ::tessera::triangulate::greedy::MAX_POINTS;
         assert!(greedy.refuses(max).is_none());
         let why = greedy.refuses(max + 1).unwrap_or_default();
-        assert!(
-            why.contains("MAX_POINTS") && why.contains(&max.to_string()),
-            "{why}"
-        );
+        assert!(why.contains(&max.to_string()), "{why}");
         assert!(tri_peer("scan")
             .and_then(|p| p.refuses(usize::MAX))
             .is_none());

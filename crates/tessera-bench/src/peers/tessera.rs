@@ -156,12 +156,8 @@ impl Peer<2> for Tri {
         })
     }
     fn refuses(&self, n: usize) -> Option<String> {
-        (self.id == "greedy" && n > greedy::MAX_POINTS).then(|| {
-            format!(
-                "refused: n > greedy::MAX_POINTS = {} (O(n²) memory)",
-                greedy::MAX_POINTS
-            )
-        })
+        (self.id == "greedy" && n > greedy::MAX_POINTS)
+            .then(|| format!("refused (n > {})", greedy::MAX_POINTS))
     }
 }
 
