@@ -92,9 +92,9 @@ impl Suite {
     }
 
     /// The exact count (hull size, number of triangles) at column `col`: the baseline's if it
-    /// finished, else that of any
-    /// other tessera row, else the size most peers agree on (marked `false`: not known to be
-    /// exact); `None` when nothing finished or the peers are split evenly.
+    /// finished, else that of any other tessera row, else the count most peers agree on
+    /// (marked `false`: not known to be exact); `None` when nothing finished or the peers are
+    /// split evenly.
     pub fn reference_size(&self, col: usize) -> Option<(usize, bool)> {
         let sizes = |kind: Kind| {
             self.rows
@@ -494,7 +494,8 @@ fn render_memory(out: &mut String, info: &RunInfo, memory: &[Memory]) {
          ({} B/pt as `[f64; 2]` or the peer's own point type; spade's by-value input is built \
          before the call). *Beyond input + output* subtracts tessera's output size, {} B/pt \
          (2n triangles of three `u32` and 6n `u32` half-edge twins), from every row; the \
-         peers' own outputs differ (spade keeps a full DCEL).\n",
+         peers' own outputs differ (spade keeps a full DCEL; delaunator's `usize` triangles and \
+         half-edges alone are 96 B/pt).\n",
         16, OUTPUT_BYTES_PER_POINT
     );
     let _ = writeln!(
