@@ -438,7 +438,7 @@ pub fn render(report: &Report) -> String {
         }
         // The seed table has one distribution: its rows already are the scaling.
         if problem != "seeds" {
-            render_scaling(&mut out, &suites);
+            render_scaling(&mut out, info, &suites);
         }
     }
     out
@@ -449,10 +449,10 @@ fn suite_note(suite: &Suite) -> Option<String> {
     match (suite.problem, suite.dist) {
         ("delaunay", "circle") => Some(
             "Points on the unit circle rounded to f64: nearly all on the hull and all nearly \
-             cocircular, the worst case for algorithms that sweep or walk the hull. spade and delaunator run in a child \
-             process stopped at the time limit; a larger size is skipped after a timeout or \
-             when the growth so far predicts one (their growth exponents are in the scaling \
-             table)."
+             cocircular, the worst case for algorithms that sweep or walk the hull. spade and \
+             delaunator run in a child process stopped at the time limit; a larger size is \
+             skipped after a timeout or when the growth so far predicts one (their growth \
+             exponents are in the scaling table)."
                 .into(),
         ),
         ("delaunay", "grid") => Some(
@@ -629,7 +629,7 @@ fn render_suite(out: &mut String, info: &RunInfo, suite: &Suite) {
     }
 }
 
-fn render_scaling(out: &mut String, suites: &[&Suite]) {
+fn render_scaling(out: &mut String, info: &RunInfo, suites: &[&Suite]) {
     let Some(first) = suites.first() else {
         return;
     };
@@ -638,6 +638,11 @@ fn render_scaling(out: &mut String, suites: &[&Suite]) {
         "### {} — scaling per algorithm (ns per input point; constant = linear, growing \
          like log n = n log n, growing tenfold per decade = quadratic)\n",
         problem_title(first.problem)
+    );
+    let _ = writeln!(
+        out,
+        "`{}`\n",
+        reproduce(info, &format!("--only {}", first.problem))
     );
     let mut sizes: Vec<usize> = suites
         .iter()
@@ -1452,6 +1457,10 @@ mod tests {
         assert!(md.contains("peak heap, n = 10⁶ uniform points"));
         // Scaling for the Delaunay suite, none for the seed table.
         assert!(md.contains("### Delaunay triangulation — scaling per algorithm"));
+        assert!(
+            md.contains("--bin report -- --limit 30 --only delaunay`"),
+            "{md}"
+        );
         assert!(!md.contains("Seed constructions (`triangulate::triangulate`) — scaling"));
         assert!(md.contains("greedy::MAX_POINTS"));
     }
