@@ -1,6 +1,7 @@
 //! Delaunay triangulation side by side: tessera vs spade (bulk load) vs delaunator, one process,
-//! the same seeded point sets, medians. A preview for issue 3 (not yet part of BENCHMARKS.md's
-//! generator): prints a markdown table to stdout.
+//! the same seeded point sets, medians: a quick preview that prints one markdown table to
+//! stdout. The full comparison (distributions, parallel column, peak heap, timeouts, goals)
+//! is `report --only delaunay,memory`, written into BENCHMARKS.md.
 //!
 //! ```sh
 //! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin delaunay -- [MAX_N]
@@ -46,11 +47,9 @@ fn main() {
                 Err("skipped (> 20 s)".to_string())
             } else {
                 measure(&policy, &mut || {
-                    spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(
-                        spade_pts.clone(),
-                    )
-                    .map(|t| t.num_inner_faces())
-                    .map_err(|e| format!("{e:?}"))
+                    spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(spade_pts.clone())
+                        .map(|t| t.num_inner_faces())
+                        .map_err(|e| format!("{e:?}"))
                 })
             };
             let del = if name == "circle" && n > 10_000 {
@@ -65,10 +64,9 @@ fn main() {
                 Err(e) => e.clone(),
             };
             let ratio = |s: &Result<tessera_bench::timing::Sample, String>| match (s, &ours) {
-                (Ok(s), Ok(o)) => format!(
-                    " (×{:.2})",
-                    s.median.as_secs_f64() / o.median.as_secs_f64()
-                ),
+                (Ok(s), Ok(o)) => {
+                    format!(" (×{:.2})", s.median.as_secs_f64() / o.median.as_secs_f64())
+                }
                 _ => String::new(),
             };
             let size = |s: &Result<tessera_bench::timing::Sample, String>| {
