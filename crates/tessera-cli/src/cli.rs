@@ -15,12 +15,13 @@ Examples:
   tessera triangulate points.txt -o mesh.svg     the Delaunay triangulation, drawn
   tessera triangulate points.txt -m lawson --from greedy   flips from the greedy triangulation
   tessera stats mesh.off                         validate a mesh exactly and print its quality
+  tessera emst points.txt -o tree.svg            the Euclidean minimum spanning tree, drawn
 
 Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.
 Run `tessera <command> --help` for each command's options and examples.";
 
-/// Exact computational geometry on the command line: convex hulls (2D and 3D) and
-/// triangulations of point files.
+/// Exact computational geometry on the command line: convex hulls (2D and 3D),
+/// triangulations and minimum spanning trees of point files.
 #[derive(Parser, Debug)]
 #[command(name = "tessera", version, after_help = MAIN_AFTER_HELP, arg_required_else_help = true)]
 pub struct Cli {
@@ -44,6 +45,9 @@ pub enum Command {
     /// Quality statistics of a triangulation (mesh or tessera json), validated exactly first.
     #[command(after_help = commands::stats::AFTER_HELP)]
     Stats(commands::stats::Args),
+    /// The Euclidean minimum spanning tree of 2D points (from the exact Delaunay triangulation).
+    #[command(after_help = commands::emst::AFTER_HELP)]
+    Emst(commands::emst::Args),
 }
 
 /// Input, output and verbosity options shared by the commands that read a point file.

@@ -1,6 +1,7 @@
 //! One file per command: its clap `Args`, the resolution to a `Config`, and `run`.
 
 pub mod demo;
+pub mod emst;
 pub mod hull;
 pub mod measures;
 pub mod stats;
@@ -20,6 +21,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Demo(args) => demo::run(demo::Config::resolve(args)?),
         Command::Triangulate(args) => triangulate::run(triangulate::Config::resolve(args)?),
         Command::Stats(args) => stats::run(stats::Config::resolve(args)?),
+        Command::Emst(args) => emst::run(emst::Config::resolve(args)?),
     }
 }
 

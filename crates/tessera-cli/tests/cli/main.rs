@@ -2,6 +2,7 @@
 //! temporary directory per test, modules per topic.
 
 mod demo;
+mod emst;
 mod errors;
 mod formats;
 mod harness;
