@@ -498,6 +498,77 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
     out
 }
 
+/// A graph picture: straight edges between points (a spanning tree, a proximity graph).
+pub struct GraphScene<'a> {
+    /// All input points.
+    pub points: &'a [[f64; 2]],
+    /// The edges as index pairs into `points`.
+    pub edges: &'a [[u32; 2]],
+    /// Legend text for the edges ("minimum spanning tree, length 12.5").
+    pub label: String,
+    /// Caption lines (the first one is the command).
+    pub caption: Vec<String>,
+}
+
+/// At most this many edges are drawn.
+pub const MAX_EDGES: usize = 300_000;
+
+/// Renders a graph: the edges, then the points on top, a legend and the caption.
+pub fn render_graph(scene: &GraphScene<'_>) -> String {
+    let pts = scene.points;
+    let b = bbox(pts.iter().copied()).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
+    let mut lines = scene.caption.clone();
+    let chosen = sample(pts.len(), MAX_POINTS, SAMPLE_SEED);
+    let mut info = format!("{} points", pts.len());
+    if chosen.len() < pts.len() {
+        let _ = write!(info, " ({} drawn: a seeded sample)", chosen.len());
+    }
+    let _ = write!(info, ", {} edges", scene.edges.len());
+    let drawn = scene.edges.len() <= MAX_EDGES;
+    if !drawn {
+        let _ = write!(info, " (edges not drawn: more than {MAX_EDGES})");
+    }
+    lines.push(info);
+    let f = Frame::new(b, lines.len());
+    let mut out = String::with_capacity(
+        if drawn { 40 * scene.edges.len() } else { 0 } + 64 * chosen.len() + 4096,
+    );
+    header(&mut out, &f);
+    if drawn {
+        let stroke_w = (1.5 * (2000.0 / scene.edges.len().max(1) as f64).sqrt()).clamp(0.4, 2.0);
+        let mut d = String::with_capacity(40 * scene.edges.len());
+        for e in scene.edges {
+            d.push_str(&path_d(
+                &f,
+                &[pts[e[0] as usize], pts[e[1] as usize]],
+                false,
+            ));
+            d.push(' ');
+        }
+        let _ = writeln!(
+            out,
+            r##"<path class="edges" d="{d}" fill="none" stroke="#2a9d8f" stroke-width="{stroke_w:.2}" stroke-linecap="round"/>"##
+        );
+    }
+    dots(
+        &mut out,
+        &f,
+        chosen.iter().map(|&i| pts[i]),
+        point_radius(chosen.len()).min(2.5),
+        r##"class="points" fill="#1d2d44""##,
+    );
+    let y = MARGIN * 0.5 + 4.0;
+    let _ = writeln!(
+        out,
+        r##"<line x1="8" y1="{y:.0}" x2="26" y2="{y:.0}" stroke="#2a9d8f" stroke-width="3"/><text x="30" y="{:.0}" font-size="12" fill="#333333">{}</text>"##,
+        y + 4.0,
+        escape(&scene.label)
+    );
+    caption(&mut out, &f, &lines);
+    out.push_str("</svg>\n");
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -658,75 +729,4 @@ mod tests {
         assert!(!svg.contains("class=\"triangles\"") && svg.contains("class=\"hull\""));
         assert!(svg.len() < 100_000);
     }
-}
-
-/// A graph picture: straight edges between points (a spanning tree, a proximity graph).
-pub struct GraphScene<'a> {
-    /// All input points.
-    pub points: &'a [[f64; 2]],
-    /// The edges as index pairs into `points`.
-    pub edges: &'a [[u32; 2]],
-    /// Legend text for the edges ("minimum spanning tree, length 12.5").
-    pub label: String,
-    /// Caption lines (the first one is the command).
-    pub caption: Vec<String>,
-}
-
-/// At most this many edges are drawn.
-pub const MAX_EDGES: usize = 300_000;
-
-/// Renders a graph: the edges, then the points on top, a legend and the caption.
-pub fn render_graph(scene: &GraphScene<'_>) -> String {
-    let pts = scene.points;
-    let b = bbox(pts.iter().copied()).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
-    let mut lines = scene.caption.clone();
-    let chosen = sample(pts.len(), MAX_POINTS, SAMPLE_SEED);
-    let mut info = format!("{} points", pts.len());
-    if chosen.len() < pts.len() {
-        let _ = write!(info, " ({} drawn: a seeded sample)", chosen.len());
-    }
-    let _ = write!(info, ", {} edges", scene.edges.len());
-    let drawn = scene.edges.len() <= MAX_EDGES;
-    if !drawn {
-        let _ = write!(info, " (edges not drawn: more than {MAX_EDGES})");
-    }
-    lines.push(info);
-    let f = Frame::new(b, lines.len());
-    let mut out = String::with_capacity(
-        if drawn { 40 * scene.edges.len() } else { 0 } + 64 * chosen.len() + 4096,
-    );
-    header(&mut out, &f);
-    if drawn {
-        let stroke_w = (1.5 * (2000.0 / scene.edges.len().max(1) as f64).sqrt()).clamp(0.4, 2.0);
-        let mut d = String::with_capacity(40 * scene.edges.len());
-        for e in scene.edges {
-            d.push_str(&path_d(
-                &f,
-                &[pts[e[0] as usize], pts[e[1] as usize]],
-                false,
-            ));
-            d.push(' ');
-        }
-        let _ = writeln!(
-            out,
-            r##"<path class="edges" d="{d}" fill="none" stroke="#2a9d8f" stroke-width="{stroke_w:.2}" stroke-linecap="round"/>"##
-        );
-    }
-    dots(
-        &mut out,
-        &f,
-        chosen.iter().map(|&i| pts[i]),
-        point_radius(chosen.len()).min(2.5),
-        r##"class="points" fill="#1d2d44""##,
-    );
-    let y = MARGIN * 0.5 + 4.0;
-    let _ = writeln!(
-        out,
-        r##"<line x1="8" y1="{y:.0}" x2="26" y2="{y:.0}" stroke="#2a9d8f" stroke-width="3"/><text x="30" y="{:.0}" font-size="12" fill="#333333">{}</text>"##,
-        y + 4.0,
-        escape(&scene.label)
-    );
-    caption(&mut out, &f, &lines);
-    out.push_str("</svg>\n");
-    out
 }
