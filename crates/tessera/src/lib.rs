@@ -41,6 +41,7 @@ pub mod testing;
 pub mod triangulate;
 pub mod triangulation;
 pub mod validate;
+pub mod voronoi;
 
 pub use emst::emst;
 pub use error::Error;

@@ -6,6 +6,7 @@ mod emst;
 mod hull;
 mod hull3d;
 mod input;
+mod nearest;
 mod parallel;
 mod polygon;
 mod predicates;

@@ -1,0 +1,128 @@
+//! `voronoi::Sites` against brute force (exact comparisons, ties to the smaller index) on
+//! every generator: nearest site, k nearest, batch queries with warm starts; queries on sites,
+//! on Voronoi edges and vertices (equidistant), far outside, and at awkward scales.
+
+use std::cmp::Ordering;
+use tessera::predicates::cmp_dist2;
+use tessera::testing::{gen2, rng::Rng};
+use tessera::voronoi::Sites;
+
+type P = [f64; 2];
+
+/// The k nearest by brute force: distinct sites (the kept copy of duplicates), sorted by
+/// exact distance, then index.
+fn brute(sites: &[P], q: P, k: usize) -> Vec<u32> {
+    let dups = tessera::input::duplicates(sites);
+    let dropped: std::collections::HashSet<u32> = dups.iter().map(|d| d[0]).collect();
+    let mut ids: Vec<u32> = (0..sites.len() as u32)
+        .filter(|i| !dropped.contains(i))
+        .collect();
+    ids.sort_by(|&a, &b| cmp_dist2(q, sites[a as usize], q, sites[b as usize]).then(a.cmp(&b)));
+    ids.truncate(k);
+    ids
+}
+
+fn queries(sites: &[P], r: &mut Rng, m: usize) -> Vec<P> {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in sites {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let mut out = Vec::new();
+    for i in 0..m {
+        let q = match i % 4 {
+            // On a site, or the midpoint of two (on a Voronoi edge when they are neighbours).
+            0 => sites[r.below(sites.len() as u64) as usize],
+            1 => {
+                let (a, b) = (
+                    sites[r.below(sites.len() as u64) as usize],
+                    sites[r.below(sites.len() as u64) as usize],
+                );
+                [a[0] * 0.5 + b[0] * 0.5, a[1] * 0.5 + b[1] * 0.5]
+            }
+            // Anywhere around, including far outside the sites' box.
+            2 => [
+                lo[0] + (hi[0] - lo[0]) * r.range(-1.0, 2.0),
+                lo[1] + (hi[1] - lo[1]) * r.range(-1.0, 2.0),
+            ],
+            _ => [
+                r.range(lo[0], hi[0] + f64::MIN_POSITIVE),
+                r.range(lo[1], hi[1] + f64::MIN_POSITIVE),
+            ],
+        };
+        if q[0].is_finite() && q[1].is_finite() {
+            out.push(q);
+        }
+    }
+    out
+}
+
+#[test]
+fn nearest_and_k_nearest_match_brute_force() {
+    type Gen = fn(usize, u64) -> Vec<P>;
+    let gens: [(&str, Gen); 9] = [
+        ("uniform", gen2::uniform),
+        ("gaussian", gen2::gaussian),
+        ("grid", gen2::grid),
+        ("circle", gen2::circle),
+        ("cocircular", gen2::cocircular),
+        ("duplicates", gen2::duplicates),
+        ("collinear", gen2::collinear),
+        ("all_equal", gen2::all_equal),
+        ("mixed", gen2::mixed),
+    ];
+    let mut r = Rng::new(8);
+    let seeds = if cfg!(debug_assertions) { 2 } else { 10 };
+    for (name, gen) in gens {
+        for n in [1, 2, 3, 7, 40, 300] {
+            for seed in 0..seeds {
+                let sites = gen(n, seed);
+                let index = Sites::new(&sites).expect("valid sites");
+                let qs = queries(&sites, &mut r, 40);
+                let batch = index.nearest_all(&qs).expect("finite queries");
+                let batch_k = index.k_nearest_all(&qs, 5).expect("finite queries");
+                for (i, &q) in qs.iter().enumerate() {
+                    let want = brute(&sites, q, 12);
+                    assert_eq!(index.nearest(q), want[0], "{name} n={n} q={q:?}");
+                    assert_eq!(batch[i], want[0], "{name} batch");
+                    for k in [1, 3, 12] {
+                        let got = index.k_nearest(q, k);
+                        assert_eq!(got, want[..k.min(want.len())], "{name} n={n} k={k} q={q:?}");
+                    }
+                    assert_eq!(batch_k[i], want[..5.min(want.len())], "{name} batch k");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn awkward_scales() {
+    let mut r = Rng::new(3);
+    for (scale, offset) in [(1e-300, 0.0), (1e300, 0.0), (1.0, 1e15)] {
+        let sites = gen2::scaled(&gen2::grid(200, 1), scale, offset);
+        let index = Sites::new(&sites).expect("valid sites");
+        for q in queries(&sites, &mut r, 200) {
+            assert_eq!(
+                index.nearest(q),
+                brute(&sites, q, 1)[0],
+                "scale {scale} offset {offset}"
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    assert!(Sites::new(&[]).is_err());
+    let index = Sites::new(&[[0.0, 0.0], [1.0, 0.0]]).expect("valid");
+    assert!(index.nearest_all(&[[0.0, f64::NAN]]).is_err());
+    // A non-finite single query never panics.
+    let _ = index.nearest([f64::INFINITY, 0.0]);
+    assert_eq!(
+        cmp_dist2([0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0]),
+        Ordering::Equal
+    );
+}
