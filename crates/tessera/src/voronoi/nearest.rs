@@ -192,15 +192,12 @@ impl Sites {
         let mut seen = vec![first];
         let dist =
             |a: u32, b: u32| cmp_dist2(q, self.points[a as usize], q, self.points[b as usize]);
-        loop {
-            let Some((i, _)) =
-                frontier
-                    .iter()
-                    .enumerate()
-                    .reduce(|x, y| if self.nearer(q, *y.1, *x.1) { y } else { x })
-            else {
-                break;
-            };
+        while let Some((i, _)) =
+            frontier
+                .iter()
+                .enumerate()
+                .reduce(|x, y| if self.nearer(q, *y.1, *x.1) { y } else { x })
+        {
             // Past k, go on only through ties with the k-th: the smaller index may come later.
             if out.len() >= k && dist(frontier[i], out[k - 1]) == Ordering::Greater {
                 break;
