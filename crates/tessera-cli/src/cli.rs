@@ -16,6 +16,7 @@ Examples:
   tessera triangulate points.txt -m lawson --from greedy   flips from the greedy triangulation
   tessera stats mesh.off                         validate a mesh exactly and print its quality
   tessera emst points.txt -o tree.svg            the Euclidean minimum spanning tree, drawn
+  tessera polygon lake.geojson -o lake.svg       triangles of a polygon with holes
 
 Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.
 Run `tessera <command> --help` for each command's options and examples.";
@@ -48,6 +49,9 @@ pub enum Command {
     /// The Euclidean minimum spanning tree of 2D points (from the exact Delaunay triangulation).
     #[command(after_help = commands::emst::AFTER_HELP)]
     Emst(commands::emst::Args),
+    /// Triangulate polygons with holes (GeoJSON Polygon/MultiPolygon), exactly checked.
+    #[command(after_help = commands::polygon::AFTER_HELP)]
+    Polygon(commands::polygon::Args),
 }
 
 /// Input, output and verbosity options shared by the commands that read a point file.

@@ -18,6 +18,7 @@ struct Collector<'a> {
     points: Vec<[f64; 3]>,
     all_3d: bool,
     rings: Vec<Vec<u32>>,
+    polygons: Vec<usize>,
 }
 
 impl Collector<'_> {
@@ -81,6 +82,7 @@ impl Collector<'_> {
         let arr = v
             .as_array()
             .ok_or_else(|| self.err(path, "Polygon coordinates must be an array of rings"))?;
+        self.polygons.push(self.rings.len());
         for (k, r) in arr.iter().enumerate() {
             self.ring(r, &format!("{path}[{k}]"))?;
         }
@@ -191,6 +193,7 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
         points: Vec::new(),
         all_3d: true,
         rings: Vec::new(),
+        polygons: Vec::new(),
     };
     match &value {
         Value::Array(arr) => c.bare_array(arr)?,
@@ -212,6 +215,11 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
         coords,
         origin: Origin::Index,
         faces: Vec::new(),
+        polygons: if c.polygons.is_empty() && !c.rings.is_empty() {
+            vec![0] // a bare array of rings: one polygon, as earcut's fixtures
+        } else {
+            c.polygons
+        },
         rings: c.rings,
         notes: Vec::new(),
     })

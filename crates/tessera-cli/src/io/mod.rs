@@ -118,6 +118,9 @@ pub struct PointSet {
     /// Polygon rings (GeoJSON Polygon/MultiPolygon) as indices into the points, closing vertex
     /// dropped.
     pub rings: Vec<Vec<u32>>,
+    /// Where each polygon starts in `rings` (its first ring is the outer boundary, the
+    /// others up to the next start its holes).
+    pub polygons: Vec<usize>,
     /// Notes about the reading worth telling the user (count line mismatch, ...).
     pub notes: Vec<String>,
 }

@@ -181,6 +181,7 @@ pub fn read_obj(reader: impl Read, name: &str) -> Result<PointSet> {
         origin,
         faces,
         rings: Vec::new(),
+        polygons: Vec::new(),
         notes: Vec::new(),
     })
 }
@@ -312,6 +313,7 @@ pub fn read_off(reader: impl Read, name: &str) -> Result<PointSet> {
         origin,
         faces,
         rings: Vec::new(),
+        polygons: Vec::new(),
         notes: Vec::new(),
     })
 }

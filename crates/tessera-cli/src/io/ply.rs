@@ -511,6 +511,7 @@ fn read_body(
         origin,
         faces,
         rings: Vec::new(),
+        polygons: Vec::new(),
         notes,
     })
 }

@@ -216,6 +216,7 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
         origin,
         faces: Vec::new(),
         rings: Vec::new(),
+        polygons: Vec::new(),
         notes,
     })
 }

@@ -8,5 +8,6 @@ mod formats;
 mod harness;
 mod hull;
 mod hull3d;
+mod polygon;
 mod stats;
 mod triangulate;

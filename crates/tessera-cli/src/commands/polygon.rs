@@ -1,0 +1,189 @@
+//! `tessera polygon`: triangulate the polygons (with holes) of a GeoJSON file.
+
+use super::note;
+use crate::cli::{IoArgs, OutputFormat};
+use crate::config::{self, InputSpec, OutputSpec};
+use crate::error::{CliError, Result};
+use crate::io::{json, mesh};
+use crate::render::svg;
+use serde_json::json;
+
+/// The `--help` epilogue.
+pub const AFTER_HELP: &str = "\
+Examples:
+  tessera polygon lake.geojson                 json: {\"type\": \"polygon\", \"triangles\": [[0, 5, 2], ...], ...}
+  tessera polygon lake.geojson -o lake.svg     a picture of the triangles
+  tessera polygon shape.json -o shape.geojson  the triangles as GeoJSON polygons
+
+Input: GeoJSON Polygon or MultiPolygon features (the first ring of each polygon is its outer
+boundary, the others its holes; either orientation), or a bare JSON array of rings (earcut's
+fixture format). Rings may touch at vertices; crossing or overlapping edges are an error that
+names them. Repeated vertices and zero-width spikes are skipped.
+
+Output: triangles are indices (from 0) into the file's positions in reading order,
+counter-clockwise; a polygon with n vertices and k holes gets n + 2k - 2 of them.
+
+Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.";
+
+/// `tessera polygon` arguments.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    io: IoArgs,
+}
+
+/// A validated `tessera polygon` configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Config {
+    /// Where the polygons come from.
+    pub input: InputSpec,
+    /// Where the triangles go.
+    pub output: OutputSpec,
+    /// No notes.
+    pub quiet: bool,
+    /// The command line, for the picture caption.
+    pub command_line: String,
+}
+
+impl Config {
+    /// Resolves input and output.
+    ///
+    /// # Errors
+    /// Usage errors of the shared input/output options.
+    pub fn resolve(args: Args) -> Result<Config> {
+        let (input, output) = config::resolve_io(&args.io)?;
+        Ok(Config {
+            input,
+            output,
+            quiet: args.io.quiet,
+            command_line: config::command_line(),
+        })
+    }
+}
+
+/// Runs `tessera polygon`.
+///
+/// # Errors
+/// No polygon in the input, a polygon that is not simple (the library's message), write errors.
+pub fn run(config: Config) -> Result<()> {
+    let mut set = config::read_input(&config.input, config.quiet)?;
+    for n in &set.notes {
+        note(config.quiet, n);
+    }
+    if set.rings.is_empty() {
+        return Err(CliError::input(
+            set.name.clone(),
+            "no polygon in the input (it has no Polygon or MultiPolygon rings)",
+            "give a GeoJSON file with Polygon features, or an array of rings",
+        ));
+    }
+    let points = set.take_coords().into_2d();
+    let mut starts = set.polygons.clone();
+    starts.push(set.rings.len());
+    let mut triangles: Vec<[u32; 3]> = Vec::new();
+    for (p, w) in starts.windows(2).enumerate() {
+        let rings = &set.rings[w[0]..w[1]];
+        let coords: Vec<Vec<[f64; 2]>> = rings
+            .iter()
+            .map(|r| r.iter().map(|&i| points[i as usize]).collect())
+            .collect();
+        // The library numbers the rings' vertices in order: map them back to the file's.
+        let ids: Vec<u32> = rings.iter().flatten().copied().collect();
+        let tris = tessera::polygon::triangulate(&coords).map_err(|e| {
+            CliError::input(
+                set.name.clone(),
+                format!("polygon {p}: {e}"),
+                "fix the polygon (a ring must not cross itself or another ring)",
+            )
+        })?;
+        triangles.extend(tris.iter().map(|t| t.map(|i| ids[i as usize])));
+    }
+    let out = &config.output;
+    match out.format {
+        OutputFormat::Json => out.write(|w| {
+            let mut o = json::Object::begin(w)?;
+            o.field("type", "polygon")?;
+            o.field("points", &points.len())?;
+            o.field("polygons", &set.polygons.len())?;
+            o.field("rings", &set.rings.len())?;
+            o.field("triangles", &triangles)?;
+            o.end()
+        }),
+        OutputFormat::Geojson => out.write(|w| {
+            let features: Vec<_> = triangles
+                .iter()
+                .enumerate()
+                .map(|(k, t)| {
+                    let [a, b, c] = t.map(|i| points[i as usize]);
+                    json!({
+                        "type": "Feature",
+                        "properties": {"triangle": k, "vertices": t},
+                        "geometry": {"type": "Polygon", "coordinates": [[a, b, c, a]]},
+                    })
+                })
+                .collect();
+            serde_json::to_writer(
+                &mut *w,
+                &json!({"type": "FeatureCollection", "features": features}),
+            )?;
+            w.write_all(b"\n")
+        }),
+        OutputFormat::Svg => {
+            let outer: &[u32] = if set.polygons.len() == 1 {
+                &set.rings[0]
+            } else {
+                &[]
+            };
+            let picture = svg::render_triangulation(&svg::TriangleScene {
+                points: &points,
+                triangles: &triangles,
+                hull: outer,
+                min_angles: None,
+                caption: vec![
+                    config.command_line.clone(),
+                    format!(
+                        "{} polygon{}, {} rings",
+                        set.polygons.len(),
+                        if set.polygons.len() == 1 { "" } else { "s" },
+                        set.rings.len()
+                    ),
+                ],
+            });
+            out.write(|w| w.write_all(picture.as_bytes()))
+        }
+        OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
+            // Only the vertices the triangles use, renumbered; their file indices go along.
+            let mut id_of = vec![u32::MAX; points.len()];
+            let mut ids = Vec::new();
+            let faces: Vec<[u32; 3]> = triangles
+                .iter()
+                .map(|t| {
+                    t.map(|i| {
+                        if id_of[i as usize] == u32::MAX {
+                            id_of[i as usize] = ids.len() as u32;
+                            ids.push(i);
+                        }
+                        id_of[i as usize]
+                    })
+                })
+                .collect();
+            let vertices: Vec<[f64; 3]> = ids
+                .iter()
+                .map(|&i| [points[i as usize][0], points[i as usize][1], 0.0])
+                .collect();
+            let m = mesh::Mesh {
+                vertices: &vertices,
+                ids: &ids,
+                faces: &faces,
+                comment:
+                    "tessera polygon triangulation: triangles counter-clockwise seen from +z, z = 0",
+            };
+            let format = match out.format {
+                OutputFormat::Obj => mesh::MeshFormat::Obj,
+                OutputFormat::Ply => mesh::MeshFormat::Ply,
+                _ => mesh::MeshFormat::Off,
+            };
+            out.write(|w| mesh::write(w, format, &m))
+        }
+    }
+}
