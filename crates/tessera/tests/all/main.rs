@@ -2,6 +2,7 @@
 
 mod constructions;
 mod delaunay;
+mod fuzz_replay;
 mod hull;
 mod hull3d;
 mod input;
