@@ -111,14 +111,23 @@ fn pow2(e: i32) -> f64 {
     }
 }
 
+/// The next `f64` above `x` (`f64::next_up`, which needs a newer Rust than the MSRV).
+fn step_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        x
+    } else if x == 0.0 {
+        f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        f64::from_bits(x.to_bits() - 1)
+    }
+}
+
 /// Moves `x` by `steps` units in the last place (towards +∞ when positive).
 fn nudge(mut x: f64, steps: i32) -> f64 {
     for _ in 0..steps.unsigned_abs() {
-        x = if steps > 0 {
-            x.next_up()
-        } else {
-            x.next_down()
-        };
+        x = if steps > 0 { step_up(x) } else { -step_up(-x) };
     }
     x
 }
@@ -714,6 +723,9 @@ pub fn check_delaunay(data: &[u8]) {
     }
 }
 
+/// A method with the hull and duplicates it returned.
+type Reference = (Method, Vec<u32>, Vec<[u32; 2]>);
+
 const METHODS: [Method; 6] = [
     Method::Scan,
     Method::Split,
@@ -737,7 +749,8 @@ const METHODS: [Method; 6] = [
 pub fn check_triangulate(data: &[u8]) {
     let pts = points2(data, 64);
     let lit = || points_literal(&pts);
-    let mut reference: Option<(Method, Vec<u32>, Vec<[u32; 2]>)> = None;
+    // The first method's hull and duplicates, which every other method must repeat.
+    let mut reference: Option<Reference> = None;
     for method in METHODS {
         if method == Method::Greedy && pts.len() > 48 {
             continue;
@@ -784,13 +797,21 @@ pub fn check_triangulate(data: &[u8]) {
     }
 }
 
+/// A check function: decodes the bytes and panics on a broken contract.
+///
+/// ```
+/// let c: tessera::testing::fuzz::Check = tessera::testing::fuzz::check_hull;
+/// c(b"\x00\x00\x00\x05");
+/// ```
+pub type Check = fn(&[u8]);
+
 /// Every check, by the name of its fuzz target (the directory under `fuzz/corpus/`).
 ///
 /// ```
 /// let names: Vec<&str> = tessera::testing::fuzz::CHECKS.iter().map(|c| c.0).collect();
 /// assert!(names.contains(&"delaunay"));
 /// ```
-pub const CHECKS: [(&str, fn(&[u8])); 5] = [
+pub const CHECKS: [(&str, Check); 5] = [
     ("predicates", check_predicates),
     ("hull", check_hull),
     ("hull3d", check_hull3d),
