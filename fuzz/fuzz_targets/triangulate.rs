@@ -7,5 +7,9 @@ mod shared;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    shared::run(data, shared::Dim::Two, tessera::testing::fuzz::check_triangulate);
+    shared::run(
+        data,
+        shared::Dim::Two,
+        tessera::testing::fuzz::check_triangulate,
+    );
 });

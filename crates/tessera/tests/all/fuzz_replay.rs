@@ -45,21 +45,49 @@ fn corpus_files() {
     }
 }
 
-#[test]
-fn seeded_random_bytes() {
+/// `per_check` seeded random byte strings through every check: mostly short inputs (the
+/// oracles run), every eighth long (the point caps apply).
+fn random_bytes(seed: u64, per_check: usize) {
     for (k, (name, check)) in CHECKS.into_iter().enumerate() {
-        let mut rng = Rng::new(0x7e55_e7a0 + k as u64);
-        for i in 0..600 {
-            // Mostly short inputs (the oracles run), some long ones (the caps apply).
+        let mut rng = Rng::new(seed + k as u64);
+        for i in 0..per_check {
             let len = if i % 8 == 0 {
                 rng.below(1024)
             } else {
                 rng.below(96)
             } as usize;
             let data: Vec<u8> = (0..len).map(|_| rng.next_u64() as u8).collect();
-            run(name, &format!("random input {i}"), check, &data);
+            run(
+                name,
+                &format!("random input {i} of seed {seed}"),
+                check,
+                &data,
+            );
         }
     }
+}
+
+#[test]
+fn seeded_random_bytes() {
+    random_bytes(0x7e55_e7a0, 600);
+}
+
+/// The same with many more inputs and a fresh seed, a poor man's fuzzer where cargo-fuzz is
+/// unavailable: `TESSERA_FUZZ_SEED=7 TESSERA_FUZZ_ITERS=20000 cargo test --release -p tessera
+/// --test all fuzz_replay::long -- --ignored`.
+#[test]
+#[ignore = "minutes; run on demand"]
+fn long_random_bytes() {
+    let var = |name: &str, default: u64| {
+        std::env::var(name)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(default)
+    };
+    random_bytes(
+        var("TESSERA_FUZZ_SEED", 1),
+        var("TESSERA_FUZZ_ITERS", 20_000) as usize,
+    );
 }
 
 /// Bad input reaches every check's error contract: NaN and infinite coordinates (tag 13 with
