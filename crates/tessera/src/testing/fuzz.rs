@@ -17,7 +17,7 @@
 //! * such an integer moved by up to 3 ulps: points a hair off lines and circles;
 //! * a copy of an earlier coordinate: shared rows and columns, more duplicates;
 //! * a special value (0, −0, the smallest subnormal, the largest finite, …, and rarely NaN or
-//!   an infinity: bad input that must come back as an [`Error`](crate::Error));
+//!   an infinity: bad input that must come back as an [`crate::Error`]);
 //! * eight bytes as raw `f64` bits.
 //!
 //! Missing bytes read as zero, so every byte string decodes, and the number of points is
@@ -35,7 +35,7 @@ use std::cmp::Ordering;
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
-use crate::delaunay::{self, Path};
+use crate::delaunay;
 use crate::hull::{self, measures, Algorithm, HullOptions};
 use crate::hull3d::{self, Hull3};
 use crate::predicates::{self, exact};
@@ -69,8 +69,8 @@ const SPECIALS: [f64; 14] = [
     -5e-324,
     f64::MAX,
     f64::MIN,
-    f64::EPSILON,
-    1.0 + f64::EPSILON,
+    2.220446049250313e-16, // the machine epsilon
+    1.0000000000000002, // the successor of 1
     1e-300,
     1e300,
     0.1,
@@ -639,9 +639,9 @@ fn permutation(data: &[u8], n: usize) -> Vec<usize> {
 /// Delaunay: [`delaunay::triangulate`] passes [`validate::validate_delaunay`] and the
 /// counting identities, contains every triangle of the brute-force oracle (those with no
 /// point inside or on their circle) for up to 16 points, gives the same triangles and hull
-/// (as coordinates) after a shuffle of the input, and
-/// [`delaunay::triangulate_parallel_from`]`(points, 8)` gives the same triangles, hull and
-/// duplicates, never by [`Path::Inconsistent`]. Bad input is the right error from both.
+/// (as coordinates) after a shuffle of the input, and (with the `parallel` feature)
+/// `delaunay::triangulate_parallel_from(points, 8)` gives the same triangles, hull and
+/// duplicates, never by `Path::Inconsistent`. Bad input is the right error from both.
 ///
 /// # Panics
 /// On the first violation, with the points as a paste-ready literal.
@@ -653,9 +653,13 @@ pub fn check_delaunay(data: &[u8]) {
     let pts = points2(data, 96);
     let lit = || points_literal(&pts);
     let r = delaunay::triangulate(&pts);
-    let rp = delaunay::triangulate_parallel_from(&pts, 8);
-    let bad = expect_input_error("triangulate", &pts, &r);
-    if expect_input_error("triangulate_parallel_from", &pts, &rp) || bad {
+    if expect_input_error("triangulate", &pts, &r) {
+        #[cfg(feature = "parallel")]
+        expect_input_error(
+            "triangulate_parallel_from",
+            &pts,
+            &delaunay::triangulate_parallel_from(&pts, 8),
+        );
         return;
     }
     let t = r.unwrap_or_else(|e| panic!("triangulate: {e:?} on {}", lit()));
@@ -703,8 +707,22 @@ pub fn check_delaunay(data: &[u8]) {
         points_literal(&shuffled)
     );
 
-    let (p, path) = rp.unwrap_or_else(|e| panic!("triangulate_parallel_from: {e:?} on {}", lit()));
-    assert_ne!(path, Path::Inconsistent, "parallel path on {}", lit());
+    #[cfg(feature = "parallel")]
+    check_parallel(&pts, &t, &tris);
+}
+
+/// The parallel build splits from 8 points on, so small fuzz inputs reach its seam.
+#[cfg(feature = "parallel")]
+fn check_parallel(pts: &[Point2], t: &Triangulation, tris: &[[u32; 3]]) {
+    let lit = || points_literal(pts);
+    let (p, path) = delaunay::triangulate_parallel_from(pts, 8)
+        .unwrap_or_else(|e| panic!("triangulate_parallel_from: {e:?} on {}", lit()));
+    assert_ne!(
+        path,
+        delaunay::Path::Inconsistent,
+        "parallel path on {}",
+        lit()
+    );
     assert_eq!(
         canonical(p.triangles().iter().copied()),
         tris,
@@ -718,7 +736,7 @@ pub fn check_delaunay(data: &[u8]) {
         "parallel ({path:?}) duplicates on {}",
         lit()
     );
-    if let Err(v) = validate::validate(&pts, &p) {
+    if let Err(v) = validate::validate(pts, &p) {
         panic!("parallel ({path:?}): {v} on {}", lit());
     }
 }
