@@ -70,7 +70,7 @@ const SPECIALS: [f64; 14] = [
     f64::MAX,
     f64::MIN,
     2.220446049250313e-16, // the machine epsilon
-    1.0000000000000002, // the successor of 1
+    1.0000000000000002,    // the successor of 1
     1e-300,
     1e300,
     0.1,
