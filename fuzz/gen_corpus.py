@@ -48,6 +48,11 @@ def pts(points, scale="1", offset="0", enc=small):
     return out
 
 
+def family(n, seed, scale=0, extra=b""):
+    """A generated family (testing::gen2::mixed or a gen3 family) of n + 8 points, then extras."""
+    return bytes([0x80 | scale, 0, n - 8, seed]) + extra
+
+
 def grid(w, h):
     return [(x, y) for y in range(h) for x in range(w)]
 
@@ -97,6 +102,11 @@ def seeds2():
     s["copied_coordinates"] = bytes([0, 0]) + raw(0.1) + raw(0.7) + bytes([0xC0, 1, 0xC0, 0]) \
         + bytes([0xC0, 0, 0xC0, 0]) + bytes([0xC0, 1, 0xC0, 1]) + raw(0.3) + bytes([0xC0, 0])
     s["wide_ints"] = pts([(-64, -64), (63, -64), (63, 63), (-64, 63), (0, 0), (-60, 61), (17, -33)])
+    for seed in (0, 1, 2, 3, 5, 6):
+        s["family_%d" % seed] = family(100, seed)
+    # Points copied from the family's coordinates (tag 0xc0) and nudged ones next to them.
+    s["family_plus_copies"] = family(60, 4, extra=bytes([0xC0, 0, 0xC0, 1, 0xC0, 2, 0xC0, 5])
+                                     + nudged(0, 1) + nudged(0, -1))
     return s
 
 
@@ -127,6 +137,8 @@ def seeds3():
                           (raw(0.3), raw(0.3), raw(0.3))])
     s["nan"] = pts([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, special(252))])
     s["infinity"] = pts([(special(254), small(0), small(0)), (1, 0, 0), (0, 1, 0), (0, 0, 1)])
+    for seed in range(7):
+        s["family_%d" % seed] = family(60, seed)
     return s
 
 

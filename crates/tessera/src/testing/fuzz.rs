@@ -9,8 +9,11 @@
 //! ## How bytes become points
 //!
 //! The first byte picks a power-of-two scale (from 2⁻¹⁰⁷⁴, where the integers below are
-//! subnormal, up to 2⁹⁶⁰) and the second an offset (0 up to 2⁵⁰ units), both applied without
-//! rounding. Then each coordinate starts with a tag byte choosing its form:
+//! subnormal, up to 2⁹⁶⁰; its low three bits) and the second an offset (0 up to 2⁵⁰ units),
+//! both applied without rounding. When the first byte is 128 or more, two more bytes choose a
+//! seeded family from [`gen2::mixed`] (uniform, grid, collinear, cocircular, duplicates, on
+//! hull edges, scaled to 1e±300 or offset; in 3D one of the [`gen3`] families) of 8 to 135
+//! points, which come first. Then each coordinate starts with a tag byte choosing its form:
 //!
 //! * a small integer in −4..=4 or −64..=63 (most tags): grids, duplicates, collinear and
 //!   cocircular sets are common and stay exact under the scale and offset;
@@ -40,7 +43,7 @@ use crate::hull::{self, measures, Algorithm, HullOptions};
 use crate::hull3d::{self, Hull3};
 use crate::predicates::{self, exact};
 use crate::testing::rng::Rng;
-use crate::testing::{oracle2, oracle3, oracle_tri};
+use crate::testing::{gen2, gen3, oracle2, oracle3, oracle_tri};
 use crate::triangulate::{self, Method};
 use crate::triangulation::Triangulation;
 use crate::validate;
@@ -137,20 +140,38 @@ struct Decoder<'a> {
     bytes: Bytes<'a>,
     scale: f64,
     offset: f64,
+    /// Whether a generated family comes before the decoded points.
+    family: bool,
     seen: Vec<f64>,
 }
 
 impl<'a> Decoder<'a> {
     fn new(data: &'a [u8]) -> Self {
         let mut bytes = Bytes { data, pos: 0 };
-        let scale = pow2(SCALES[usize::from(bytes.u8() % 8)]);
+        let first = bytes.u8();
+        let scale = pow2(SCALES[usize::from(first % 8)]);
         let offset = OFFSETS[usize::from(bytes.u8() % 8)];
         Decoder {
             bytes,
             scale,
             offset,
+            family: first >= 128,
             seen: Vec::new(),
         }
+    }
+
+    /// The family's size (at most `max`) and seed, when there is one.
+    fn family(&mut self, max: usize) -> Option<(usize, u64)> {
+        if !self.family {
+            return None;
+        }
+        let n = (usize::from(self.bytes.u8() % 128) + 8).min(max);
+        Some((n, u64::from(self.bytes.u8())))
+    }
+
+    /// Lets later copies (tag 12) reuse the family's coordinates: points on its lines.
+    fn remember<const D: usize>(&mut self, points: &[[f64; D]]) {
+        self.seen.extend(points.iter().flatten());
     }
 
     fn int(&self, v: f64) -> f64 {
@@ -198,7 +219,11 @@ impl<'a> Decoder<'a> {
 /// ```
 pub fn points2(data: &[u8], max: usize) -> Vec<Point2> {
     let mut d = Decoder::new(data);
-    let mut out = Vec::new();
+    let mut out = match d.family(max) {
+        Some((n, seed)) => gen2::mixed(n, seed),
+        None => Vec::new(),
+    };
+    d.remember(&out);
     while !d.bytes.done() && out.len() < max {
         out.push([d.coord(), d.coord()]);
     }
@@ -214,7 +239,20 @@ pub fn points2(data: &[u8], max: usize) -> Vec<Point2> {
 /// ```
 pub fn points3(data: &[u8], max: usize) -> Vec<Point3> {
     let mut d = Decoder::new(data);
-    let mut out = Vec::new();
+    let mut out = match d.family(max) {
+        Some((n, seed)) => match seed % 7 {
+            0 => gen3::cube(n, seed),
+            1 => gen3::sphere(n, seed),
+            2 => gen3::small_grid(n, 3, seed),
+            3 => gen3::many_on_face(n.saturating_sub(8), seed),
+            4 => gen3::duplicates(n, seed),
+            5 => gen3::coplanar(n, seed),
+            _ => gen3::snapped_sphere(n, 8, seed),
+        },
+        None => Vec::new(),
+    };
+    out.truncate(max);
+    d.remember(&out);
     while !d.bytes.done() && out.len() < max {
         out.push([d.coord(), d.coord(), d.coord()]);
     }
@@ -389,7 +427,7 @@ const HULL_ALGORITHMS: [Algorithm; 9] = [
 /// tessera::testing::fuzz::check_hull(b"\x00\x00 a small grid of points");
 /// ```
 pub fn check_hull(data: &[u8]) {
-    let pts = points2(data, 64);
+    let pts = points2(data, 300);
     let lit = || points_literal(&pts);
     for keep_collinear in [false, true] {
         let mut first: Option<Vec<u32>> = None;
@@ -509,7 +547,7 @@ fn sorted_facets(h: &Hull3, pts: &[Point3]) -> Vec<Vec<u32>> {
 /// tessera::testing::fuzz::check_hull3d(b"\x00\x00 corners of a small cube, and more");
 /// ```
 pub fn check_hull3d(data: &[u8]) {
-    let pts = points3(data, 40);
+    let pts = points3(data, 120);
     let lit = || points_literal(&pts);
     let oracle = (pts.len() <= 14 && first_non_finite(&pts).is_none())
         .then(|| oracle3::brute_force_hull3(&pts));
@@ -650,7 +688,7 @@ fn permutation(data: &[u8], n: usize) -> Vec<usize> {
 /// tessera::testing::fuzz::check_delaunay(b"\x00\x00 cocircular points on a lattice");
 /// ```
 pub fn check_delaunay(data: &[u8]) {
-    let pts = points2(data, 96);
+    let pts = points2(data, 300);
     let lit = || points_literal(&pts);
     let r = delaunay::triangulate(&pts);
     if expect_input_error("triangulate", &pts, &r) {
@@ -765,7 +803,7 @@ const METHODS: [Method; 6] = [
 /// tessera::testing::fuzz::check_triangulate(b"\x00\x00 points on a few lines");
 /// ```
 pub fn check_triangulate(data: &[u8]) {
-    let pts = points2(data, 64);
+    let pts = points2(data, 200);
     let lit = || points_literal(&pts);
     // The first method's hull and duplicates, which every other method must repeat.
     let mut reference: Option<Reference> = None;

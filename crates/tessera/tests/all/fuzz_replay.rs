@@ -69,7 +69,7 @@ fn random_bytes(seed: u64, per_check: usize) {
 
 #[test]
 fn seeded_random_bytes() {
-    random_bytes(0x7e55_e7a0, 600);
+    random_bytes(0x7e55_e7a0, 500);
 }
 
 /// The same with many more inputs and a fresh seed, a poor man's fuzzer where cargo-fuzz is
@@ -125,6 +125,8 @@ fn corpus_seeds_decode_as_generated() {
     assert_eq!(cube[7], [1.0, 1.0, 1.0]);
     let huge = points3(&read("hull3d", "seed_huge_scale"), 64);
     assert_eq!(huge[7], [2f64.powi(960); 3]);
+    let family = points2(&read("delaunay", "seed_family_3"), 300);
+    assert_eq!(family, tessera::testing::gen2::mixed(100, 3));
     let nan = points2(&read("triangulate", "seed_nan"), 64);
     assert!(nan[2][0].is_nan() && nan[2][1] == 1.0, "{nan:?}");
 }
