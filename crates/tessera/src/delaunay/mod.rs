@@ -100,100 +100,210 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 /// `subset` non-empty and strictly increasing, so that among duplicates the kept copy is the
 /// smallest index of the whole set.
 pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> Triangulation {
-    let global = |i: usize| subset.map_or(i as u32, |s| s[i]);
-    let len = subset.map_or(points.len(), <[u32]>::len);
-    let duplicates = match subset {
-        None => crate::input::duplicates(points),
-        Some(s) => {
-            let gathered: Vec<Point2> = s.iter().map(|&i| points[i as usize]).collect();
-            let local = crate::input::duplicates(&gathered);
-            local
-                .into_iter()
-                .map(|[d, k]| [s[d as usize], s[k as usize]])
-                .collect()
-        }
-    };
-    let mut dropped = vec![false; points.len()];
-    for &[d, _] in &duplicates {
-        dropped[d as usize] = true;
-    }
-    let order = hilbert_order(points, (0..len).map(global), &dropped);
+    let mut order = hilbert_order(points, subset);
     let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
-    drop(dropped);
 
-    // The first triangle: the first two points and the first point off their line.
-    let third =
-        (2..pts.len()).find(|&k| orient2d(pts[0], pts[1], pts[k]) != Orientation::Collinear);
-    let Some(third) = third else {
-        let mut hull = order;
-        hull.sort_unstable_by(|&a, &b| {
-            let (p, q) = (points[a as usize], points[b as usize]);
-            cmp_yx(p, q)
-        });
-        return Triangulation::from_parts(points.len(), Vec::new(), Vec::new(), hull, duplicates);
+    // The first triangle: the first point, the first point different from it and the first
+    // point off their line. Copies of the first point are found by the walk like any other.
+    let same = |p: Point2, q: Point2| p[0] == q[0] && p[1] == q[1];
+    let second = (1..pts.len()).find(|&k| !same(pts[0], pts[k]));
+    let third = second.and_then(|j| {
+        (j + 1..pts.len()).find(|&k| orient2d(pts[0], pts[j], pts[k]) != Orientation::Collinear)
+    });
+    let (Some(second), Some(third)) = (second, third) else {
+        drop(pts);
+        return collinear(points, subset);
     };
-    let mut b = Builder::new(&pts, third as u32);
-    // Points skipped while looking for the first triangle are collinear with the first two.
-    for v in (2..third).chain(third + 1..pts.len()) {
+    let mut b = Builder::new(&pts, second as u32, third as u32);
+    // Points skipped while looking for the first triangle are copies of the first point or
+    // collinear with the first two.
+    for v in (1..second)
+        .chain(second + 1..third)
+        .chain(third + 1..pts.len())
+    {
         b.insert(v as u32);
     }
-    b.finish(points, &order, duplicates)
+    let hull = b.hull();
+    let Builder {
+        tri, twin, dups, ..
+    } = b;
+    drop(pts);
+    let duplicates = resolve_duplicates(dups, &mut order);
+    let hull = hull.into_iter().map(|v| order[v as usize]).collect();
+    let (tri, twin) = strip_ghosts(tri, twin, &order);
+    Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
 }
 
-/// Insertion order of the non-dropped points: a biased randomized insertion order (BRIO:
-/// rounds growing geometrically by a factor 8, the last one seven eighths of the points, as
-/// CGAL's multiscale sort, drawn by a hash of the index) with each round sorted along a Hilbert curve over the bounding box. The rounds
-/// keep the expected number of flips per insertion constant, the curve keeps the walks short
-/// and the memory accesses local. The order affects speed only, never the result.
-fn hilbert_order(
-    points: &[Point2],
-    ids: impl Iterator<Item = u32> + Clone,
-    dropped: &[bool],
-) -> Vec<u32> {
-    let live = ids.filter(|&i| !dropped[i as usize]);
+/// The all-collinear (or all-equal) case: no triangles, the distinct points along the line
+/// from the lowest. Rare, so it takes the simple route of the hash-table duplicate search.
+fn collinear(points: &[Point2], subset: Option<&[u32]>) -> Triangulation {
+    let ids: Vec<u32> = subset.map_or_else(|| (0..points.len() as u32).collect(), <[u32]>::to_vec);
+    let gathered: Vec<Point2> = ids.iter().map(|&i| points[i as usize]).collect();
+    let duplicates: Vec<[u32; 2]> = crate::input::duplicates(&gathered)
+        .into_iter()
+        .map(|[d, k]| [ids[d as usize], ids[k as usize]])
+        .collect();
+    let mut dropped = duplicates.iter().map(|d| d[0]).peekable();
+    let mut hull: Vec<u32> = ids
+        .iter()
+        .copied()
+        .filter(|&i| {
+            let skip = dropped.peek() == Some(&i);
+            if skip {
+                dropped.next();
+            }
+            !skip
+        })
+        .collect();
+    hull.sort_unstable_by(|&a, &b| cmp_yx(points[a as usize], points[b as usize]));
+    Triangulation::from_parts(points.len(), Vec::new(), Vec::new(), hull, duplicates)
+}
+
+/// Turns the copies the walk met, `[copy, vertex]` in insertion ids, into the documented
+/// `[dropped, kept]` pairs of input indices sorted by `dropped`, where `kept` is the smallest
+/// index of its group: when a later index was inserted first, the vertex is renamed in
+/// `order` (insertion id → input index) so that the triangles use the smallest index too.
+fn resolve_duplicates(mut dups: Vec<[u32; 2]>, order: &mut [u32]) -> Vec<[u32; 2]> {
+    for d in dups.iter_mut() {
+        d[0] = order[d[0] as usize];
+    }
+    dups.sort_unstable_by_key(|&[copy, vertex]| (vertex, copy));
+    let mut out = Vec::with_capacity(dups.len());
+    for group in dups.chunk_by(|a, b| a[1] == b[1]) {
+        let w = group[0][1] as usize;
+        // Sorted by copy: the first is the group's smallest index besides the vertex's own.
+        let kept = order[w].min(group[0][0]);
+        if kept != order[w] {
+            out.push([order[w], kept]);
+            order[w] = kept;
+        }
+        out.extend(group.iter().filter(|p| p[0] != kept).map(|p| [p[0], kept]));
+    }
+    out.sort_unstable();
+    out
+}
+
+/// Removes the ghost triangles in place, renumbering the twins and mapping the vertices from
+/// insertion ids to input indices. The new number of triangle `t` is `t` minus the ghosts
+/// before it, read from a bitmap with per-word prefix counts (3/8 of a byte per triangle)
+/// instead of an n-sized map.
+fn strip_ghosts(
+    mut tri: Vec<[u32; 3]>,
+    mut twin: Vec<u32>,
+    order: &[u32],
+) -> (Vec<[u32; 3]>, Vec<u32>) {
+    let words = tri.len().div_ceil(64);
+    let mut ghost = Vec::with_capacity(words);
+    let mut before = Vec::with_capacity(words);
+    let mut ghosts = 0u32;
+    for chunk in tri.chunks(64) {
+        let mut bits = 0u64;
+        for (i, t) in chunk.iter().enumerate() {
+            bits |= u64::from(t.contains(&INF)) << i;
+        }
+        ghost.push(bits);
+        before.push(ghosts);
+        ghosts += bits.count_ones();
+    }
+    let is_ghost = |t: usize| ghost[t / 64] >> (t % 64) & 1 == 1;
+    let new_id = |t: usize| {
+        let below = ghost[t / 64] & ((1u64 << (t % 64)) - 1);
+        t as u32 - before[t / 64] - below.count_ones()
+    };
+    let mut count = 0usize;
+    for t in 0..tri.len() {
+        if is_ghost(t) {
+            continue;
+        }
+        // count ≤ t: compaction in place never overwrites an unread triangle.
+        tri[count] = tri[t].map(|i| order[i as usize]);
+        for k in 0..3 {
+            let f = twin[3 * t + k];
+            let u = (f / 3) as usize;
+            twin[3 * count + k] = if is_ghost(u) {
+                NONE
+            } else {
+                3 * new_id(u) + f % 3
+            };
+        }
+        count += 1;
+    }
+    tri.truncate(count);
+    twin.truncate(3 * count);
+    // Inputs with most points on the hull (a circle) leave half the arrays unused.
+    if tri.capacity() - count > count / 8 {
+        tri.shrink_to_fit();
+        twin.shrink_to_fit();
+    }
+    (tri, twin)
+}
+
+/// Insertion order of `points[subset[..]]` (all points when `subset` is `None`), as input
+/// indices: a biased randomized insertion order (BRIO: rounds growing geometrically by a
+/// factor 8, the last one seven eighths of the points, as CGAL's multiscale sort, drawn by a
+/// hash of the index) with each round sorted along a Hilbert curve over the bounding box,
+/// on a grid of about as many cells as points. The rounds keep the expected number of flips
+/// per insertion constant, the curve keeps the walks short and the memory accesses local.
+/// The order affects speed only, never the result.
+fn hilbert_order(points: &[Point2], subset: Option<&[u32]>) -> Vec<u32> {
+    let len = subset.map_or(points.len(), <[u32]>::len);
+    let id = |i: usize| subset.map_or(i as u32, |s| s[i]);
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for i in live.clone() {
-        let p = points[i as usize];
+    for i in 0..len {
+        let p = points[id(i) as usize];
         for k in 0..2 {
             lo[k] = lo[k].min(p[k]);
             hi[k] = hi[k].max(p[k]);
         }
     }
+    // ⌈log₂ len⌉, then grid bits per axis and round bits so that the key fits 32 bits.
+    let log2 = usize::BITS - len.saturating_sub(1).leading_zeros();
+    let rounds = log2 / 3 + 1;
+    let round_bits = u32::BITS - (rounds - 1).leading_zeros();
+    let grid_bits = log2.div_ceil(2).clamp(1, (32 - round_bits) / 2);
     // Halved so that spans near f64::MAX do not overflow; the order only affects speed.
     let span = [0, 1].map(|k| hi[k] * 0.5 - lo[k] * 0.5);
-    const SIDE: f64 = 8191.0;
-    const ROUNDS: u32 = 24;
+    let side = f64::from((1u32 << grid_bits) - 1);
     let quant = |c: f64, k: usize| -> u32 {
         if span[k] > 0.0 {
-            let s = (c * 0.5 - lo[k] * 0.5) / span[k] * SIDE;
-            s.clamp(0.0, SIDE) as u32
+            let s = (c * 0.5 - lo[k] * 0.5) / span[k] * side;
+            s.clamp(0.0, side) as u32
         } else {
             0
         }
     };
-    let mut keyed: Vec<u64> = live
+    let mut keyed: Vec<u64> = (0..len)
         .map(|i| {
+            let i = id(i);
             let p = points[i as usize];
-            let round = ROUNDS - 1 - (mix(u64::from(i)).trailing_zeros() / 3).min(ROUNDS - 1);
-            let h = hilbert(quant(p[0], 0), quant(p[1], 1));
-            (u64::from(round << 26 | h) << 32) | u64::from(i)
+            let round = rounds - 1 - (mix(u64::from(i)).trailing_zeros() / 3).min(rounds - 1);
+            let h = hilbert(grid_bits, quant(p[0], 0), quant(p[1], 1));
+            (u64::from(round << (2 * grid_bits) | h) << 32) | u64::from(i)
         })
         .collect();
-    radix_sort_high(&mut keyed);
+    radix_sort_high(&mut keyed, round_bits + 2 * grid_bits);
     keyed.into_iter().map(|k| k as u32).collect()
 }
 
-/// Stable LSD radix sort on the high 32 bits (4 passes of 8 bits); equal keys keep their
-/// order, so ties stay in index order. Several times faster than a comparison sort here.
-fn radix_sort_high(keys: &mut Vec<u64>) {
-    let mut buf = vec![0u64; keys.len()];
-    for pass in 0..4 {
-        let shift = 32 + 8 * pass;
-        let mut count = [0usize; 256];
-        for &k in keys.iter() {
-            count[((k >> shift) & 0xff) as usize] += 1;
+/// Stable LSD radix sort on the `bits` bits above bit 32, in as few passes of at most 12 bits
+/// as possible (the counters stay in L1), all histograms from one read; equal keys keep their
+/// order, so ties stay in index order.
+fn radix_sort_high(keys: &mut Vec<u64>, bits: u32) {
+    const MAX_DIGIT: u32 = 12;
+    let passes = bits.div_ceil(MAX_DIGIT).max(1);
+    let digit = bits.div_ceil(passes);
+    let radix = 1usize << digit;
+    let mask = (radix - 1) as u64;
+    let mut count = vec![0u32; passes as usize * radix];
+    for &k in keys.iter() {
+        for p in 0..passes {
+            let d = ((k >> (32 + p * digit)) & mask) as usize;
+            count[p as usize * radix + d] += 1;
         }
-        if count.contains(&keys.len()) {
+    }
+    let mut buf = vec![0u64; keys.len()];
+    for (p, count) in count.chunks_mut(radix).enumerate() {
+        if count.iter().any(|&c| c as usize == keys.len()) {
             // Every key has the same digit: the pass would be the identity.
             continue;
         }
@@ -203,9 +313,10 @@ fn radix_sort_high(keys: &mut Vec<u64>) {
             *c = start;
             start += here;
         }
+        let shift = 32 + p as u32 * digit;
         for &k in keys.iter() {
-            let d = ((k >> shift) & 0xff) as usize;
-            buf[count[d]] = k;
+            let d = ((k >> shift) & mask) as usize;
+            buf[count[d] as usize] = k;
             count[d] += 1;
         }
         std::mem::swap(keys, &mut buf);
@@ -220,24 +331,47 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// Position of cell (x, y) of the 2¹³ × 2¹³ grid along the Hilbert curve (26 bits).
-fn hilbert(mut x: u32, mut y: u32) -> u32 {
-    let mut d: u32 = 0;
-    let mut s: u32 = 1 << 12;
-    while s > 0 {
-        let rx = u32::from(x & s > 0);
-        let ry = u32::from(y & s > 0);
-        d += s * s * ((3 * rx) ^ ry);
-        if ry == 0 {
-            if rx == 1 {
-                x = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(x) & 0x1fff;
-                y = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(y) & 0x1fff;
-            }
-            std::mem::swap(&mut x, &mut y);
-        }
-        s >>= 1;
+/// Position of cell (x, y) of the 2^bits × 2^bits grid along the Hilbert curve (`bits` ≤ 16),
+/// branch-free: the state machine of the classic loop run as a parallel prefix scan over the
+/// bits (Fabian Giesen's formulation, public domain).
+fn hilbert(bits: u32, x: u32, y: u32) -> u32 {
+    const FULL: u32 = 0xffff;
+    let (x, y) = (x << (16 - bits), y << (16 - bits));
+    let (mut a, mut b, mut c, mut d);
+    {
+        let a0 = x ^ y;
+        let b0 = FULL ^ a0;
+        let c0 = FULL ^ (x | y);
+        let d0 = x & (y ^ FULL);
+        a = a0 | (b0 >> 1);
+        b = (a0 >> 1) ^ a0;
+        c = ((c0 >> 1) ^ (b0 & (d0 >> 1))) ^ c0;
+        d = ((a0 & (c0 >> 1)) ^ (d0 >> 1)) ^ d0;
     }
-    d
+    for s in [2, 4] {
+        let (a0, b0, c0, d0) = (a, b, c, d);
+        a = (a0 & (a0 >> s)) ^ (b0 & (b0 >> s));
+        b = (a0 & (b0 >> s)) ^ (b0 & ((a0 ^ b0) >> s));
+        c ^= (a0 & (c0 >> s)) ^ (b0 & (d0 >> s));
+        d ^= (b0 & (c0 >> s)) ^ ((a0 ^ b0) & (d0 >> s));
+    }
+    let (c0, d0) = (c, d);
+    c ^= (a & (c0 >> 8)) ^ (b & (d0 >> 8));
+    d ^= (b & (c0 >> 8)) ^ ((a ^ b) & (d0 >> 8));
+    let a = c ^ (c >> 1);
+    let b = d ^ (d >> 1);
+    let i0 = x ^ y;
+    let i1 = b | (FULL ^ (i0 | a));
+    ((interleave(i1) << 1) | interleave(i0)) >> (32 - 2 * bits)
+}
+
+/// Spreads the low 16 bits of `x` to the even bit positions.
+fn interleave(mut x: u32) -> u32 {
+    x = (x | (x << 8)) & 0x00ff_00ff;
+    x = (x | (x << 4)) & 0x0f0f_0f0f;
+    x = (x | (x << 2)) & 0x3333_3333;
+    x = (x | (x << 1)) & 0x5555_5555;
+    x
 }
 
 /// Exact in-circle test with the symbolic perturbation of the module docs: is `d` inside the
@@ -287,8 +421,8 @@ enum Location {
     Face(u32),
     /// On the interior of this half-edge of a real triangle.
     Edge(u32),
-    /// On an existing vertex (cannot happen after deduplication).
-    Vertex,
+    /// On this existing vertex (insertion id): the point is a copy of it.
+    Vertex(u32),
 }
 
 /// Triangles (with ghosts) under construction, over the points in insertion order.
@@ -297,27 +431,32 @@ struct Builder<'a> {
     tri: Vec<[u32; 3]>,
     twin: Vec<u32>,
     stack: Vec<u32>,
+    /// Copies met by the walk: `[copy, vertex]` in insertion ids.
+    dups: Vec<[u32; 2]>,
     last: u32,
     seed: u32,
 }
 
 impl<'a> Builder<'a> {
-    /// The first triangle (points 0, 1 and `third`, made counter-clockwise) and its 3 ghosts.
-    fn new(pts: &'a [Point2], third: u32) -> Self {
+    /// The first triangle (points 0, `second` and `third`, made counter-clockwise) and its 3
+    /// ghosts.
+    fn new(pts: &'a [Point2], second: u32, third: u32) -> Self {
         let cap = 2 * pts.len() + 2;
         let mut b = Builder {
             pts,
             tri: Vec::with_capacity(cap),
             twin: Vec::with_capacity(3 * cap),
             stack: Vec::with_capacity(64),
+            dups: Vec::new(),
             last: 0,
             seed: 0x9e37_79b9,
         };
-        let (p, q) = if orient2d(pts[0], pts[1], pts[third as usize]) == Orientation::Ccw {
-            (1, third)
-        } else {
-            (third, 1)
-        };
+        let (p, q) =
+            if orient2d(pts[0], pts[second as usize], pts[third as usize]) == Orientation::Ccw {
+                (second, third)
+            } else {
+                (third, second)
+            };
         let v = [0, p, q];
         b.tri.push(v);
         for k in 0..3 {
@@ -405,10 +544,15 @@ impl<'a> Builder<'a> {
                     Orientation::Ccw => {}
                 }
             }
-            return match on.iter().filter(|&&o| o).count() {
-                0 => Location::Face(t),
-                1 => Location::Edge(3 * t + on.iter().position(|&o| o).unwrap_or(0) as u32),
-                _ => Location::Vertex,
+            // On the lines of two edges means on their common vertex.
+            return match on {
+                [false, false, false] => Location::Face(t),
+                [true, false, false] => Location::Edge(3 * t),
+                [false, true, false] => Location::Edge(3 * t + 1),
+                [false, false, true] => Location::Edge(3 * t + 2),
+                [true, true, _] => Location::Vertex(self.v(3 * t + 1)),
+                [false, true, true] => Location::Vertex(self.v(3 * t + 2)),
+                [true, false, true] => Location::Vertex(self.v(3 * t)),
             };
         }
     }
@@ -418,7 +562,7 @@ impl<'a> Builder<'a> {
         match self.locate(p) {
             Location::Face(t) => self.split_face(t, v),
             Location::Edge(e) => self.split_edge(e, v),
-            Location::Vertex => {}
+            Location::Vertex(w) => self.dups.push([v, w]),
         }
     }
 
@@ -514,58 +658,29 @@ impl<'a> Builder<'a> {
         }
     }
 
-    /// Strips the ghosts in place and maps vertices back to input indices.
-    fn finish(self, points: &[Point2], order: &[u32], duplicates: Vec<[u32; 2]>) -> Triangulation {
-        let Builder {
-            pts,
-            mut tri,
-            mut twin,
-            ..
-        } = self;
-        let mut new_id = vec![NONE; tri.len()];
-        // Hull successor of each boundary vertex (insertion-order ids), from the ghosts.
-        let mut succ = vec![NONE; pts.len()];
-        let mut count = 0usize;
-        for (t, id) in new_id.iter_mut().enumerate() {
-            let v = tri[t];
-            if v.contains(&INF) {
-                for k in 0..3 {
-                    let (x, y) = (v[k], v[(k + 1) % 3]);
-                    if x != INF && y != INF {
-                        // Ghost edge x→y is the reverse of hull edge y→x.
-                        succ[y as usize] = x;
-                    }
-                }
-                continue;
-            }
-            *id = count as u32;
-            // count ≤ t: compaction in place never overwrites an unread triangle.
-            tri[count] = v.map(|i| order[i as usize]);
-            for k in 0..3 {
-                twin[3 * count + k] = twin[3 * t + k];
-            }
-            count += 1;
-        }
-        tri.truncate(count);
-        twin.truncate(3 * count);
-        for f in twin.iter_mut() {
-            let g = new_id[(*f / 3) as usize];
-            *f = if g == NONE { NONE } else { 3 * g + *f % 3 };
-        }
-        drop(new_id);
-        // Start the hull at the lowest point (smallest y, then x); it is always on the hull.
-        let lowest = (0..pts.len() as u32)
-            .min_by(|&i, &j| cmp_yx(pts[i as usize], pts[j as usize]))
-            .unwrap_or(0);
+    /// The hull, counter-clockwise from the lowest point (smallest y, then x), in insertion
+    /// ids: the finite edges of the ghosts, walked around their ring.
+    fn hull(&self) -> Vec<u32> {
+        let Some(first) = self.tri.iter().position(|t| t.contains(&INF)) else {
+            return Vec::new();
+        };
         let mut hull = Vec::new();
-        let mut v = lowest;
-        while v != NONE && hull.len() < pts.len() {
-            hull.push(order[v as usize]);
-            v = succ[v as usize];
-            if v == lowest {
+        let mut g = first;
+        loop {
+            let v = self.tri[g];
+            let k = v.iter().position(|&x| x == INF).unwrap_or(0);
+            // Ghost (∞, x, y) holds hull edge y → x; its edge ∞ → x leads to the ghost of the
+            // next hull edge, x → z.
+            hull.push(v[(k + 2) % 3]);
+            g = (self.twin[3 * g + k] / 3) as usize;
+            if g == first || hull.len() > self.tri.len() {
                 break;
             }
         }
-        Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
+        let lowest = (0..hull.len())
+            .min_by(|&i, &j| cmp_yx(self.pts[hull[i] as usize], self.pts[hull[j] as usize]))
+            .unwrap_or(0);
+        hull.rotate_left(lowest);
+        hull
     }
 }
