@@ -38,6 +38,11 @@ use crate::{Error, Point2};
 
 /// The virtual vertex at infinity shared by all ghost triangles.
 const INF: u32 = u32::MAX - 1;
+/// Position in its triangle of the half-edge after / before the one at position `k`.
+const NEXT: [u32; 3] = [1, 2, 0];
+const PREV: [u32; 3] = [2, 0, 1];
+/// `i % 3` for `i < 5`.
+const MOD3: [u32; 5] = [0, 1, 2, 0, 1];
 
 /// The Delaunay triangulation of `points`.
 ///
@@ -479,15 +484,15 @@ impl<'a> Builder<'a> {
         self.tri[t as usize].contains(&INF)
     }
 
-    /// The start vertex of half-edge `e`.
+    /// The start vertex of half-edge `e` (through the flat view: no division by 3).
     #[inline]
     fn v(&self, e: u32) -> u32 {
-        self.tri[(e / 3) as usize][(e % 3) as usize]
+        self.tri.as_flattened()[e as usize]
     }
 
     #[inline]
     fn set(&mut self, e: u32, x: u32) {
-        self.tri[(e / 3) as usize][(e % 3) as usize] = x;
+        self.tri.as_flattened_mut()[e as usize] = x;
     }
 
     #[inline]
@@ -496,12 +501,13 @@ impl<'a> Builder<'a> {
         self.twin[f as usize] = e;
     }
 
+    /// A random value in 0..3 (xorshift, scaled by a multiply instead of a modulo).
     #[inline]
     fn rand3(&mut self) -> u32 {
         self.seed ^= self.seed << 13;
         self.seed ^= self.seed >> 17;
         self.seed ^= self.seed << 5;
-        self.seed % 3
+        ((u64::from(self.seed) * 3) >> 32) as u32
     }
 
     /// Remembering stochastic walk from the last insertion: cross any edge that has `p`
@@ -520,15 +526,16 @@ impl<'a> Builder<'a> {
         }
         let mut from = NONE;
         'walk: loop {
-            let r = self.rand3();
+            let r = self.rand3() as usize;
             let mut on = [false; 3];
             for i in 0..3 {
-                let e = 3 * t + (r + i) % 3;
+                let k = MOD3[r + i];
+                let e = 3 * t + k as u32;
                 if e == from {
                     continue;
                 }
                 let a = self.pts[self.v(e) as usize];
-                let b = self.pts[self.v(next(e)) as usize];
+                let b = self.pts[self.v(3 * t + NEXT[k as usize]) as usize];
                 match orient2d(a, b, p) {
                     Orientation::Cw => {
                         let f = self.twin[e as usize];
@@ -540,7 +547,7 @@ impl<'a> Builder<'a> {
                         t = u;
                         continue 'walk;
                     }
-                    Orientation::Collinear => on[((r + i) % 3) as usize] = true,
+                    Orientation::Collinear => on[k as usize] = true,
                     Orientation::Ccw => {}
                 }
             }
@@ -623,14 +630,17 @@ impl<'a> Builder<'a> {
         self.last = t;
     }
 
-    /// Lawson flips around the new point: `a0` is opposite it in its triangle.
+    /// Lawson flips around the new point: `a0` is opposite it in its triangle. One of the two
+    /// edges a flip exposes is tested next directly, the other waits on the stack.
     fn legalize(&mut self, a0: u32) {
-        self.stack.push(a0);
-        while let Some(a) = self.stack.pop() {
+        let mut a = a0;
+        loop {
             let b = self.twin[a as usize];
-            let (pa, pb) = (prev(a), prev(b));
+            let (ka, kb) = ((a % 3) as usize, (b % 3) as usize);
+            let (ta, tb) = (a - ka as u32, b - kb as u32);
+            let (na, pa, pb) = (ta + NEXT[ka], ta + PREV[ka], tb + PREV[kb]);
             let pr = self.v(a);
-            let pl = self.v(next(a));
+            let pl = self.v(na);
             let p0 = self.v(pa);
             let p1 = self.v(pb);
             let pt = |i: u32| self.pts[i as usize];
@@ -645,6 +655,10 @@ impl<'a> Builder<'a> {
                 inside_perturbed(pt(pr), pt(pl), pt(p0), pt(p1))
             };
             if !flip {
+                match self.stack.pop() {
+                    Some(x) => a = x,
+                    None => return,
+                }
                 continue;
             }
             self.set(a, p1);
@@ -654,7 +668,7 @@ impl<'a> Builder<'a> {
             self.link(b, hpa);
             self.link(pa, pb);
             self.stack.push(a);
-            self.stack.push(next(b));
+            a = tb + NEXT[kb];
         }
     }
 
