@@ -109,28 +109,19 @@ fn main() {
         per(peak - output)
     );
 
-    let mut times = Vec::new();
+    // The peers run interleaved with tessera, so that a change of machine load hits all three.
+    let sp: Vec<spade::Point2<f64>> = pts.iter().map(|p| spade::Point2::new(p[0], p[1])).collect();
+    let dp: Vec<delaunator::Point> = pts
+        .iter()
+        .map(|p| delaunator::Point { x: p[0], y: p[1] })
+        .collect();
+    let (mut ours, mut ts, mut td) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..runs {
         let start = Instant::now();
         let t = tessera::delaunay::triangulate(&pts);
-        times.push(start.elapsed().as_secs_f64() * 1e3);
+        ours.push(start.elapsed().as_secs_f64() * 1e3);
         std::hint::black_box(t.map(|t| t.triangles().len()).ok());
-    }
-    let median = |v: &mut Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
-    };
-    let ours = median(&mut times);
-    println!("tessera: median {ours:.3} ms over {runs} runs");
-    if peers {
-        let sp: Vec<spade::Point2<f64>> =
-            pts.iter().map(|p| spade::Point2::new(p[0], p[1])).collect();
-        let dp: Vec<delaunator::Point> = pts
-            .iter()
-            .map(|p| delaunator::Point { x: p[0], y: p[1] })
-            .collect();
-        let (mut ts, mut td) = (Vec::new(), Vec::new());
-        for _ in 0..runs {
+        if peers {
             let start = Instant::now();
             let t = spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(sp.clone());
             ts.push(start.elapsed().as_secs_f64() * 1e3);
@@ -140,6 +131,14 @@ fn main() {
             td.push(start.elapsed().as_secs_f64() * 1e3);
             std::hint::black_box(t.triangles.len());
         }
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+    };
+    let ours = median(&mut ours);
+    println!("tessera: median {ours:.3} ms over {runs} runs");
+    if peers {
         let (s, d) = (median(&mut ts), median(&mut td));
         println!(
             "spade: median {s:.3} ms (×{:.2}); delaunator: median {d:.3} ms (×{:.2})",

@@ -128,14 +128,14 @@ pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> T
     {
         b.insert(v as u32);
     }
-    let hull = b.hull();
+    let (hull, ghosts) = b.hull();
     let Builder {
         tri, twin, dups, ..
     } = b;
     drop(pts);
     let duplicates = resolve_duplicates(dups, &mut order);
     let hull = hull.into_iter().map(|v| order[v as usize]).collect();
-    let (tri, twin) = strip_ghosts(tri, twin, &order);
+    let (tri, twin) = strip_ghosts(tri, twin, ghosts, &order);
     Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
 }
 
@@ -188,53 +188,47 @@ fn resolve_duplicates(mut dups: Vec<[u32; 2]>, order: &mut [u32]) -> Vec<[u32; 2
     out
 }
 
-/// Removes the ghost triangles in place, renumbering the twins and mapping the vertices from
-/// insertion ids to input indices. The new number of triangle `t` is `t` minus the ghosts
-/// before it, read from a bitmap with per-word prefix counts (3/8 of a byte per triangle)
-/// instead of an n-sized map.
+/// Removes the ghost triangles in place and maps the vertices from insertion ids to input
+/// indices. Work and memory O(h) for h ghosts besides the vertex mapping: the hull edges
+/// facing a ghost get `NONE`, then each ghost below the final count is overwritten by a real
+/// triangle from past it, whose neighbours are told its new place. The triangle order changes,
+/// the triangle set does not.
 fn strip_ghosts(
     mut tri: Vec<[u32; 3]>,
     mut twin: Vec<u32>,
+    mut ghosts: Vec<u32>,
     order: &[u32],
 ) -> (Vec<[u32; 3]>, Vec<u32>) {
-    let words = tri.len().div_ceil(64);
-    let mut ghost = Vec::with_capacity(words);
-    let mut before = Vec::with_capacity(words);
-    let mut ghosts = 0u32;
-    for chunk in tri.chunks(64) {
-        let mut bits = 0u64;
-        for (i, t) in chunk.iter().enumerate() {
-            bits |= u64::from(t.contains(&INF)) << i;
-        }
-        ghost.push(bits);
-        before.push(ghosts);
-        ghosts += bits.count_ones();
-    }
-    let is_ghost = |t: usize| ghost[t / 64] >> (t % 64) & 1 == 1;
-    let new_id = |t: usize| {
-        let below = ghost[t / 64] & ((1u64 << (t % 64)) - 1);
-        t as u32 - before[t / 64] - below.count_ones()
-    };
-    let mut count = 0usize;
-    for t in 0..tri.len() {
-        if is_ghost(t) {
-            continue;
-        }
-        // count ≤ t: compaction in place never overwrites an unread triangle.
-        tri[count] = tri[t].map(|i| order[i as usize]);
+    let count = tri.len() - ghosts.len();
+    for &g in &ghosts {
         for k in 0..3 {
-            let f = twin[3 * t + k];
-            let u = (f / 3) as usize;
-            twin[3 * count + k] = if is_ghost(u) {
-                NONE
-            } else {
-                3 * new_id(u) + f % 3
-            };
+            let e = 3 * g as usize + k;
+            let f = twin[e] as usize;
+            if !tri[f / 3].contains(&INF) {
+                twin[f] = NONE;
+            }
         }
-        count += 1;
+    }
+    ghosts.sort_unstable();
+    let holes = ghosts.iter().map(|&g| g as usize).filter(|&g| g < count);
+    let movers: Vec<usize> = (count..tri.len())
+        .filter(|&j| !tri[j].contains(&INF))
+        .collect();
+    for (g, j) in holes.zip(movers) {
+        tri[g] = tri[j];
+        for k in 0..3 {
+            let f = twin[3 * j + k];
+            twin[3 * g + k] = f;
+            if f != NONE {
+                twin[f as usize] = (3 * g + k) as u32;
+            }
+        }
     }
     tri.truncate(count);
     twin.truncate(3 * count);
+    for t in tri.iter_mut() {
+        *t = t.map(|i| order[i as usize]);
+    }
     // Inputs with most points on the hull (a circle) leave half the arrays unused.
     if tri.capacity() - count > count / 8 {
         tri.shrink_to_fit();
@@ -673,14 +667,15 @@ impl<'a> Builder<'a> {
     }
 
     /// The hull, counter-clockwise from the lowest point (smallest y, then x), in insertion
-    /// ids: the finite edges of the ghosts, walked around their ring.
-    fn hull(&self) -> Vec<u32> {
+    /// ids, and the ghost triangles: the finite edges of the ghosts, walked around their ring.
+    fn hull(&self) -> (Vec<u32>, Vec<u32>) {
         let Some(first) = self.tri.iter().position(|t| t.contains(&INF)) else {
-            return Vec::new();
+            return (Vec::new(), Vec::new());
         };
-        let mut hull = Vec::new();
+        let (mut hull, mut ghosts) = (Vec::new(), Vec::new());
         let mut g = first;
         loop {
+            ghosts.push(g as u32);
             let v = self.tri[g];
             let k = v.iter().position(|&x| x == INF).unwrap_or(0);
             // Ghost (∞, x, y) holds hull edge y → x; its edge ∞ → x leads to the ghost of the
@@ -695,6 +690,6 @@ impl<'a> Builder<'a> {
             .min_by(|&i, &j| cmp_yx(self.pts[hull[i] as usize], self.pts[hull[j] as usize]))
             .unwrap_or(0);
         hull.rotate_left(lowest);
-        hull
+        (hull, ghosts)
     }
 }
