@@ -128,13 +128,18 @@ pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> T
     {
         b.insert(v as u32);
     }
-    let (hull, ghosts) = b.hull();
     let Builder {
         tri, twin, dups, ..
     } = b;
     drop(pts);
+    let (hull, ghosts) = ghost_ring(&tri, &twin);
     let duplicates = resolve_duplicates(dups, &mut order);
-    let hull = hull.into_iter().map(|v| order[v as usize]).collect();
+    let mut hull: Vec<u32> = hull.into_iter().map(|v| order[v as usize]).collect();
+    // Start at the lowest point (smallest y, then x); it is always a hull vertex.
+    let lowest = (0..hull.len())
+        .min_by(|&i, &j| cmp_yx(points[hull[i] as usize], points[hull[j] as usize]))
+        .unwrap_or(0);
+    hull.rotate_left(lowest);
     let (tri, twin) = strip_ghosts(tri, twin, ghosts, &order);
     Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
 }
@@ -186,6 +191,29 @@ fn resolve_duplicates(mut dups: Vec<[u32; 2]>, order: &mut [u32]) -> Vec<[u32; 2
     }
     out.sort_unstable();
     out
+}
+
+/// The hull, counter-clockwise from any vertex, in insertion ids, and the ghost triangles:
+/// the finite edges of the ghosts, walked around their ring.
+fn ghost_ring(tri: &[[u32; 3]], twin: &[u32]) -> (Vec<u32>, Vec<u32>) {
+    let Some(first) = tri.iter().position(|t| t.contains(&INF)) else {
+        return (Vec::new(), Vec::new());
+    };
+    let (mut hull, mut ghosts) = (Vec::new(), Vec::new());
+    let mut g = first;
+    loop {
+        ghosts.push(g as u32);
+        let v = tri[g];
+        let k = v.iter().position(|&x| x == INF).unwrap_or(0);
+        // Ghost (∞, x, y) holds hull edge y → x; its edge ∞ → x leads to the ghost of the
+        // next hull edge, x → z.
+        hull.push(v[(k + 2) % 3]);
+        g = (twin[3 * g + k] / 3) as usize;
+        if g == first || hull.len() > tri.len() {
+            break;
+        }
+    }
+    (hull, ghosts)
 }
 
 /// Removes the ghost triangles in place and maps the vertices from insertion ids to input
@@ -240,11 +268,14 @@ fn strip_ghosts(
 /// Insertion order of `points[subset[..]]` (all points when `subset` is `None`), as input
 /// indices: a biased randomized insertion order (BRIO: rounds growing geometrically by a
 /// factor 8, the last one seven eighths of the points, as CGAL's multiscale sort, drawn by a
-/// hash of the index) with each round sorted along a Hilbert curve over the bounding box,
-/// on a grid of about as many cells as points. The rounds keep the expected number of flips
-/// per insertion constant, the curve keeps the walks short and the memory accesses local.
-/// The order affects speed only, never the result.
+/// hash of the index) with each round sorted along a Hilbert curve over the bounding box on a
+/// 2¹⁶ × 2¹⁶ grid, fine enough that even dense clusters spread over many cells (on a grid of
+/// about n cells a cluster shares a few cells, which leaves its points in random order and
+/// makes the walks long). The rounds keep the expected number of flips per insertion
+/// constant, the curve keeps the walks short and the memory accesses local. The order
+/// affects speed only, never the result.
 fn hilbert_order(points: &[Point2], subset: Option<&[u32]>) -> Vec<u32> {
+    const BITS: u32 = 16;
     let len = subset.map_or(points.len(), <[u32]>::len);
     let id = |i: usize| subset.map_or(i as u32, |s| s[i]);
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
@@ -255,14 +286,15 @@ fn hilbert_order(points: &[Point2], subset: Option<&[u32]>) -> Vec<u32> {
             hi[k] = hi[k].max(p[k]);
         }
     }
-    // ⌈log₂ len⌉, then grid bits per axis and round bits so that the key fits 32 bits.
-    let log2 = usize::BITS - len.saturating_sub(1).leading_zeros();
-    let rounds = log2 / 3 + 1;
-    let round_bits = u32::BITS - (rounds - 1).leading_zeros();
-    let grid_bits = log2.div_ceil(2).clamp(1, (32 - round_bits) / 2);
+    // About log₈ len rounds.
+    let rounds = (usize::BITS - len.leading_zeros()) as usize / 3 + 1;
+    let round_of = |i: u32| {
+        let level = (mix(u64::from(i)).trailing_zeros() / 3) as usize;
+        rounds - 1 - level.min(rounds - 1)
+    };
     // Halved so that spans near f64::MAX do not overflow; the order only affects speed.
     let span = [0, 1].map(|k| hi[k] * 0.5 - lo[k] * 0.5);
-    let side = f64::from((1u32 << grid_bits) - 1);
+    let side = f64::from((1u32 << BITS) - 1);
     let quant = |c: f64, k: usize| -> u32 {
         if span[k] > 0.0 {
             let s = (c * 0.5 - lo[k] * 0.5) / span[k] * side;
@@ -271,37 +303,50 @@ fn hilbert_order(points: &[Point2], subset: Option<&[u32]>) -> Vec<u32> {
             0
         }
     };
-    let mut keyed: Vec<u64> = (0..len)
-        .map(|i| {
-            let i = id(i);
-            let p = points[i as usize];
-            let round = rounds - 1 - (mix(u64::from(i)).trailing_zeros() / 3).min(rounds - 1);
-            let h = hilbert(grid_bits, quant(p[0], 0), quant(p[1], 1));
-            (u64::from(round << (2 * grid_bits) | h) << 32) | u64::from(i)
-        })
-        .collect();
-    radix_sort_high(&mut keyed, round_bits + 2 * grid_bits);
+    // Rounds by a counting sort (index order inside each), then each round by its keys.
+    let mut start = vec![0usize; rounds + 1];
+    for i in 0..len {
+        start[round_of(id(i)) + 1] += 1;
+    }
+    for r in 0..rounds {
+        start[r + 1] += start[r];
+    }
+    let mut fill = start.clone();
+    let mut keyed = vec![0u64; len];
+    for i in 0..len {
+        let i = id(i);
+        let p = points[i as usize];
+        let r = round_of(i);
+        let h = hilbert(BITS, quant(p[0], 0), quant(p[1], 1));
+        keyed[fill[r]] = (u64::from(h) << 32) | u64::from(i);
+        fill[r] += 1;
+    }
+    drop(fill);
+    let mut buf = vec![0u64; len];
+    for r in start.windows(2) {
+        radix_sort_high(&mut keyed[r[0]..r[1]], &mut buf[r[0]..r[1]]);
+    }
+    drop(buf);
     keyed.into_iter().map(|k| k as u32).collect()
 }
 
-/// Stable LSD radix sort on the `bits` bits above bit 32, in as few passes of at most 12 bits
-/// as possible (the counters stay in L1), all histograms from one read; equal keys keep their
-/// order, so ties stay in index order.
-fn radix_sort_high(keys: &mut Vec<u64>, bits: u32) {
-    const MAX_DIGIT: u32 = 12;
-    let passes = bits.div_ceil(MAX_DIGIT).max(1);
-    let digit = bits.div_ceil(passes);
-    let radix = 1usize << digit;
-    let mask = (radix - 1) as u64;
-    let mut count = vec![0u32; passes as usize * radix];
+/// Stable LSD radix sort of `keys` on their high 32 bits, in three passes of 11 bits (the
+/// counters stay in L1), all histograms from one read; equal keys keep their order, so ties
+/// stay in index order. `buf` is scratch of the same length.
+fn radix_sort_high(keys: &mut [u64], buf: &mut [u64]) {
+    const DIGIT: u32 = 11;
+    const RADIX: usize = 1 << DIGIT;
+    const PASSES: usize = 3;
+    let mask = (RADIX - 1) as u64;
+    let mut count = vec![0u32; PASSES * RADIX];
     for &k in keys.iter() {
-        for p in 0..passes {
-            let d = ((k >> (32 + p * digit)) & mask) as usize;
-            count[p as usize * radix + d] += 1;
+        for p in 0..PASSES {
+            let d = ((k >> (32 + p as u32 * DIGIT)) & mask) as usize;
+            count[p * RADIX + d] += 1;
         }
     }
-    let mut buf = vec![0u64; keys.len()];
-    for (p, count) in count.chunks_mut(radix).enumerate() {
+    let mut in_buf = false;
+    for (p, count) in count.chunks_mut(RADIX).enumerate() {
         if count.iter().any(|&c| c as usize == keys.len()) {
             // Every key has the same digit: the pass would be the identity.
             continue;
@@ -312,13 +357,17 @@ fn radix_sort_high(keys: &mut Vec<u64>, bits: u32) {
             *c = start;
             start += here;
         }
-        let shift = 32 + p as u32 * digit;
-        for &k in keys.iter() {
+        let shift = 32 + p as u32 * DIGIT;
+        let (src, dst): (&[u64], &mut [u64]) = if in_buf { (buf, keys) } else { (keys, buf) };
+        for &k in src {
             let d = ((k >> shift) & mask) as usize;
-            buf[count[d] as usize] = k;
+            dst[count[d] as usize] = k;
             count[d] += 1;
         }
-        std::mem::swap(keys, &mut buf);
+        in_buf = !in_buf;
+    }
+    if in_buf {
+        keys.copy_from_slice(buf);
     }
 }
 
@@ -665,31 +714,93 @@ impl<'a> Builder<'a> {
             a = tb + NEXT[kb];
         }
     }
+}
 
-    /// The hull, counter-clockwise from the lowest point (smallest y, then x), in insertion
-    /// ids, and the ghost triangles: the finite edges of the ghosts, walked around their ring.
-    fn hull(&self) -> (Vec<u32>, Vec<u32>) {
-        let Some(first) = self.tri.iter().position(|t| t.contains(&INF)) else {
-            return (Vec::new(), Vec::new());
-        };
-        let (mut hull, mut ghosts) = (Vec::new(), Vec::new());
-        let mut g = first;
-        loop {
-            ghosts.push(g as u32);
-            let v = self.tri[g];
-            let k = v.iter().position(|&x| x == INF).unwrap_or(0);
-            // Ghost (∞, x, y) holds hull edge y → x; its edge ∞ → x leads to the ghost of the
-            // next hull edge, x → z.
-            hull.push(v[(k + 2) % 3]);
-            g = (self.twin[3 * g + k] / 3) as usize;
-            if g == first || hull.len() > self.tri.len() {
-                break;
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hilbert_visits_every_cell_once_through_neighbours() {
+        for bits in 1..=7 {
+            let side = 1u32 << bits;
+            let mut cell = vec![None; (side * side) as usize];
+            for x in 0..side {
+                for y in 0..side {
+                    let d = hilbert(bits, x, y) as usize;
+                    assert!(cell[d].is_none(), "bits {bits}: index {d} twice");
+                    cell[d] = Some((i64::from(x), i64::from(y)));
+                }
+            }
+            let cells: Vec<(i64, i64)> = cell.into_iter().flatten().collect();
+            assert_eq!(cells.len(), (side * side) as usize);
+            for w in cells.windows(2) {
+                let step = (w[0].0 - w[1].0).abs() + (w[0].1 - w[1].1).abs();
+                assert_eq!(step, 1, "bits {bits}: {:?} to {:?}", w[0], w[1]);
             }
         }
-        let lowest = (0..hull.len())
-            .min_by(|&i, &j| cmp_yx(self.pts[hull[i] as usize], self.pts[hull[j] as usize]))
-            .unwrap_or(0);
-        hull.rotate_left(lowest);
-        (hull, ghosts)
+    }
+
+    #[test]
+    fn radix_sort_is_a_stable_sort_on_the_high_half() {
+        let mut state = 1u64;
+        let mut keys: Vec<u64> = (0..5000u64)
+            .map(|i| {
+                state = mix(state);
+                // Few distinct high halves (many ties), spread over all three digits.
+                ((state % 7) * 0x0040_0801) << 32 | i
+            })
+            .collect();
+        let mut expected = keys.clone();
+        expected.sort_by_key(|k| k >> 32);
+        let mut buf = vec![0; keys.len()];
+        radix_sort_high(&mut keys, &mut buf);
+        assert_eq!(keys, expected);
+    }
+
+    /// Triangles as sorted vertex triples, sorted.
+    fn triangle_set(t: &Triangulation, map: impl Fn(u32) -> u32) -> Vec<[u32; 3]> {
+        let mut set: Vec<[u32; 3]> = t
+            .triangles()
+            .iter()
+            .map(|tr| {
+                let mut tr = tr.map(&map);
+                tr.sort_unstable();
+                tr
+            })
+            .collect();
+        set.sort_unstable();
+        set
+    }
+
+    #[test]
+    fn subset_matches_the_gathered_points_in_global_indices() {
+        // Integer points with many copies, where a copy with a larger index is often inserted
+        // before the smallest one, plus collinear runs and cocircular quadruples.
+        let mut state = 7u64;
+        let points: Vec<Point2> = (0..3000)
+            .map(|_| {
+                state = mix(state);
+                [(state % 23) as f64, ((state >> 20) % 19) as f64]
+            })
+            .collect();
+        let subset: Vec<u32> = (0..points.len() as u32).filter(|i| i % 3 != 1).collect();
+        let gathered: Vec<Point2> = subset.iter().map(|&i| points[i as usize]).collect();
+        let whole = triangulate_subset(&gathered, None);
+        let part = triangulate_subset(&points, Some(&subset));
+        let g = |i: u32| subset[i as usize];
+        assert_eq!(part.num_points(), points.len());
+        assert_eq!(triangle_set(&part, |i| i), triangle_set(&whole, g));
+        assert_eq!(
+            part.hull(),
+            whole.hull().iter().map(|&i| g(i)).collect::<Vec<_>>()
+        );
+        let dups: Vec<[u32; 2]> = whole.duplicates().iter().map(|d| d.map(g)).collect();
+        assert_eq!(part.duplicates(), dups.as_slice());
+        assert_eq!(
+            whole.duplicates(),
+            crate::input::duplicates(&gathered).as_slice()
+        );
+        assert!(!whole.duplicates().is_empty());
     }
 }
