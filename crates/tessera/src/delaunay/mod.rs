@@ -11,7 +11,10 @@
 //! [`incircle`]. The outside of the convex hull is covered by *ghost* triangles sharing a
 //! virtual vertex at infinity, so a point outside the hull is just a point inside a ghost
 //! triangle and hull repair is ordinary flipping. Storage is delaunator's compact layout
-//! (`u32` vertices and twin half-edges), ghosts are stripped at the end.
+//! (`u32` vertices and twin half-edges), ghosts are stripped at the end. Exact duplicates need
+//! no separate pass: the walk ends on the lines of two edges of a triangle exactly when the
+//! point equals their common vertex, and the copy is recorded instead of inserted (the kept
+//! index is made the smallest of its group at the end).
 //!
 //! ## Cocircular points: the tie rule
 //!
@@ -60,10 +63,18 @@ const MOD3: [u32; 5] = [0, 1, 2, 0, 1];
 /// the line from the lowest.
 ///
 /// Complexity: O(n) for the (radix) sort, O(n log n) expected for the insertions, O(n) for
-/// well-spread inputs in practice (about 3 walk steps and 3 flips per point). Memory: the
-/// output (48 bytes per point) plus about 30 bytes per point of working storage (coordinates
-/// copied in insertion order, the order, the ghost-stripping map); the triangle arrays are
-/// built in place and become the output.
+/// well-spread inputs in practice (on 10⁶ uniform points: 3.3 triangles visited by the walk,
+/// 9.3 in-circle tests and 3.2 flips per point).
+///
+/// Memory: the triangle and twin arrays are built in place (with the ghosts, 2n triangles)
+/// and become the output, 48 bytes per point; the working storage besides them is the
+/// coordinates copied in insertion order (16 bytes per point) and the insertion order (4),
+/// both freed or small before the ghosts are stripped, which takes O(hull) extra memory.
+/// Exact duplicates are found by the point location itself, so there is no hash table or
+/// per-point flag array. Measured with a counting allocator (`delaunay_mem` in the bench
+/// crate) on 10⁶ points, uniform, gaussian or clustered: peak heap beyond the input 68.0 bytes
+/// per point, of which 48.0 is the output and 20.0 working storage; on 10⁶ points on a circle
+/// (almost all on the hull) the output shrinks to 28 bytes per point (24 plus the hull).
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] for an empty input, [`Error::NonFinite`] for a NaN or infinite
