@@ -584,7 +584,7 @@ impl<'a> Builder<'a> {
             let mut on = [false; 3];
             for i in 0..3 {
                 let k = MOD3[r + i];
-                let e = 3 * t + k as u32;
+                let e = 3 * t + k;
                 if e == from {
                     continue;
                 }
