@@ -68,8 +68,9 @@ const MOD3: [u32; 5] = [0, 1, 2, 0, 1];
 ///
 /// Memory: the triangle and twin arrays are built in place (with the ghosts, 2n triangles)
 /// and become the output, 48 bytes per point; the working storage besides them is the
-/// coordinates copied in insertion order (16 bytes per point) and the insertion order (4),
-/// both freed or small before the ghosts are stripped, which takes O(hull) extra memory.
+/// coordinates copied in insertion order (16 bytes per point, freed before the ghosts are
+/// stripped, which needs only O(hull) more) and the insertion order (4). The sort before
+/// them uses 16 bytes per point of keys and scratch, freed before the triangles exist.
 /// Exact duplicates are found by the point location itself, so there is no hash table or
 /// per-point flag array. Measured with a counting allocator (`delaunay_mem` in the bench
 /// crate) on 10⁶ points, uniform, gaussian or clustered: peak heap beyond the input 68.0 bytes
