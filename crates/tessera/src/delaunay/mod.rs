@@ -11,7 +11,10 @@
 //! [`incircle`]. The outside of the convex hull is covered by *ghost* triangles sharing a
 //! virtual vertex at infinity, so a point outside the hull is just a point inside a ghost
 //! triangle and hull repair is ordinary flipping. Storage is delaunator's compact layout
-//! (`u32` vertices and twin half-edges), ghosts are stripped at the end.
+//! (`u32` vertices and twin half-edges), ghosts are stripped at the end. Exact duplicates need
+//! no separate pass: the walk ends on the lines of two edges of a triangle exactly when the
+//! point equals their common vertex, and the copy is recorded instead of inserted (the kept
+//! index is made the smallest of its group at the end).
 //!
 //! ## Cocircular points: the tie rule
 //!
@@ -40,6 +43,11 @@ use crate::{Error, Point2};
 
 /// The virtual vertex at infinity shared by all ghost triangles.
 const INF: u32 = u32::MAX - 1;
+/// Position in its triangle of the half-edge after / before the one at position `k`.
+const NEXT: [u32; 3] = [1, 2, 0];
+const PREV: [u32; 3] = [2, 0, 1];
+/// `i % 3` for `i < 5`.
+const MOD3: [u32; 5] = [0, 1, 2, 0, 1];
 
 /// The Delaunay triangulation of `points`.
 ///
@@ -57,10 +65,19 @@ const INF: u32 = u32::MAX - 1;
 /// the line from the lowest.
 ///
 /// Complexity: O(n) for the (radix) sort, O(n log n) expected for the insertions, O(n) for
-/// well-spread inputs in practice (about 3 walk steps and 3 flips per point). Memory: the
-/// output (48 bytes per point) plus about 30 bytes per point of working storage (coordinates
-/// copied in insertion order, the order, the ghost-stripping map); the triangle arrays are
-/// built in place and become the output.
+/// well-spread inputs in practice (on 10⁶ uniform points: 3.3 triangles visited by the walk,
+/// 9.3 in-circle tests and 3.2 flips per point).
+///
+/// Memory: the triangle and twin arrays are built in place (with the ghosts, 2n triangles)
+/// and become the output, 48 bytes per point; the working storage besides them is the
+/// coordinates copied in insertion order (16 bytes per point, freed before the ghosts are
+/// stripped, which needs only O(hull) more) and the insertion order (4). The sort before
+/// them uses 16 bytes per point of keys and scratch, freed before the triangles exist.
+/// Exact duplicates are found by the point location itself, so there is no hash table or
+/// per-point flag array. Measured with a counting allocator (`delaunay_mem` in the bench
+/// crate) on 10⁶ points, uniform, gaussian or clustered: peak heap beyond the input 68.0 bytes
+/// per point, of which 48.0 is the output and 20.0 working storage; on 10⁶ points on a circle
+/// (almost all on the hull) the output shrinks to 28 bytes per point (24 plus the hull).
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] for an empty input, [`Error::NonFinite`] for a NaN or infinite
@@ -102,100 +119,249 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 /// `subset` non-empty and strictly increasing, so that among duplicates the kept copy is the
 /// smallest index of the whole set.
 pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> Triangulation {
-    let global = |i: usize| subset.map_or(i as u32, |s| s[i]);
-    let len = subset.map_or(points.len(), <[u32]>::len);
-    let duplicates = match subset {
-        None => crate::input::duplicates(points),
-        Some(s) => {
-            let gathered: Vec<Point2> = s.iter().map(|&i| points[i as usize]).collect();
-            let local = crate::input::duplicates(&gathered);
-            local
-                .into_iter()
-                .map(|[d, k]| [s[d as usize], s[k as usize]])
-                .collect()
-        }
-    };
-    let mut dropped = vec![false; points.len()];
-    for &[d, _] in &duplicates {
-        dropped[d as usize] = true;
-    }
-    let order = hilbert_order(points, (0..len).map(global), &dropped);
+    let mut order = hilbert_order(points, subset);
     let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
-    drop(dropped);
 
-    // The first triangle: the first two points and the first point off their line.
-    let third =
-        (2..pts.len()).find(|&k| orient2d(pts[0], pts[1], pts[k]) != Orientation::Collinear);
-    let Some(third) = third else {
-        let mut hull = order;
-        hull.sort_unstable_by(|&a, &b| {
-            let (p, q) = (points[a as usize], points[b as usize]);
-            cmp_yx(p, q)
-        });
-        return Triangulation::from_parts(points.len(), Vec::new(), Vec::new(), hull, duplicates);
+    // The first triangle: the first point, the first point different from it and the first
+    // point off their line. Copies of the first point are found by the walk like any other.
+    let same = |p: Point2, q: Point2| p[0] == q[0] && p[1] == q[1];
+    let second = (1..pts.len()).find(|&k| !same(pts[0], pts[k]));
+    let third = second.and_then(|j| {
+        (j + 1..pts.len()).find(|&k| orient2d(pts[0], pts[j], pts[k]) != Orientation::Collinear)
+    });
+    let (Some(second), Some(third)) = (second, third) else {
+        drop(pts);
+        return collinear(points, subset);
     };
-    let mut b = Builder::new(&pts, third as u32);
-    // Points skipped while looking for the first triangle are collinear with the first two.
-    for v in (2..third).chain(third + 1..pts.len()) {
+    let mut b = Builder::new(&pts, second as u32, third as u32);
+    // Points skipped while looking for the first triangle are copies of the first point or
+    // collinear with the first two.
+    for v in (1..second)
+        .chain(second + 1..third)
+        .chain(third + 1..pts.len())
+    {
         b.insert(v as u32);
     }
-    b.finish(points, &order, duplicates)
+    let Builder {
+        tri, twin, dups, ..
+    } = b;
+    drop(pts);
+    let (hull, ghosts) = ghost_ring(&tri, &twin);
+    let duplicates = resolve_duplicates(dups, &mut order);
+    let mut hull: Vec<u32> = hull.into_iter().map(|v| order[v as usize]).collect();
+    // Start at the lowest point (smallest y, then x); it is always a hull vertex.
+    let lowest = (0..hull.len())
+        .min_by(|&i, &j| cmp_yx(points[hull[i] as usize], points[hull[j] as usize]))
+        .unwrap_or(0);
+    hull.rotate_left(lowest);
+    let (tri, twin) = strip_ghosts(tri, twin, ghosts, &order);
+    Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
 }
 
-/// Insertion order of the non-dropped points: a biased randomized insertion order (BRIO:
-/// rounds growing geometrically by a factor 8, the last one seven eighths of the points, as
-/// CGAL's multiscale sort, drawn by a hash of the index) with each round sorted along a Hilbert curve over the bounding box. The rounds
-/// keep the expected number of flips per insertion constant, the curve keeps the walks short
-/// and the memory accesses local. The order affects speed only, never the result.
-fn hilbert_order(
-    points: &[Point2],
-    ids: impl Iterator<Item = u32> + Clone,
-    dropped: &[bool],
-) -> Vec<u32> {
-    let live = ids.filter(|&i| !dropped[i as usize]);
+/// The all-collinear (or all-equal) case: no triangles, the distinct points along the line
+/// from the lowest. Rare, so it takes the simple route of the hash-table duplicate search.
+fn collinear(points: &[Point2], subset: Option<&[u32]>) -> Triangulation {
+    let ids: Vec<u32> = subset.map_or_else(|| (0..points.len() as u32).collect(), <[u32]>::to_vec);
+    let gathered: Vec<Point2> = ids.iter().map(|&i| points[i as usize]).collect();
+    let duplicates: Vec<[u32; 2]> = crate::input::duplicates(&gathered)
+        .into_iter()
+        .map(|[d, k]| [ids[d as usize], ids[k as usize]])
+        .collect();
+    let mut dropped = duplicates.iter().map(|d| d[0]).peekable();
+    let mut hull: Vec<u32> = ids
+        .iter()
+        .copied()
+        .filter(|&i| {
+            let skip = dropped.peek() == Some(&i);
+            if skip {
+                dropped.next();
+            }
+            !skip
+        })
+        .collect();
+    hull.sort_unstable_by(|&a, &b| cmp_yx(points[a as usize], points[b as usize]));
+    Triangulation::from_parts(points.len(), Vec::new(), Vec::new(), hull, duplicates)
+}
+
+/// Turns the copies the walk met, `[copy, vertex]` in insertion ids, into the documented
+/// `[dropped, kept]` pairs of input indices sorted by `dropped`, where `kept` is the smallest
+/// index of its group: when a later index was inserted first, the vertex is renamed in
+/// `order` (insertion id → input index) so that the triangles use the smallest index too.
+fn resolve_duplicates(mut dups: Vec<[u32; 2]>, order: &mut [u32]) -> Vec<[u32; 2]> {
+    for d in dups.iter_mut() {
+        d[0] = order[d[0] as usize];
+    }
+    dups.sort_unstable_by_key(|&[copy, vertex]| (vertex, copy));
+    let mut out = Vec::with_capacity(dups.len());
+    for group in dups.chunk_by(|a, b| a[1] == b[1]) {
+        let w = group[0][1] as usize;
+        // Sorted by copy: the first is the group's smallest index besides the vertex's own.
+        let kept = order[w].min(group[0][0]);
+        if kept != order[w] {
+            out.push([order[w], kept]);
+            order[w] = kept;
+        }
+        out.extend(group.iter().filter(|p| p[0] != kept).map(|p| [p[0], kept]));
+    }
+    out.sort_unstable();
+    out
+}
+
+/// The hull, counter-clockwise from any vertex, in insertion ids, and the ghost triangles:
+/// the finite edges of the ghosts, walked around their ring.
+fn ghost_ring(tri: &[[u32; 3]], twin: &[u32]) -> (Vec<u32>, Vec<u32>) {
+    let Some(first) = tri.iter().position(|t| t.contains(&INF)) else {
+        return (Vec::new(), Vec::new());
+    };
+    let (mut hull, mut ghosts) = (Vec::new(), Vec::new());
+    let mut g = first;
+    loop {
+        ghosts.push(g as u32);
+        let v = tri[g];
+        let k = v.iter().position(|&x| x == INF).unwrap_or(0);
+        // Ghost (∞, x, y) holds hull edge y → x; its edge ∞ → x leads to the ghost of the
+        // next hull edge, x → z.
+        hull.push(v[(k + 2) % 3]);
+        g = (twin[3 * g + k] / 3) as usize;
+        if g == first || hull.len() > tri.len() {
+            break;
+        }
+    }
+    (hull, ghosts)
+}
+
+/// Removes the ghost triangles in place and maps the vertices from insertion ids to input
+/// indices. Work and memory O(h) for h ghosts besides the vertex mapping: the hull edges
+/// facing a ghost get `NONE`, then each ghost below the final count is overwritten by a real
+/// triangle from past it, whose neighbours are told its new place. The triangle order changes,
+/// the triangle set does not.
+fn strip_ghosts(
+    mut tri: Vec<[u32; 3]>,
+    mut twin: Vec<u32>,
+    mut ghosts: Vec<u32>,
+    order: &[u32],
+) -> (Vec<[u32; 3]>, Vec<u32>) {
+    let count = tri.len() - ghosts.len();
+    for &g in &ghosts {
+        for k in 0..3 {
+            let e = 3 * g as usize + k;
+            let f = twin[e] as usize;
+            if !tri[f / 3].contains(&INF) {
+                twin[f] = NONE;
+            }
+        }
+    }
+    ghosts.sort_unstable();
+    let holes = ghosts.iter().map(|&g| g as usize).filter(|&g| g < count);
+    let movers: Vec<usize> = (count..tri.len())
+        .filter(|&j| !tri[j].contains(&INF))
+        .collect();
+    for (g, j) in holes.zip(movers) {
+        tri[g] = tri[j];
+        for k in 0..3 {
+            let f = twin[3 * j + k];
+            twin[3 * g + k] = f;
+            if f != NONE {
+                twin[f as usize] = (3 * g + k) as u32;
+            }
+        }
+    }
+    tri.truncate(count);
+    twin.truncate(3 * count);
+    for t in tri.iter_mut() {
+        *t = t.map(|i| order[i as usize]);
+    }
+    // Inputs with most points on the hull (a circle) leave half the arrays unused.
+    if tri.capacity() - count > count / 8 {
+        tri.shrink_to_fit();
+        twin.shrink_to_fit();
+    }
+    (tri, twin)
+}
+
+/// Insertion order of `points[subset[..]]` (all points when `subset` is `None`), as input
+/// indices: a biased randomized insertion order (BRIO: rounds growing geometrically by a
+/// factor 8, the last one seven eighths of the points, as CGAL's multiscale sort, drawn by a
+/// hash of the index) with each round sorted along a Hilbert curve over the bounding box on a
+/// 2¹⁶ × 2¹⁶ grid, fine enough that even dense clusters spread over many cells (on a grid of
+/// about n cells a cluster shares a few cells, which leaves its points in random order and
+/// makes the walks long). The rounds keep the expected number of flips per insertion
+/// constant, the curve keeps the walks short and the memory accesses local. The order
+/// affects speed only, never the result.
+fn hilbert_order(points: &[Point2], subset: Option<&[u32]>) -> Vec<u32> {
+    const BITS: u32 = 16;
+    let len = subset.map_or(points.len(), <[u32]>::len);
+    let id = |i: usize| subset.map_or(i as u32, |s| s[i]);
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for i in live.clone() {
-        let p = points[i as usize];
+    for i in 0..len {
+        let p = points[id(i) as usize];
         for k in 0..2 {
             lo[k] = lo[k].min(p[k]);
             hi[k] = hi[k].max(p[k]);
         }
     }
+    // About log₈ len rounds.
+    let rounds = (usize::BITS - len.leading_zeros()) as usize / 3 + 1;
+    let round_of = |i: u32| {
+        let level = (mix(u64::from(i)).trailing_zeros() / 3) as usize;
+        rounds - 1 - level.min(rounds - 1)
+    };
     // Halved so that spans near f64::MAX do not overflow; the order only affects speed.
     let span = [0, 1].map(|k| hi[k] * 0.5 - lo[k] * 0.5);
-    const SIDE: f64 = 8191.0;
-    const ROUNDS: u32 = 24;
+    let side = f64::from((1u32 << BITS) - 1);
     let quant = |c: f64, k: usize| -> u32 {
         if span[k] > 0.0 {
-            let s = (c * 0.5 - lo[k] * 0.5) / span[k] * SIDE;
-            s.clamp(0.0, SIDE) as u32
+            let s = (c * 0.5 - lo[k] * 0.5) / span[k] * side;
+            s.clamp(0.0, side) as u32
         } else {
             0
         }
     };
-    let mut keyed: Vec<u64> = live
-        .map(|i| {
-            let p = points[i as usize];
-            let round = ROUNDS - 1 - (mix(u64::from(i)).trailing_zeros() / 3).min(ROUNDS - 1);
-            let h = hilbert(quant(p[0], 0), quant(p[1], 1));
-            (u64::from(round << 26 | h) << 32) | u64::from(i)
-        })
-        .collect();
-    radix_sort_high(&mut keyed);
+    // Rounds by a counting sort (index order inside each), then each round by its keys.
+    let mut start = vec![0usize; rounds + 1];
+    for i in 0..len {
+        start[round_of(id(i)) + 1] += 1;
+    }
+    for r in 0..rounds {
+        start[r + 1] += start[r];
+    }
+    let mut fill = start.clone();
+    let mut keyed = vec![0u64; len];
+    for i in 0..len {
+        let i = id(i);
+        let p = points[i as usize];
+        let r = round_of(i);
+        let h = hilbert(BITS, quant(p[0], 0), quant(p[1], 1));
+        keyed[fill[r]] = (u64::from(h) << 32) | u64::from(i);
+        fill[r] += 1;
+    }
+    drop(fill);
+    let mut buf = vec![0u64; len];
+    for r in start.windows(2) {
+        radix_sort_high(&mut keyed[r[0]..r[1]], &mut buf[r[0]..r[1]]);
+    }
+    drop(buf);
     keyed.into_iter().map(|k| k as u32).collect()
 }
 
-/// Stable LSD radix sort on the high 32 bits (4 passes of 8 bits); equal keys keep their
-/// order, so ties stay in index order. Several times faster than a comparison sort here.
-fn radix_sort_high(keys: &mut Vec<u64>) {
-    let mut buf = vec![0u64; keys.len()];
-    for pass in 0..4 {
-        let shift = 32 + 8 * pass;
-        let mut count = [0usize; 256];
-        for &k in keys.iter() {
-            count[((k >> shift) & 0xff) as usize] += 1;
+/// Stable LSD radix sort of `keys` on their high 32 bits, in three passes of 11 bits (the
+/// counters stay in L1), all histograms from one read; equal keys keep their order, so ties
+/// stay in index order. `buf` is scratch of the same length.
+fn radix_sort_high(keys: &mut [u64], buf: &mut [u64]) {
+    const DIGIT: u32 = 11;
+    const RADIX: usize = 1 << DIGIT;
+    const PASSES: usize = 3;
+    let mask = (RADIX - 1) as u64;
+    let mut count = vec![0u32; PASSES * RADIX];
+    for &k in keys.iter() {
+        for p in 0..PASSES {
+            let d = ((k >> (32 + p as u32 * DIGIT)) & mask) as usize;
+            count[p * RADIX + d] += 1;
         }
-        if count.contains(&keys.len()) {
+    }
+    let mut in_buf = false;
+    for (p, count) in count.chunks_mut(RADIX).enumerate() {
+        if count.iter().any(|&c| c as usize == keys.len()) {
             // Every key has the same digit: the pass would be the identity.
             continue;
         }
@@ -205,12 +371,17 @@ fn radix_sort_high(keys: &mut Vec<u64>) {
             *c = start;
             start += here;
         }
-        for &k in keys.iter() {
-            let d = ((k >> shift) & 0xff) as usize;
-            buf[count[d]] = k;
+        let shift = 32 + p as u32 * DIGIT;
+        let (src, dst): (&[u64], &mut [u64]) = if in_buf { (buf, keys) } else { (keys, buf) };
+        for &k in src {
+            let d = ((k >> shift) & mask) as usize;
+            dst[count[d] as usize] = k;
             count[d] += 1;
         }
-        std::mem::swap(keys, &mut buf);
+        in_buf = !in_buf;
+    }
+    if in_buf {
+        keys.copy_from_slice(buf);
     }
 }
 
@@ -222,24 +393,47 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// Position of cell (x, y) of the 2¹³ × 2¹³ grid along the Hilbert curve (26 bits).
-fn hilbert(mut x: u32, mut y: u32) -> u32 {
-    let mut d: u32 = 0;
-    let mut s: u32 = 1 << 12;
-    while s > 0 {
-        let rx = u32::from(x & s > 0);
-        let ry = u32::from(y & s > 0);
-        d += s * s * ((3 * rx) ^ ry);
-        if ry == 0 {
-            if rx == 1 {
-                x = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(x) & 0x1fff;
-                y = s.wrapping_mul(2).wrapping_sub(1).wrapping_sub(y) & 0x1fff;
-            }
-            std::mem::swap(&mut x, &mut y);
-        }
-        s >>= 1;
+/// Position of cell (x, y) of the 2^bits × 2^bits grid along the Hilbert curve (`bits` ≤ 16),
+/// branch-free: the state machine of the classic loop run as a parallel prefix scan over the
+/// bits (Fabian Giesen's formulation, public domain).
+fn hilbert(bits: u32, x: u32, y: u32) -> u32 {
+    const FULL: u32 = 0xffff;
+    let (x, y) = (x << (16 - bits), y << (16 - bits));
+    let (mut a, mut b, mut c, mut d);
+    {
+        let a0 = x ^ y;
+        let b0 = FULL ^ a0;
+        let c0 = FULL ^ (x | y);
+        let d0 = x & (y ^ FULL);
+        a = a0 | (b0 >> 1);
+        b = (a0 >> 1) ^ a0;
+        c = ((c0 >> 1) ^ (b0 & (d0 >> 1))) ^ c0;
+        d = ((a0 & (c0 >> 1)) ^ (d0 >> 1)) ^ d0;
     }
-    d
+    for s in [2, 4] {
+        let (a0, b0, c0, d0) = (a, b, c, d);
+        a = (a0 & (a0 >> s)) ^ (b0 & (b0 >> s));
+        b = (a0 & (b0 >> s)) ^ (b0 & ((a0 ^ b0) >> s));
+        c ^= (a0 & (c0 >> s)) ^ (b0 & (d0 >> s));
+        d ^= (b0 & (c0 >> s)) ^ ((a0 ^ b0) & (d0 >> s));
+    }
+    let (c0, d0) = (c, d);
+    c ^= (a & (c0 >> 8)) ^ (b & (d0 >> 8));
+    d ^= (b & (c0 >> 8)) ^ ((a ^ b) & (d0 >> 8));
+    let a = c ^ (c >> 1);
+    let b = d ^ (d >> 1);
+    let i0 = x ^ y;
+    let i1 = b | (FULL ^ (i0 | a));
+    ((interleave(i1) << 1) | interleave(i0)) >> (32 - 2 * bits)
+}
+
+/// Spreads the low 16 bits of `x` to the even bit positions.
+fn interleave(mut x: u32) -> u32 {
+    x = (x | (x << 8)) & 0x00ff_00ff;
+    x = (x | (x << 4)) & 0x0f0f_0f0f;
+    x = (x | (x << 2)) & 0x3333_3333;
+    x = (x | (x << 1)) & 0x5555_5555;
+    x
 }
 
 /// Exact in-circle test with the symbolic perturbation of the module docs: is `d` inside the
@@ -289,8 +483,8 @@ enum Location {
     Face(u32),
     /// On the interior of this half-edge of a real triangle.
     Edge(u32),
-    /// On an existing vertex (cannot happen after deduplication).
-    Vertex,
+    /// On this existing vertex (insertion id): the point is a copy of it.
+    Vertex(u32),
 }
 
 /// Triangles (with ghosts) under construction, over the points in insertion order.
@@ -299,27 +493,32 @@ struct Builder<'a> {
     tri: Vec<[u32; 3]>,
     twin: Vec<u32>,
     stack: Vec<u32>,
+    /// Copies met by the walk: `[copy, vertex]` in insertion ids.
+    dups: Vec<[u32; 2]>,
     last: u32,
     seed: u32,
 }
 
 impl<'a> Builder<'a> {
-    /// The first triangle (points 0, 1 and `third`, made counter-clockwise) and its 3 ghosts.
-    fn new(pts: &'a [Point2], third: u32) -> Self {
+    /// The first triangle (points 0, `second` and `third`, made counter-clockwise) and its 3
+    /// ghosts.
+    fn new(pts: &'a [Point2], second: u32, third: u32) -> Self {
         let cap = 2 * pts.len() + 2;
         let mut b = Builder {
             pts,
             tri: Vec::with_capacity(cap),
             twin: Vec::with_capacity(3 * cap),
             stack: Vec::with_capacity(64),
+            dups: Vec::new(),
             last: 0,
             seed: 0x9e37_79b9,
         };
-        let (p, q) = if orient2d(pts[0], pts[1], pts[third as usize]) == Orientation::Ccw {
-            (1, third)
-        } else {
-            (third, 1)
-        };
+        let (p, q) =
+            if orient2d(pts[0], pts[second as usize], pts[third as usize]) == Orientation::Ccw {
+                (second, third)
+            } else {
+                (third, second)
+            };
         let v = [0, p, q];
         b.tri.push(v);
         for k in 0..3 {
@@ -342,15 +541,15 @@ impl<'a> Builder<'a> {
         self.tri[t as usize].contains(&INF)
     }
 
-    /// The start vertex of half-edge `e`.
+    /// The start vertex of half-edge `e` (through the flat view: no division by 3).
     #[inline]
     fn v(&self, e: u32) -> u32 {
-        self.tri[(e / 3) as usize][(e % 3) as usize]
+        self.tri.as_flattened()[e as usize]
     }
 
     #[inline]
     fn set(&mut self, e: u32, x: u32) {
-        self.tri[(e / 3) as usize][(e % 3) as usize] = x;
+        self.tri.as_flattened_mut()[e as usize] = x;
     }
 
     #[inline]
@@ -359,12 +558,13 @@ impl<'a> Builder<'a> {
         self.twin[f as usize] = e;
     }
 
+    /// A random value in 0..3 (xorshift, scaled by a multiply instead of a modulo).
     #[inline]
     fn rand3(&mut self) -> u32 {
         self.seed ^= self.seed << 13;
         self.seed ^= self.seed >> 17;
         self.seed ^= self.seed << 5;
-        self.seed % 3
+        ((u64::from(self.seed) * 3) >> 32) as u32
     }
 
     /// Remembering stochastic walk from the last insertion: cross any edge that has `p`
@@ -383,15 +583,16 @@ impl<'a> Builder<'a> {
         }
         let mut from = NONE;
         'walk: loop {
-            let r = self.rand3();
+            let r = self.rand3() as usize;
             let mut on = [false; 3];
             for i in 0..3 {
-                let e = 3 * t + (r + i) % 3;
+                let k = MOD3[r + i];
+                let e = 3 * t + k;
                 if e == from {
                     continue;
                 }
                 let a = self.pts[self.v(e) as usize];
-                let b = self.pts[self.v(next(e)) as usize];
+                let b = self.pts[self.v(3 * t + NEXT[k as usize]) as usize];
                 match orient2d(a, b, p) {
                     Orientation::Cw => {
                         let f = self.twin[e as usize];
@@ -403,14 +604,19 @@ impl<'a> Builder<'a> {
                         t = u;
                         continue 'walk;
                     }
-                    Orientation::Collinear => on[((r + i) % 3) as usize] = true,
+                    Orientation::Collinear => on[k as usize] = true,
                     Orientation::Ccw => {}
                 }
             }
-            return match on.iter().filter(|&&o| o).count() {
-                0 => Location::Face(t),
-                1 => Location::Edge(3 * t + on.iter().position(|&o| o).unwrap_or(0) as u32),
-                _ => Location::Vertex,
+            // On the lines of two edges means on their common vertex.
+            return match on {
+                [false, false, false] => Location::Face(t),
+                [true, false, false] => Location::Edge(3 * t),
+                [false, true, false] => Location::Edge(3 * t + 1),
+                [false, false, true] => Location::Edge(3 * t + 2),
+                [true, true, _] => Location::Vertex(self.v(3 * t + 1)),
+                [false, true, true] => Location::Vertex(self.v(3 * t + 2)),
+                [true, false, true] => Location::Vertex(self.v(3 * t)),
             };
         }
     }
@@ -420,7 +626,7 @@ impl<'a> Builder<'a> {
         match self.locate(p) {
             Location::Face(t) => self.split_face(t, v),
             Location::Edge(e) => self.split_edge(e, v),
-            Location::Vertex => {}
+            Location::Vertex(w) => self.dups.push([v, w]),
         }
     }
 
@@ -481,14 +687,17 @@ impl<'a> Builder<'a> {
         self.last = t;
     }
 
-    /// Lawson flips around the new point: `a0` is opposite it in its triangle.
+    /// Lawson flips around the new point: `a0` is opposite it in its triangle. One of the two
+    /// edges a flip exposes is tested next directly, the other waits on the stack.
     fn legalize(&mut self, a0: u32) {
-        self.stack.push(a0);
-        while let Some(a) = self.stack.pop() {
+        let mut a = a0;
+        loop {
             let b = self.twin[a as usize];
-            let (pa, pb) = (prev(a), prev(b));
+            let (ka, kb) = ((a % 3) as usize, (b % 3) as usize);
+            let (ta, tb) = (a - ka as u32, b - kb as u32);
+            let (na, pa, pb) = (ta + NEXT[ka], ta + PREV[ka], tb + PREV[kb]);
             let pr = self.v(a);
-            let pl = self.v(next(a));
+            let pl = self.v(na);
             let p0 = self.v(pa);
             let p1 = self.v(pb);
             let pt = |i: u32| self.pts[i as usize];
@@ -503,6 +712,10 @@ impl<'a> Builder<'a> {
                 inside_perturbed(pt(pr), pt(pl), pt(p0), pt(p1))
             };
             if !flip {
+                match self.stack.pop() {
+                    Some(x) => a = x,
+                    None => return,
+                }
                 continue;
             }
             self.set(a, p1);
@@ -512,62 +725,96 @@ impl<'a> Builder<'a> {
             self.link(b, hpa);
             self.link(pa, pb);
             self.stack.push(a);
-            self.stack.push(next(b));
+            a = tb + NEXT[kb];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hilbert_visits_every_cell_once_through_neighbours() {
+        for bits in 1..=7 {
+            let side = 1u32 << bits;
+            let mut cell = vec![None; (side * side) as usize];
+            for x in 0..side {
+                for y in 0..side {
+                    let d = hilbert(bits, x, y) as usize;
+                    assert!(cell[d].is_none(), "bits {bits}: index {d} twice");
+                    cell[d] = Some((i64::from(x), i64::from(y)));
+                }
+            }
+            let cells: Vec<(i64, i64)> = cell.into_iter().flatten().collect();
+            assert_eq!(cells.len(), (side * side) as usize);
+            for w in cells.windows(2) {
+                let step = (w[0].0 - w[1].0).abs() + (w[0].1 - w[1].1).abs();
+                assert_eq!(step, 1, "bits {bits}: {:?} to {:?}", w[0], w[1]);
+            }
         }
     }
 
-    /// Strips the ghosts in place and maps vertices back to input indices.
-    fn finish(self, points: &[Point2], order: &[u32], duplicates: Vec<[u32; 2]>) -> Triangulation {
-        let Builder {
-            pts,
-            mut tri,
-            mut twin,
-            ..
-        } = self;
-        let mut new_id = vec![NONE; tri.len()];
-        // Hull successor of each boundary vertex (insertion-order ids), from the ghosts.
-        let mut succ = vec![NONE; pts.len()];
-        let mut count = 0usize;
-        for (t, id) in new_id.iter_mut().enumerate() {
-            let v = tri[t];
-            if v.contains(&INF) {
-                for k in 0..3 {
-                    let (x, y) = (v[k], v[(k + 1) % 3]);
-                    if x != INF && y != INF {
-                        // Ghost edge x→y is the reverse of hull edge y→x.
-                        succ[y as usize] = x;
-                    }
-                }
-                continue;
-            }
-            *id = count as u32;
-            // count ≤ t: compaction in place never overwrites an unread triangle.
-            tri[count] = v.map(|i| order[i as usize]);
-            for k in 0..3 {
-                twin[3 * count + k] = twin[3 * t + k];
-            }
-            count += 1;
-        }
-        tri.truncate(count);
-        twin.truncate(3 * count);
-        for f in twin.iter_mut() {
-            let g = new_id[(*f / 3) as usize];
-            *f = if g == NONE { NONE } else { 3 * g + *f % 3 };
-        }
-        drop(new_id);
-        // Start the hull at the lowest point (smallest y, then x); it is always on the hull.
-        let lowest = (0..pts.len() as u32)
-            .min_by(|&i, &j| cmp_yx(pts[i as usize], pts[j as usize]))
-            .unwrap_or(0);
-        let mut hull = Vec::new();
-        let mut v = lowest;
-        while v != NONE && hull.len() < pts.len() {
-            hull.push(order[v as usize]);
-            v = succ[v as usize];
-            if v == lowest {
-                break;
-            }
-        }
-        Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
+    #[test]
+    fn radix_sort_is_a_stable_sort_on_the_high_half() {
+        let mut state = 1u64;
+        let mut keys: Vec<u64> = (0..5000u64)
+            .map(|i| {
+                state = mix(state);
+                // Few distinct high halves (many ties), spread over all three digits.
+                ((state % 7) * 0x0040_0801) << 32 | i
+            })
+            .collect();
+        let mut expected = keys.clone();
+        expected.sort_by_key(|k| k >> 32);
+        let mut buf = vec![0; keys.len()];
+        radix_sort_high(&mut keys, &mut buf);
+        assert_eq!(keys, expected);
+    }
+
+    /// Triangles as sorted vertex triples, sorted.
+    fn triangle_set(t: &Triangulation, map: impl Fn(u32) -> u32) -> Vec<[u32; 3]> {
+        let mut set: Vec<[u32; 3]> = t
+            .triangles()
+            .iter()
+            .map(|tr| {
+                let mut tr = tr.map(&map);
+                tr.sort_unstable();
+                tr
+            })
+            .collect();
+        set.sort_unstable();
+        set
+    }
+
+    #[test]
+    fn subset_matches_the_gathered_points_in_global_indices() {
+        // Integer points with many copies, where a copy with a larger index is often inserted
+        // before the smallest one, plus collinear runs and cocircular quadruples.
+        let mut state = 7u64;
+        let points: Vec<Point2> = (0..3000)
+            .map(|_| {
+                state = mix(state);
+                [(state % 23) as f64, ((state >> 20) % 19) as f64]
+            })
+            .collect();
+        let subset: Vec<u32> = (0..points.len() as u32).filter(|i| i % 3 != 1).collect();
+        let gathered: Vec<Point2> = subset.iter().map(|&i| points[i as usize]).collect();
+        let whole = triangulate_subset(&gathered, None);
+        let part = triangulate_subset(&points, Some(&subset));
+        let g = |i: u32| subset[i as usize];
+        assert_eq!(part.num_points(), points.len());
+        assert_eq!(triangle_set(&part, |i| i), triangle_set(&whole, g));
+        assert_eq!(
+            part.hull(),
+            whole.hull().iter().map(|&i| g(i)).collect::<Vec<_>>()
+        );
+        let dups: Vec<[u32; 2]> = whole.duplicates().iter().map(|d| d.map(g)).collect();
+        assert_eq!(part.duplicates(), dups.as_slice());
+        assert_eq!(
+            whole.duplicates(),
+            crate::input::duplicates(&gathered).as_slice()
+        );
+        assert!(!whole.duplicates().is_empty());
     }
 }
