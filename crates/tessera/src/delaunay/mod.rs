@@ -119,6 +119,16 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 /// `subset` non-empty and strictly increasing, so that among duplicates the kept copy is the
 /// smallest index of the whole set.
 pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> Triangulation {
+    triangulate_reserving(points, subset, 0)
+}
+
+/// [`triangulate_subset`] whose output arrays keep room for `extra` more triangles, so that a
+/// caller appending to them (the parallel build) never reallocates.
+pub(crate) fn triangulate_reserving(
+    points: &[Point2],
+    subset: Option<&[u32]>,
+    extra: usize,
+) -> Triangulation {
     let mut order = hilbert_order(points, subset);
     let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
 
@@ -133,7 +143,7 @@ pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> T
         drop(pts);
         return collinear(points, subset);
     };
-    let mut b = Builder::new(&pts, second as u32, third as u32);
+    let mut b = Builder::new(&pts, second as u32, third as u32, extra);
     // Points skipped while looking for the first triangle are copies of the first point or
     // collinear with the first two.
     for v in (1..second)
@@ -154,7 +164,7 @@ pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> T
         .min_by(|&i, &j| cmp_yx(points[hull[i] as usize], points[hull[j] as usize]))
         .unwrap_or(0);
     hull.rotate_left(lowest);
-    let (tri, twin) = strip_ghosts(tri, twin, ghosts, &order);
+    let (tri, twin) = strip_ghosts(tri, twin, ghosts, &order, extra);
     Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
 }
 
@@ -240,6 +250,7 @@ fn strip_ghosts(
     mut twin: Vec<u32>,
     mut ghosts: Vec<u32>,
     order: &[u32],
+    extra: usize,
 ) -> (Vec<[u32; 3]>, Vec<u32>) {
     let count = tri.len() - ghosts.len();
     for &g in &ghosts {
@@ -272,7 +283,7 @@ fn strip_ghosts(
         *t = t.map(|i| order[i as usize]);
     }
     // Inputs with most points on the hull (a circle) leave half the arrays unused.
-    if tri.capacity() - count > count / 8 {
+    if tri.capacity() - count > count / 8 + extra {
         tri.shrink_to_fit();
         twin.shrink_to_fit();
     }
@@ -502,8 +513,8 @@ struct Builder<'a> {
 impl<'a> Builder<'a> {
     /// The first triangle (points 0, `second` and `third`, made counter-clockwise) and its 3
     /// ghosts.
-    fn new(pts: &'a [Point2], second: u32, third: u32) -> Self {
-        let cap = 2 * pts.len() + 2;
+    fn new(pts: &'a [Point2], second: u32, third: u32, extra: usize) -> Self {
+        let cap = 2 * pts.len() + 2 + extra;
         let mut b = Builder {
             pts,
             tri: Vec::with_capacity(cap),

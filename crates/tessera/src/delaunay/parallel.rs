@@ -33,7 +33,7 @@
 //! than a quarter of the points, as for points on one circle) the sequential algorithm runs
 //! instead, so the result is always the one of [`super::triangulate`].
 
-use super::triangulate_subset;
+use super::{triangulate_reserving, triangulate_subset};
 use crate::predicates::cmp_circle_max_x;
 use crate::triangulation::{next, Triangulation, NONE};
 use crate::{Error, Point2};
@@ -55,10 +55,12 @@ const MIN_PARALLEL: usize = 1 << 16;
 /// sequential algorithm below 2¹⁶ points and when the seam would be large (points on one
 /// circle, most points on the hull).
 ///
-/// Cost: about half the sequential time plus one pass over the right half's triangles on
-/// well-spread input (the seam holds about 0.3 % of 10⁶ uniform points). Memory: about the
-/// sequential peak (measured: 100 MB against 97 MB of peak RSS for 10⁶ uniform points), as
-/// the left half's arrays grow into the output.
+/// Cost: about half the sequential time plus one copy of the right half's triangles on
+/// well-spread input (the seam holds about 0.3 % of 10⁶ uniform points); measured on the
+/// 2-core machine, 10⁷ uniform points: 2.14 s against 3.70 s sequential (×1.73, BENCHMARKS.md).
+/// Memory: the left half's arrays are allocated with room for the right half's triangles and
+/// become the output, so the peak is the sequential one plus the right half's arrays while
+/// they are copied (about 24 bytes per point).
 ///
 /// # Errors
 /// As [`triangulate`](super::triangulate): [`Error::TooFewPoints`] for an empty input,
@@ -153,7 +155,8 @@ pub enum Path {
     Lopsided,
     /// Sequentially, because a piece was collinear (it has no triangles to keep).
     Collinear,
-    /// Sequentially, because the seam held too many points (points on a circle).
+    /// Sequentially, because the seam held (or a sample's hull predicted it would hold) too
+    /// many points: points on a circle.
     LargeSeam,
     /// Sequentially, because the stitched pieces failed the counting identity or a seam
     /// triangle bordered a dropped one. Never expected: the tests fail on it.
@@ -162,7 +165,18 @@ pub enum Path {
 
 fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulation, Path> {
     let n = points.len();
-    let m = sample_median_x(points);
+    let step = (n / 1021).max(1);
+    if seam_share > 1 {
+        // Most of a sample on its hull (points on a circle): the seam would hold most points,
+        // and the split would only add work. Decided before any.
+        let sample: Vec<Point2> = points.iter().step_by(step).copied().collect();
+        let on_hull =
+            crate::hull::convex_hull(&sample, crate::hull::Algorithm::Auto).map_or(0, |h| h.len());
+        if on_hull * 4 > sample.len() {
+            return Err(Path::LargeSeam);
+        }
+    }
+    let m = sample_median_x(points, step);
     // Each thread splits half of the indices; the parts are joined in increasing order.
     let part = |from: usize, to: usize| -> (Vec<u32>, Vec<u32>) {
         let (mut l, mut r) = (Vec::with_capacity((to - from) / 2 + n / 32), Vec::new());
@@ -182,7 +196,9 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
         return Err(Path::Lopsided);
     }
     let (tl, tr) = rayon::join(
-        || triangulate_subset(points, Some(&left)),
+        // Room for R's triangles (2 per point) and the seam's surplus (its hulls): the output
+        // grows into L's arrays without a reallocation.
+        || triangulate_reserving(points, Some(&left), 2 * right.len() + 1024),
         || triangulate_subset(points, Some(&right)),
     );
     drop((left, right));
@@ -452,9 +468,8 @@ fn hull_triangles(he: &[u32]) -> Vec<u32> {
     out
 }
 
-/// The median x of a sample of about a thousand points (the split need not be exact).
-fn sample_median_x(points: &[Point2]) -> f64 {
-    let step = (points.len() / 1021).max(1);
+/// The median x of every `step`-th point, about a thousand (the split need not be exact).
+fn sample_median_x(points: &[Point2], step: usize) -> f64 {
     let mut xs: Vec<f64> = points.iter().step_by(step).map(|p| p[0] + 0.0).collect();
     let mid = xs.len() / 2;
     let (_, &mut m, _) = xs.select_nth_unstable_by(mid, f64::total_cmp);

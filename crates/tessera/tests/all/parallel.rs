@@ -300,3 +300,14 @@ fn split_equals_sequential_on_small_lattice_sets() {
     }
     assert!(splits * 2 > runs, "split used in {splits} of {runs}");
 }
+
+/// Points on a circle: the public entry point sees from a sample's hull that the seam would
+/// hold most points and runs the sequential algorithm at once (same result).
+#[test]
+fn circle_goes_sequential_at_once() {
+    let pts = gen2::circle(100_000, 2);
+    let a = triangulate_parallel(&pts).expect("valid input");
+    let b = triangulate(&pts).expect("valid input");
+    assert_eq!(canonical(&a), canonical(&b));
+    assert_eq!(a.hull(), b.hull());
+}
