@@ -57,10 +57,11 @@ const MIN_PARALLEL: usize = 1 << 16;
 ///
 /// Cost: about half the sequential time plus one copy of the right half's triangles on
 /// well-spread input (the seam holds about 0.3 % of 10⁶ uniform points); measured on the
-/// 2-core machine, 10⁷ uniform points: 2.14 s against 3.70 s sequential (×1.73, BENCHMARKS.md).
+/// 2-core machine, 10⁷ uniform points: 2.08 s against 3.69 s sequential (×1.78, BENCHMARKS.md).
 /// Memory: the left half's arrays are allocated with room for the right half's triangles and
 /// become the output, so the peak is the sequential one plus the right half's arrays while
-/// they are copied (about 24 bytes per point).
+/// they are copied: measured at 10⁶ uniform points, 96 bytes per point of peak heap beyond
+/// the input against the sequential 68.
 ///
 /// # Errors
 /// As [`triangulate`](super::triangulate): [`Error::TooFewPoints`] for an empty input,
