@@ -88,9 +88,11 @@ fn sort_by_length(points: &[Point2], edges: &mut [[u32; 2]]) {
     // Each rounded key is within 4 ulps of the true squared length, unless it underflowed or
     // overflowed: keys further apart than 16 ulps are in the true order; closer runs (and all
     // keys in the subnormal or infinite range) are sorted exactly.
+    // 2⁻⁴⁸ = 16 ulps of 1: the width of "too close to trust the rounding" (a grouping for the
+    // exact sort, never a decision).
+    const CLOSE: f64 = 1.0 / (1u64 << 48) as f64;
     let close = |a: f64, b: f64| {
-        !(a.is_normal() && b.is_normal())
-            || (b - a) <= (a.abs().max(b.abs())) * (16.0 * f64::EPSILON)
+        !(a.is_normal() && b.is_normal()) || (b - a) <= a.abs().max(b.abs()) * CLOSE
     };
     let mut i = 0;
     while i < keyed.len() {
