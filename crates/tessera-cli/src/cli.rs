@@ -17,6 +17,7 @@ Examples:
   tessera stats mesh.off                         validate a mesh exactly and print its quality
   tessera emst points.txt -o tree.svg            the Euclidean minimum spanning tree, drawn
   tessera polygon lake.geojson -o lake.svg       triangles of a polygon with holes
+  tessera nearest offices.txt homes.txt          each home's nearest office
 
 Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.
 Run `tessera <command> --help` for each command's options and examples.";
@@ -52,6 +53,9 @@ pub enum Command {
     /// Triangulate polygons with holes (GeoJSON Polygon/MultiPolygon), exactly checked.
     #[command(after_help = commands::polygon::AFTER_HELP)]
     Polygon(commands::polygon::Args),
+    /// The nearest site (or k nearest) of every query point, exact (the post-office problem).
+    #[command(after_help = commands::nearest::AFTER_HELP)]
+    Nearest(commands::nearest::Args),
 }
 
 /// Input, output and verbosity options shared by the commands that read a point file.

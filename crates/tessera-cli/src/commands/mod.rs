@@ -4,6 +4,7 @@ pub mod demo;
 pub mod emst;
 pub mod hull;
 pub mod measures;
+pub mod nearest;
 pub mod polygon;
 pub mod stats;
 pub mod triangulate;
@@ -24,6 +25,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Stats(args) => stats::run(stats::Config::resolve(args)?),
         Command::Emst(args) => emst::run(emst::Config::resolve(args)?),
         Command::Polygon(args) => polygon::run(polygon::Config::resolve(args)?),
+        Command::Nearest(args) => nearest::run(nearest::Config::resolve(args)?),
     }
 }
 
