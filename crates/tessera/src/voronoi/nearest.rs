@@ -205,8 +205,9 @@ impl Sites {
             let v = frontier.swap_remove(i);
             out.push(v);
             for &u in self.neighbours(v) {
-                if !seen.contains(&u) {
-                    seen.push(u);
+                // A sorted list: a few dozen entries, found by binary search.
+                if let Err(at) = seen.binary_search(&u) {
+                    seen.insert(at, u);
                     frontier.push(u);
                 }
             }
@@ -218,7 +219,8 @@ impl Sites {
 
     /// The nearest site of every query, with warm starts: queries are visited along a Hilbert
     /// curve so that each walk starts at the previous answer and takes a few steps. O(m log m)
-    /// for the order plus about O(1) per query on spread-out data.
+    /// for the order plus about O(1) per query on spread-out data; on every core with the
+    /// `parallel` feature (pieces of the curve in parallel).
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming the first query with a NaN or infinite coordinate.
@@ -233,11 +235,19 @@ impl Sites {
     pub fn nearest_all(&self, queries: &[Point2]) -> Result<Vec<u32>, Error> {
         crate::input::check_points(queries)?;
         let order = curve_order(queries);
+        let answers = in_chunks(&order, |chunk| {
+            let mut last = self.first;
+            chunk
+                .iter()
+                .map(|&i| {
+                    last = self.nearest_from(queries[i as usize], last);
+                    last
+                })
+                .collect()
+        });
         let mut out = vec![0u32; queries.len()];
-        let mut last = self.first;
-        for i in order {
-            last = self.nearest_from(queries[i as usize], last);
-            out[i as usize] = last;
+        for (&i, a) in order.iter().zip(answers) {
+            out[i as usize] = a;
         }
         Ok(out)
     }
@@ -250,17 +260,46 @@ impl Sites {
     pub fn k_nearest_all(&self, queries: &[Point2], k: usize) -> Result<Vec<Vec<u32>>, Error> {
         crate::input::check_points(queries)?;
         let order = curve_order(queries);
+        // Sequential: measured slower on two threads (each query allocates its lists).
+        let answers = sequential_chunks(&order, |chunk| {
+            let mut last = self.first;
+            chunk
+                .iter()
+                .map(|&i| {
+                    let near = self.k_nearest_from(queries[i as usize], k, last);
+                    if let Some(&f) = near.first() {
+                        last = f;
+                    }
+                    near
+                })
+                .collect()
+        });
         let mut out = vec![Vec::new(); queries.len()];
-        let mut last = self.first;
-        for i in order {
-            let near = self.k_nearest_from(queries[i as usize], k, last);
-            if let Some(&f) = near.first() {
-                last = f;
-            }
-            out[i as usize] = near;
+        for (&i, a) in order.iter().zip(answers) {
+            out[i as usize] = a;
         }
         Ok(out)
     }
+}
+
+/// Runs `f` on consecutive pieces of `order` (each walk warm-starts within its piece) and
+/// concatenates the answers in order: on every core with the `parallel` feature.
+fn in_chunks<T: Send>(order: &[u32], f: impl Fn(&[u32]) -> Vec<T> + Sync + Send) -> Vec<T> {
+    const PIECE: usize = 1 << 14;
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        order.par_chunks(PIECE).flat_map_iter(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        order.chunks(PIECE).flat_map(f).collect()
+    }
+}
+
+/// [`in_chunks`] on one thread.
+fn sequential_chunks<T>(order: &[u32], f: impl Fn(&[u32]) -> Vec<T>) -> Vec<T> {
+    order.chunks(1 << 14).flat_map(f).collect()
 }
 
 /// Indices of `points` along a Hilbert curve over their bounding box (a 2¹⁶ × 2¹⁶ grid):
