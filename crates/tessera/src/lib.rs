@@ -35,6 +35,7 @@ pub mod input;
 pub mod point;
 pub mod polygon;
 pub mod predicates;
+pub mod proximity;
 pub mod quality;
 #[cfg(feature = "testing")]
 pub mod testing;

@@ -11,4 +11,5 @@ mod nearest;
 mod parallel;
 mod polygon;
 mod predicates;
+mod proximity;
 mod triangulation;
