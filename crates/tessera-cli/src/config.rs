@@ -214,3 +214,11 @@ pub fn command_line() -> String {
         .collect::<Vec<_>>()
         .join(" ")
 }
+
+/// The usage error for a mesh format (off, obj, ply) asked of a result without faces.
+pub fn no_faces(what: &str) -> CliError {
+    CliError::usage(
+        format!("{what} have no faces: off, obj and ply are for meshes"),
+        "write .json, .geojson or .svg (or --format json|geojson|svg)",
+    )
+}

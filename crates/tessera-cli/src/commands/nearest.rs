@@ -3,7 +3,7 @@
 use super::note;
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
-use crate::error::{CliError, Result};
+use crate::error::Result;
 use crate::io::json;
 use crate::render::svg;
 use serde_json::json;
@@ -75,10 +75,7 @@ impl Config {
             output.format,
             OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply
         ) {
-            return Err(CliError::usage(
-                "nearest sites have no faces: off, obj and ply are for meshes",
-                "write .json, .geojson or .svg (or --format json|geojson|svg)",
-            ));
+            return Err(config::no_faces("nearest sites"));
         }
         Ok(Config {
             sites,
@@ -169,9 +166,6 @@ pub fn run(config: Config) -> Result<()> {
             });
             out.write(|w| w.write_all(picture.as_bytes()))
         }
-        OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => Err(CliError::usage(
-            "nearest sites have no faces: off, obj and ply are for meshes",
-            "write .json, .geojson or .svg",
-        )),
+        OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => Err(config::no_faces("nearest sites")),
     }
 }

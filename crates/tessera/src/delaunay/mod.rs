@@ -407,7 +407,7 @@ fn mix(mut z: u64) -> u64 {
 /// Position of cell (x, y) of the 2^bits × 2^bits grid along the Hilbert curve (`bits` ≤ 16),
 /// branch-free: the state machine of the classic loop run as a parallel prefix scan over the
 /// bits (Fabian Giesen's formulation, public domain).
-fn hilbert(bits: u32, x: u32, y: u32) -> u32 {
+pub(crate) fn hilbert(bits: u32, x: u32, y: u32) -> u32 {
     const FULL: u32 = 0xffff;
     let (x, y) = (x << (16 - bits), y << (16 - bits));
     let (mut a, mut b, mut c, mut d);

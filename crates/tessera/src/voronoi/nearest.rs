@@ -1,5 +1,6 @@
 //! Nearest-site queries (the post-office problem): [`Sites`].
 
+use crate::delaunay::hilbert;
 use crate::predicates::cmp_dist2;
 use crate::triangulation::NONE;
 use crate::{Error, Point2, Triangulation};
@@ -322,31 +323,11 @@ fn curve_order(points: &[Point2]) -> Vec<u32> {
             0
         }
     };
-    let mut keyed: Vec<(u64, u32)> = points
+    let mut keyed: Vec<(u32, u32)> = points
         .iter()
         .enumerate()
-        .map(|(i, p)| (hilbert(cell(p[0], 0), cell(p[1], 1)), i as u32))
+        .map(|(i, p)| (hilbert(16, cell(p[0], 0), cell(p[1], 1)), i as u32))
         .collect();
     keyed.sort_unstable();
     keyed.into_iter().map(|(_, i)| i).collect()
-}
-
-/// Position of cell (x, y) of the 2¹⁶ × 2¹⁶ grid along the Hilbert curve.
-fn hilbert(mut x: u32, mut y: u32) -> u64 {
-    let mut d: u64 = 0;
-    let mut s: u32 = 1 << 15;
-    while s > 0 {
-        let rx = u32::from(x & s > 0);
-        let ry = u32::from(y & s > 0);
-        d += u64::from(s) * u64::from(s) * u64::from((3 * rx) ^ ry);
-        if ry == 0 {
-            if rx == 1 {
-                x = (s - 1).wrapping_sub(x) & 0xffff;
-                y = (s - 1).wrapping_sub(y) & 0xffff;
-            }
-            std::mem::swap(&mut x, &mut y);
-        }
-        s >>= 1;
-    }
-    d
 }
