@@ -70,9 +70,9 @@ const MOD3: [u32; 5] = [0, 1, 2, 0, 1];
 ///
 /// Memory: the triangle and twin arrays are built in place (with the ghosts, 2n triangles)
 /// and become the output, 48 bytes per point; the working storage besides them is the
-/// coordinates copied in insertion order (16 bytes per point, freed before the ghosts are
-/// stripped, which needs only O(hull) more) and the insertion order (4). The sort before
-/// them uses 16 bytes per point of keys and scratch, freed before the triangles exist.
+/// coordinates copied in insertion order (16 bytes per point, freed before the vertices are
+/// renamed; stripping the ghosts needs only O(hull) more) and the insertion order (4). The
+/// sort before them uses 16 bytes per point of keys and scratch, freed before the triangles exist.
 /// Exact duplicates are found by the point location itself, so there is no hash table or
 /// per-point flag array. Measured with a counting allocator (`delaunay_mem` in the bench
 /// crate) on 10⁶ points, uniform, gaussian or clustered: peak heap beyond the input 68.0 bytes
@@ -100,6 +100,18 @@ const MOD3: [u32; 5] = [0, 1, 2, 0, 1];
 /// # }
 /// ```
 pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
+    check(points)?;
+    Ok(triangulate_subset(points, None))
+}
+
+/// [`triangulate`] before the renaming to input indices (see [`Local`]), with its checks.
+pub(crate) fn triangulate_local(points: &[Point2]) -> Result<Built, Error> {
+    check(points)?;
+    Ok(build(points, None, 0))
+}
+
+/// The input checks of [`triangulate`].
+fn check(points: &[Point2]) -> Result<(), Error> {
     crate::input::check_points(points)?;
     if points.is_empty() {
         return Err(Error::TooFewPoints {
@@ -107,7 +119,7 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
             found: 0,
         });
     }
-    Ok(triangulate_subset(points, None))
+    Ok(())
 }
 
 /// The Delaunay triangulation of `points[subset[..]]` (all of `points` when `subset` is
@@ -129,6 +141,59 @@ pub(crate) fn triangulate_reserving(
     subset: Option<&[u32]>,
     extra: usize,
 ) -> Triangulation {
+    match build(points, subset, extra) {
+        Built::Local(local) => local.into_triangulation(points.len()),
+        Built::Collinear(t) => t,
+    }
+}
+
+/// The Delaunay triangulation over the points in insertion order (Hilbert order within the
+/// rounds), before its vertices are renamed to input indices: consumers that read the
+/// coordinates of every triangle or edge (Voronoi vertices, the EMST's edge lengths) read
+/// them here from memory in spatial order instead of at random through the input indices.
+pub(crate) struct Local {
+    /// The coordinates of local vertex `v`: `points[order[v]]`.
+    pub(crate) pts: Vec<Point2>,
+    /// Local vertex → input index (for duplicates, the kept copy: the smallest index).
+    pub(crate) order: Vec<u32>,
+    /// Counter-clockwise triangles over local vertices, no ghosts.
+    pub(crate) tri: Vec<[u32; 3]>,
+    /// Half-edge twins as in [`Triangulation::halfedges`].
+    pub(crate) twin: Vec<u32>,
+    /// The hull in input indices, from the lowest point, as in [`Triangulation::hull`].
+    pub(crate) hull: Vec<u32>,
+    /// As [`Triangulation::duplicates`] (input indices).
+    pub(crate) duplicates: Vec<[u32; 2]>,
+}
+
+/// What [`build`] gives: triangles over local vertices, or the all-collinear case, which has
+/// no triangles and is built in input indices directly.
+pub(crate) enum Built {
+    Local(Local),
+    Collinear(Triangulation),
+}
+
+impl Local {
+    /// The shared [`Triangulation`] in input indices (the triangle order is kept).
+    pub(crate) fn into_triangulation(self, num_points: usize) -> Triangulation {
+        let Local {
+            pts,
+            order,
+            mut tri,
+            twin,
+            hull,
+            duplicates,
+        } = self;
+        drop(pts);
+        for t in tri.iter_mut() {
+            *t = t.map(|i| order[i as usize]);
+        }
+        Triangulation::from_parts(num_points, tri, twin, hull, duplicates)
+    }
+}
+
+/// [`triangulate_reserving`] up to the renaming to input indices.
+pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>, extra: usize) -> Built {
     let mut order = hilbert_order(points, subset);
     let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
 
@@ -141,7 +206,7 @@ pub(crate) fn triangulate_reserving(
     });
     let (Some(second), Some(third)) = (second, third) else {
         drop(pts);
-        return collinear(points, subset);
+        return Built::Collinear(collinear(points, subset));
     };
     let mut b = Builder::new(&pts, second as u32, third as u32, extra);
     // Points skipped while looking for the first triangle are copies of the first point or
@@ -155,7 +220,6 @@ pub(crate) fn triangulate_reserving(
     let Builder {
         tri, twin, dups, ..
     } = b;
-    drop(pts);
     let (hull, ghosts) = ghost_ring(&tri, &twin);
     let duplicates = resolve_duplicates(dups, &mut order);
     let mut hull: Vec<u32> = hull.into_iter().map(|v| order[v as usize]).collect();
@@ -164,8 +228,15 @@ pub(crate) fn triangulate_reserving(
         .min_by(|&i, &j| cmp_yx(points[hull[i] as usize], points[hull[j] as usize]))
         .unwrap_or(0);
     hull.rotate_left(lowest);
-    let (tri, twin) = strip_ghosts(tri, twin, ghosts, &order, extra);
-    Triangulation::from_parts(points.len(), tri, twin, hull, duplicates)
+    let (tri, twin) = strip_ghosts(tri, twin, ghosts, extra);
+    Built::Local(Local {
+        pts,
+        order,
+        tri,
+        twin,
+        hull,
+        duplicates,
+    })
 }
 
 /// The all-collinear (or all-equal) case: no triangles, the distinct points along the line
@@ -240,8 +311,7 @@ fn ghost_ring(tri: &[[u32; 3]], twin: &[u32]) -> (Vec<u32>, Vec<u32>) {
     (hull, ghosts)
 }
 
-/// Removes the ghost triangles in place and maps the vertices from insertion ids to input
-/// indices. Work and memory O(h) for h ghosts besides the vertex mapping: the hull edges
+/// Removes the ghost triangles in place. Work and memory O(h) for h ghosts: the hull edges
 /// facing a ghost get `NONE`, then each ghost below the final count is overwritten by a real
 /// triangle from past it, whose neighbours are told its new place. The triangle order changes,
 /// the triangle set does not.
@@ -249,7 +319,6 @@ fn strip_ghosts(
     mut tri: Vec<[u32; 3]>,
     mut twin: Vec<u32>,
     mut ghosts: Vec<u32>,
-    order: &[u32],
     extra: usize,
 ) -> (Vec<[u32; 3]>, Vec<u32>) {
     let count = tri.len() - ghosts.len();
@@ -279,9 +348,6 @@ fn strip_ghosts(
     }
     tri.truncate(count);
     twin.truncate(3 * count);
-    for t in tri.iter_mut() {
-        *t = t.map(|i| order[i as usize]);
-    }
     // Inputs with most points on the hull (a circle) leave half the arrays unused.
     if tri.capacity() - count > count / 8 + extra {
         tri.shrink_to_fit();

@@ -542,6 +542,15 @@ impl Cells {
     fn rings_so_far(&self) -> u32 {
         self.ring_hole.len() as u32
     }
+
+    /// Puts the diagram's vertex array (moved or copied) in front of the clip points:
+    /// Voronoi vertex c is vertex c of the cells (the unused ones stay: renumbering would
+    /// cost a random-access pass over every ring).
+    pub(super) fn with_vertices(mut self, mut vertices: Vec<Point2>) -> Cells {
+        vertices.append(&mut self.vertices);
+        self.vertices = vertices;
+        self
+    }
 }
 
 /// One clipped Voronoi cell: see [`Cells`].
@@ -697,7 +706,10 @@ pub(crate) fn ring_moments(ring: &[Point2]) -> (f64, Point2) {
 struct Builder<'a> {
     vor: &'a Voronoi,
     region: &'a [Point2],
+    /// The cells, with only the clip points in `cells.vertices` (vertex `nv + j` is clip
+    /// point `j`) until [`Cells::with_vertices`] puts the Voronoi vertices in front.
     cells: Cells,
+    nv: u32,
     of_corner: Vec<u32>,
     of_cross: HashMap<Key, u32>,
     /// Vertices of clipped cells by coordinates (bit patterns).
@@ -706,18 +718,14 @@ struct Builder<'a> {
 
 impl<'a> Builder<'a> {
     fn new(vor: &'a Voronoi, region: &'a [Point2]) -> Builder<'a> {
-        // Voronoi vertex c is vertex c of the cells (the unused ones stay: renumbering
-        // would cost a random-access pass over every ring); clip points follow.
-        let mut cells = Cells {
-            vertices: vor.vertices.clone(),
-            ..Cells::default()
-        };
+        let mut cells = Cells::default();
         cells.ring_start.push(0);
         cells.cell_rings = vec![[0, 0]; vor.points.len()];
         Builder {
             vor,
             region,
             cells,
+            nv: vor.vertices.len() as u32,
             of_corner: vec![NONE; region.len()],
             of_cross: HashMap::new(),
             at_point: HashMap::new(),
@@ -729,7 +737,7 @@ impl<'a> Builder<'a> {
         if let Key::Vertex(c) = k {
             return self.vertex_index(c);
         }
-        let next = self.cells.vertices.len() as u32;
+        let next = self.nv + self.cells.vertices.len() as u32;
         let slot = match k {
             Key::Corner(i) => self.of_corner[i as usize],
             _ => self.of_cross.get(&k).copied().unwrap_or(NONE),
@@ -764,8 +772,10 @@ impl<'a> Builder<'a> {
         };
         let p = if known == NONE {
             self.coordinates(k)
+        } else if known < self.nv {
+            self.vor.vertices[known as usize]
         } else {
-            self.cells.vertices[known as usize]
+            self.cells.vertices[(known - self.nv) as usize]
         };
         let bits = (p[0].to_bits(), p[1].to_bits());
         let i = match self.at_point.get(&bits) {
@@ -856,16 +866,18 @@ fn cross_point(a: Point2, b: Point2, u: Point2, v: Point2) -> Point2 {
     [u[0] + t * ex, u[1] + t * ey]
 }
 
+/// The cells clipped to `region`, with only the clip points as vertices: see
+/// [`Cells::with_vertices`].
 pub(super) fn cells(vor: &Voronoi, region: &Region) -> Cells {
     if region.is_convex() {
-        convex_cells(vor, &region.points)
+        convex_cells(vor, &region.points).cells
     } else {
-        polygon_cells(vor, region)
+        polygon_cells(vor, region).cells
     }
 }
 
 /// The cells clipped to a strictly convex counter-clockwise polygon.
-fn convex_cells(vor: &Voronoi, k: &[Point2]) -> Cells {
+fn convex_cells<'a>(vor: &'a Voronoi, k: &'a [Point2]) -> Builder<'a> {
     let m = k.len() as u32;
     let kline = |j: u32| Line::Through(k[j as usize], k[((j + 1) % m) as usize]);
     // Voronoi vertices strictly inside the region: cells made of them need no clipping.
@@ -914,26 +926,74 @@ fn convex_cells(vor: &Voronoi, k: &[Point2]) -> Cells {
         }
         b.cells.end_cell(s, first_ring);
     };
-    for piece in &pieces {
+    // A site met by two threads at once may be in two pieces: the first one listed keeps
+    // it (the other's ring stays unused).
+    let mut done = vec![0u64; vor.points.len().div_ceil(64)];
+    let mut first_time = |s: u32| {
+        let (word, bit) = (s as usize / 64, 1u64 << (s % 64));
+        let fresh = done[word] & bit == 0;
+        done[word] |= bit;
+        fresh
+    };
+    let clipped: usize = pieces.iter().map(|p| p.slow.len()).sum();
+    let mut pieces = pieces.into_iter();
+    if let Some(piece) = pieces.next() {
+        // The first piece's rings become the cells' (one piece with one thread: no copy).
+        let cells = &mut b.cells;
+        cells.ring_vertices = piece.ring;
+        cells.ring_start = piece.starts;
+        cells.ring_hole = vec![false; piece.sites.len()];
+        let r = cells.ring_hole.len();
+        cells.ring_hole.reserve(r / 2 + 8 * clipped + 8);
+        cells.ring_start.reserve(r / 2 + 8 * clipped + 8);
+        cells.ring_vertices.reserve(r + 8 * clipped + 8);
         for (i, &s) in piece.sites.iter().enumerate() {
-            let first_ring = b.cells.rings_so_far();
-            let ring = &piece.ring[piece.starts[i] as usize..piece.starts[i + 1] as usize];
-            if ring.len() >= 3 {
-                b.cells.push_ring(ring, false);
+            if first_time(s) {
+                cells.cell_rings[s as usize] = [i as u32, i as u32 + 1];
             }
-            b.cells.end_cell(s, first_ring);
         }
-        for &(s, from) in &piece.slow {
-            clip(&mut b, s, from);
+        let rest: Vec<StarRings> = std::iter::once(StarRings {
+            sites: Vec::new(),
+            starts: vec![0],
+            ring: Vec::new(),
+            empty: piece.empty,
+            slow: piece.slow,
+        })
+        .chain(pieces)
+        .collect();
+        for piece in &rest {
+            // The other pieces' rings go in whole: one copy, offsets shifted.
+            let (base, first) = (b.cells.ring_vertices.len() as u32, b.cells.rings_so_far());
+            b.cells.ring_vertices.extend_from_slice(&piece.ring);
+            b.cells
+                .ring_start
+                .extend(piece.starts[1..].iter().map(|&x| x + base));
+            b.cells
+                .ring_hole
+                .resize((first as usize) + piece.sites.len(), false);
+            for (i, &s) in piece.sites.iter().enumerate() {
+                if first_time(s) {
+                    let r = first + i as u32;
+                    b.cells.cell_rings[s as usize] = [r, r + 1];
+                }
+            }
+            for &s in &piece.empty {
+                first_time(s);
+            }
+            for &(s, from) in &piece.slow {
+                if first_time(s) {
+                    clip(&mut b, s, from);
+                }
+            }
         }
     }
     // Sites in no triangle (collinear input): clipped from their line neighbours.
     for s in 0..vor.points.len() as u32 {
-        if !claimed[s as usize].swap(true, AtomicOrdering::Relaxed) {
+        if !claimed[s as usize].load(AtomicOrdering::Relaxed) {
             clip(&mut b, s, NONE);
         }
     }
-    b.cells
+    b
 }
 
 /// The cells of interior sites whose Voronoi vertices are all inside (their rings of vertex
@@ -944,11 +1004,17 @@ fn star_rings(vor: &Voronoi, inside: &[bool], claimed: &[AtomicBool]) -> Vec<Sta
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        const PIECE: usize = 1 << 15;
-        let count = nt.div_ceil(PIECE).max(1);
+        // A few pieces per thread, for balance; one with one thread, so nothing is copied.
+        let threads = rayon::current_num_threads();
+        let piece = if threads > 1 {
+            nt.div_ceil(4 * threads).max(1 << 15)
+        } else {
+            nt.max(1)
+        };
+        let count = nt.div_ceil(piece).max(1);
         (0..count)
             .into_par_iter()
-            .map(|i| star_rings_of(vor, inside, claimed, i * PIECE..((i + 1) * PIECE).min(nt)))
+            .map(|i| star_rings_of(vor, inside, claimed, i * piece..((i + 1) * piece).min(nt)))
             .collect()
     }
     #[cfg(not(feature = "parallel"))]
@@ -964,6 +1030,8 @@ struct StarRings {
     /// Ring of `sites[i]`: `ring[starts[i]..starts[i + 1]]`.
     starts: Vec<u32>,
     ring: Vec<u32>,
+    /// Sites whose ring collapsed (all their vertices rounded to fewer than 3 points).
+    empty: Vec<u32>,
     /// Sites to clip, each with a half-edge leaving it.
     slow: Vec<(u32, u32)>,
 }
@@ -982,6 +1050,7 @@ fn star_rings_of(
         sites: Vec::with_capacity(triangles.len() / 2 + 8),
         starts: Vec::with_capacity(triangles.len() / 2 + 9),
         ring: Vec::with_capacity(3 * triangles.len() + 64),
+        empty: Vec::new(),
         slow: Vec::new(),
     };
     out.starts.push(0);
@@ -990,7 +1059,9 @@ fn star_rings_of(
     let mut pending =
         triangles.flat_map(|t| (0..3).map(move |c| (tris[t][c], 3 * t as u32 + c as u32)));
     // The star walks are chains of dependent loads: run LANES of them side by side so the
-    // memory system serves several at once.
+    // memory system serves several at once (which is also why the claims are a plain load
+    // and store, not a read-modify-write: that would be a fence between the lanes' loads;
+    // two threads racing for one site both handle it, and the assembly keeps one).
     const LANES: usize = 8;
     let mut lanes: Vec<Lane> = (0..LANES).map(|_| Lane::default()).collect();
     let mut exhausted = false;
@@ -1002,17 +1073,17 @@ fn star_rings_of(
                 break;
             };
             let flag = &claimed[s as usize];
-            if flag.load(AtomicOrdering::Relaxed) || flag.swap(true, AtomicOrdering::Relaxed) {
+            if flag.load(AtomicOrdering::Relaxed) {
                 continue;
             }
+            flag.store(true, AtomicOrdering::Relaxed);
             let lane = &mut lanes[used];
             lane.site = s;
             lane.from = from;
             lane.e = from;
             lane.ring.clear();
-            lane.all_in = true;
-            lane.walking = !vor.on_hull[s as usize];
-            lane.fast = lane.walking;
+            lane.fast = true;
+            lane.walking = true;
             used += 1;
         }
         let mut steps = 0;
@@ -1023,17 +1094,16 @@ fn star_rings_of(
                     continue;
                 }
                 let c = vor.vertex_of_triangle(lane.e / 3);
-                lane.all_in &= inside[c as usize];
+                lane.fast &= inside[c as usize];
                 if lane.ring.last() != Some(&c) {
                     lane.ring.push(c);
                 }
                 let e = he[prev(lane.e) as usize];
-                if e == lane.from || e == NONE {
-                    lane.walking = false;
-                } else {
-                    lane.e = e;
-                    any = true;
-                }
+                // Reaching the hull: the cell is unbounded and needs clipping.
+                lane.fast &= e != NONE;
+                lane.walking = e != lane.from && e != NONE;
+                lane.e = e;
+                any |= lane.walking;
             }
             steps += 1;
             if !any || steps > he.len() {
@@ -1041,7 +1111,7 @@ fn star_rings_of(
             }
         }
         for lane in &mut lanes[..used] {
-            if !(lane.fast && lane.all_in) {
+            if !lane.fast {
                 out.slow.push((lane.site, lane.from));
                 continue;
             }
@@ -1051,6 +1121,10 @@ fn star_rings_of(
                 simplify(ring);
             } else if ring.len() > 1 && ring.first() == ring.last() {
                 ring.pop();
+            }
+            if ring.len() < 3 {
+                out.empty.push(lane.site);
+                continue;
             }
             out.sites.push(lane.site);
             out.ring.extend_from_slice(ring);
@@ -1067,9 +1141,9 @@ struct Lane {
     from: u32,
     e: u32,
     ring: Vec<u32>,
-    all_in: bool,
-    walking: bool,
+    /// All vertices so far inside, and no hull edge met.
     fast: bool,
+    walking: bool,
 }
 
 /// The corners of an axis-parallel rectangle given counter-clockwise from its lowest-left.
@@ -1092,7 +1166,7 @@ fn kept_sites(vor: &Voronoi) -> Vec<bool> {
 }
 
 /// The cells clipped to a polygon (holes allowed): triangle by triangle, then glued.
-fn polygon_cells(vor: &Voronoi, region: &Region) -> Cells {
+fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region) -> Builder<'a> {
     let r = &region.points;
     let sites = Sites::from_triangulation(&vor.points, &vor.tri);
     let mut clipper = Clipper::new(vor, r);
@@ -1146,7 +1220,7 @@ fn polygon_cells(vor: &Voronoi, region: &Region) -> Cells {
         }
         b.cells.end_cell(s, first_ring);
     }
-    b.cells
+    b
 }
 
 /// Glues the pieces of one cell along the diagonals they share and appends its rings.

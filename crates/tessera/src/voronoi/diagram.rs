@@ -43,8 +43,6 @@ pub struct Voronoi {
     pub(super) vertices: Vec<Point2>,
     /// Every exact circumcentre of a vertex's group lies within this of it (per coordinate).
     pub(super) vertex_error: Vec<f64>,
-    /// For each site: is it a vertex of the Delaunay hull (its cell is unbounded)?
-    pub(super) on_hull: Vec<bool>,
     /// For collinear sites (no triangles): the sites in order along the line.
     pub(super) line_order: Vec<u32>,
 }
@@ -87,8 +85,17 @@ impl Voronoi {
     /// # Errors
     /// Fewer than 2 distinct sites; a NaN or infinite coordinate; too many sites.
     pub fn new(sites: &[Point2]) -> Result<Voronoi, Error> {
-        let tri = crate::delaunay::triangulate(sites)?;
-        Voronoi::from_triangulation(sites, tri)
+        use crate::delaunay::{triangulate_local, Built};
+        match triangulate_local(sites)? {
+            Built::Local(local) => {
+                // The circumcentres from the coordinates in insertion order, which follow the
+                // triangles through space; the triangle order survives the renaming.
+                let (centre, error) = centres(&local.pts, &local.tri);
+                let tri = local.into_triangulation(sites.len());
+                Voronoi::assemble(sites, tri, centre, error)
+            }
+            Built::Collinear(tri) => Voronoi::from_triangulation(sites, tri),
+        }
     }
 
     /// The diagram of an existing Delaunay triangulation of `sites` (as returned by
@@ -107,6 +114,18 @@ impl Voronoi {
     /// # }
     /// ```
     pub fn from_triangulation(sites: &[Point2], tri: Triangulation) -> Result<Voronoi, Error> {
+        let (centre, error) = centres(sites, tri.triangles());
+        Voronoi::assemble(sites, tri, centre, error)
+    }
+
+    /// The diagram from the triangulation and its triangles' circumcentres with their error
+    /// bounds.
+    fn assemble(
+        sites: &[Point2],
+        tri: Triangulation,
+        centre: Vec<Point2>,
+        error: Vec<f64>,
+    ) -> Result<Voronoi, Error> {
         let distinct = sites.len() - tri.duplicates().len();
         if distinct < 2 {
             return Err(Error::TooFewPoints {
@@ -119,7 +138,6 @@ impl Voronoi {
         // Group exactly cocircular neighbours: their circumcentres are one point. Neighbours
         // whose rounded circumcentres coincide are grouped too, so no edge has zero length.
         let nt = t.len();
-        let (centre, error) = centres(sites, t);
         // Union–find over triangles, built only when some group has two or more.
         let mut parent: Vec<u32> = Vec::new();
         fn find(parent: &mut [u32], mut x: u32) -> u32 {
@@ -182,10 +200,6 @@ impl Voronoi {
             }
             (vertex_of, triangle_of, vertices, vertex_error)
         };
-        let mut on_hull = vec![false; sites.len()];
-        for &h in tri.hull() {
-            on_hull[h as usize] = true;
-        }
         let line_order = if t.is_empty() {
             tri.hull().to_vec()
         } else {
@@ -205,7 +219,6 @@ impl Voronoi {
             vertices,
             vertex_error,
             rounded,
-            on_hull,
             line_order,
         })
     }
@@ -311,7 +324,28 @@ impl Voronoi {
     /// region's size times the number of cells it cuts); for a general polygon, the work is
     /// proportional to the pieces its triangles cut from the cells.
     pub fn cells(&self, region: &Region) -> Cells {
-        clip::cells(self, region)
+        clip::cells(self, region).with_vertices(self.vertices.clone())
+    }
+
+    /// [`cells`](Self::cells), consuming the diagram: its vertex array becomes the cells'
+    /// instead of being copied (16 bytes per triangle), for callers who need only the cells.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// use tessera::voronoi::{Region, Voronoi};
+    /// let sites = [[1.0, 1.0], [3.0, 1.0], [2.0, 3.0]];
+    /// let region = Region::rect([0.0, 0.0], [4.0, 4.0])?;
+    /// let v = Voronoi::new(&sites)?;
+    /// let copied = v.cells(&region);
+    /// let moved = v.into_cells(&region);
+    /// assert_eq!(moved.vertices(), copied.vertices());
+    /// assert_eq!(moved.cell(2).polygon(), copied.cell(2).polygon());
+    /// # Ok(())
+    /// # }
+    /// ```
+    pub fn into_cells(self, region: &Region) -> Cells {
+        let cells = clip::cells(&self, region);
+        cells.with_vertices(self.vertices)
     }
 
     /// The neighbours `q` of site `s` in counter-clockwise order, each with the Delaunay

@@ -275,6 +275,66 @@ fn cells_tile_every_region_on_every_generator() {
     }
 }
 
+/// Large enough that the fast path splits the triangles into several pieces on several
+/// threads (and into one piece on one thread): the assembly of the pieces, the sites two
+/// threads meet at once and the moved vertex array give the same cells as one thread.
+#[test]
+fn cells_on_every_core_are_the_cells_of_one_thread() {
+    let pool = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a thread pool")
+    };
+    let (one, four) = (pool(1), pool(4));
+    let mut r = Rng::new(9);
+    for (name, g) in [
+        ("uniform", gen2::uniform as Gen),
+        ("grid", gen2::grid),
+        ("duplicates", gen2::duplicates),
+    ] {
+        let sites = g(60_000, 5);
+        let (lo, hi) = bbox(&sites);
+        let regions = [
+            Region::rect(lo, hi).expect("a box"),
+            Region::rect(
+                [lo[0] * 0.7 + hi[0] * 0.3, lo[1]],
+                [hi[0], hi[1] * 0.6 + lo[1] * 0.4],
+            )
+            .expect("a box"),
+        ];
+        for (k, region) in regions.iter().enumerate() {
+            let what = format!("{name} region {k}");
+            let single = one.install(|| Voronoi::new(&sites).expect("sites").cells(region));
+            let many = four.install(|| {
+                let tri = tessera::delaunay::triangulate(&sites).expect("sites");
+                Voronoi::from_triangulation(&sites, tri)
+                    .expect("sites")
+                    .into_cells(region)
+            });
+            assert_eq!(single.len(), many.len(), "{what}");
+            // A ring starts where its walk started, which depends on the thread that met
+            // the site first: compare from the smallest vertex.
+            let rings = |c: tessera::voronoi::Cell| -> Vec<Vec<P>> {
+                let mut all = c.parts();
+                all.extend(c.holes());
+                for ring in &mut all {
+                    let low = (0..ring.len())
+                        .min_by(|&i, &j| ring[i].partial_cmp(&ring[j]).expect("finite"))
+                        .unwrap_or(0);
+                    ring.rotate_left(low);
+                }
+                all
+            };
+            for s in 0..sites.len() as u32 {
+                let (a, b) = (single.cell(s), many.cell(s));
+                assert_eq!(rings(a), rings(b), "{what}: site {s}");
+            }
+            four.install(|| check_cells(&what, &sites, region, &mut r));
+        }
+    }
+}
+
 #[test]
 fn cells_at_awkward_scales() {
     let mut r = Rng::new(8);
