@@ -34,7 +34,7 @@ pub struct Voronoi {
     pub(super) tri: Triangulation,
     /// Voronoi vertex (cocircular group) of each Delaunay triangle; empty when every group
     /// is a single triangle (vertex i is triangle i).
-    vertex_of: Vec<u32>,
+    pub(super) vertex_of: Vec<u32>,
     /// A Delaunay triangle of each Voronoi vertex (its circumcentre is the vertex); empty as
     /// `vertex_of`.
     triangle_of: Vec<u32>,
@@ -90,9 +90,9 @@ impl Voronoi {
             Built::Local(local) => {
                 // The circumcentres from the coordinates in insertion order, which follow the
                 // triangles through space; the triangle order survives the renaming.
-                let (centre, error) = centres(&local.pts, &local.tri);
+                let centres = centres(&local.pts, &local.tri, &local.twin);
                 let tri = local.into_triangulation(sites.len());
-                Voronoi::assemble(sites, tri, centre, error)
+                Voronoi::assemble(sites, tri, centres)
             }
             Built::Collinear(tri) => Voronoi::from_triangulation(sites, tri),
         }
@@ -114,18 +114,12 @@ impl Voronoi {
     /// # }
     /// ```
     pub fn from_triangulation(sites: &[Point2], tri: Triangulation) -> Result<Voronoi, Error> {
-        let (centre, error) = centres(sites, tri.triangles());
-        Voronoi::assemble(sites, tri, centre, error)
+        let centres = centres(sites, tri.triangles(), tri.halfedges());
+        Voronoi::assemble(sites, tri, centres)
     }
 
-    /// The diagram from the triangulation and its triangles' circumcentres with their error
-    /// bounds.
-    fn assemble(
-        sites: &[Point2],
-        tri: Triangulation,
-        centre: Vec<Point2>,
-        error: Vec<f64>,
-    ) -> Result<Voronoi, Error> {
+    /// The diagram from the triangulation and its triangles' circumcentres.
+    fn assemble(sites: &[Point2], tri: Triangulation, centres: Centres) -> Result<Voronoi, Error> {
         let distinct = sites.len() - tri.duplicates().len();
         if distinct < 2 {
             return Err(Error::TooFewPoints {
@@ -138,6 +132,11 @@ impl Voronoi {
         // Group exactly cocircular neighbours: their circumcentres are one point. Neighbours
         // whose rounded circumcentres coincide are grouped too, so no edge has zero length.
         let nt = t.len();
+        let Centres {
+            centre,
+            error,
+            close,
+        } = centres;
         // Union–find over triangles, built only when some group has two or more.
         let mut parent: Vec<u32> = Vec::new();
         fn find(parent: &mut [u32], mut x: u32) -> u32 {
@@ -149,17 +148,10 @@ impl Voronoi {
             x
         }
         let mut rounded = false;
-        for (e, &twin) in he.iter().enumerate() {
-            if twin == NONE || (twin as usize) < e {
-                continue;
-            }
-            let (t1, t2) = (e / 3, twin as usize / 3);
-            // Exactly equal centres are within both error bounds of each other.
+        for e in close {
+            let twin = he[e as usize];
+            let (t1, t2) = (e as usize / 3, twin as usize / 3);
             let (p, q) = (centre[t1], centre[t2]);
-            let gap = (p[0] - q[0]).abs().max((p[1] - q[1]).abs());
-            if gap > error[t1] + error[t2] {
-                continue;
-            }
             let [a, b, c] = t[t1].map(|i| sites[i as usize]);
             let d = sites[t[t2][(twin as usize % 3 + 2) % 3] as usize];
             let cocircular = incircle(a, b, c, d) == CircleSide::On;
@@ -444,31 +436,79 @@ fn collinear_order(sites: &[Point2], tri: &Triangulation) -> Vec<u32> {
     order
 }
 
-/// Every triangle's circumcentre with its error bound, on every core with the `parallel`
-/// feature (pieces written in place: no merging of partial vectors).
-fn centres(sites: &[Point2], t: &[[u32; 3]]) -> (Vec<Point2>, Vec<f64>) {
-    let fill = |tris: &[[u32; 3]], centre: &mut [Point2], error: &mut [f64]| {
-        for ((tr, c), e) in tris.iter().zip(centre.iter_mut()).zip(error.iter_mut()) {
-            let (a, b, d) = (
-                sites[tr[0] as usize],
-                sites[tr[1] as usize],
-                sites[tr[2] as usize],
-            );
-            (*c, *e) = circumcentre_with_error(a, b, d);
-        }
+/// Every triangle's circumcentre with its error bound, and the interior half-edges whose two
+/// triangles' centres are within their error bounds of each other (the candidates for one
+/// Voronoi vertex: exactly equal centres always are).
+struct Centres {
+    centre: Vec<Point2>,
+    error: Vec<f64>,
+    close: Vec<u32>,
+}
+
+/// [`Centres`] of the triangles `t` (with twins `he`) over `pts`: on one thread in one pass
+/// (each edge checked from its later triangle, whose neighbour's centre is known by then), on
+/// every core with the `parallel` feature in two (pieces written in place, then the checks).
+fn centres(pts: &[Point2], t: &[[u32; 3]], he: &[u32]) -> Centres {
+    let centre_of = |tr: &[u32; 3]| {
+        circumcentre_with_error(
+            pts[tr[0] as usize],
+            pts[tr[1] as usize],
+            pts[tr[2] as usize],
+        )
+    };
+    let is_close = |centre: &[Point2], error: &[f64], t1: usize, t2: usize| {
+        let (p, q) = (centre[t1], centre[t2]);
+        (p[0] - q[0]).abs().max((p[1] - q[1]).abs()) <= error[t1] + error[t2]
     };
     let mut centre = vec![[0.0; 2]; t.len()];
     let mut error = vec![0.0; t.len()];
+    let mut close = Vec::new();
     #[cfg(feature = "parallel")]
-    {
+    if rayon::current_num_threads() > 1 {
         use rayon::prelude::*;
         const PIECE: usize = 1 << 15;
         t.par_chunks(PIECE)
             .zip(centre.par_chunks_mut(PIECE))
             .zip(error.par_chunks_mut(PIECE))
-            .for_each(|((tris, c), e)| fill(tris, c, e));
+            .for_each(|((tris, c), e)| {
+                for ((tr, c), e) in tris.iter().zip(c.iter_mut()).zip(e.iter_mut()) {
+                    (*c, *e) = centre_of(tr);
+                }
+            });
+        let pieces: Vec<Vec<u32>> = he
+            .par_chunks(3 * PIECE)
+            .enumerate()
+            .map(|(k, twins)| {
+                let first = 3 * PIECE * k;
+                (first..first + twins.len())
+                    .filter(|&e| {
+                        let f = he[e];
+                        f != NONE
+                            && (f as usize) < e
+                            && is_close(&centre, &error, e / 3, f as usize / 3)
+                    })
+                    .map(|e| e as u32)
+                    .collect()
+            })
+            .collect();
+        close = pieces.concat();
+        return Centres {
+            centre,
+            error,
+            close,
+        };
     }
-    #[cfg(not(feature = "parallel"))]
-    fill(t, &mut centre, &mut error);
-    (centre, error)
+    for (i, tr) in t.iter().enumerate() {
+        (centre[i], error[i]) = centre_of(tr);
+        for (e, &f) in (3 * i..).zip(&he[3 * i..3 * i + 3]) {
+            if f != NONE && (f as usize) < 3 * i && is_close(&centre, &error, i, f as usize / 3) {
+                close.push(e as u32);
+            }
+        }
+    }
+    Centres {
+        centre,
+        error,
+        close,
+    }
 }
