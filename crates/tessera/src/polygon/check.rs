@@ -181,6 +181,78 @@ pub(super) fn simple(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
     Ok(())
 }
 
+/// Where a ring passes through one point more than once (or rings touch at a vertex), the
+/// passes must not cross. Around the point, the side just counter-clockwise of an outgoing
+/// edge is interior (it is the edge's left), and so is the side just clockwise of an incoming
+/// one; the labels agree on every sector between two edges exactly when the edges alternate,
+/// outgoing and incoming, in angular order. [`simple`] allows edges that share an end point,
+/// so this is the rest of weak simplicity. Exact: the edges are sorted around the point by
+/// half-plane (coordinate comparisons) and [`orient2d`].
+pub(super) fn passes(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
+    // Every pass: (point, previous vertex, next vertex, ring), grouped by point.
+    let key = |p: Point2| [(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()];
+    let mut at: Vec<([u64; 2], u32, u32, usize)> = Vec::new();
+    for (r, ring) in rings.iter().enumerate() {
+        let v = &ring.vertices;
+        let n = v.len();
+        for i in 0..n {
+            at.push((
+                key(flat[v[i] as usize]),
+                v[(i + n - 1) % n],
+                v[(i + 1) % n],
+                r,
+            ));
+        }
+    }
+    at.sort_unstable_by_key(|x| x.0);
+    let mut ends: Vec<(u32, usize, bool)> = Vec::new();
+    for group in at.chunk_by(|x, y| x.0 == y.0).filter(|g| g.len() > 1) {
+        let c = [f64::from_bits(group[0].0[0]), f64::from_bits(group[0].0[1])];
+        // Each pass's two edge ends, tagged (pass, outgoing?).
+        ends.clear();
+        for (k, &(_, prev, next, _)) in group.iter().enumerate() {
+            ends.push((prev, k, false));
+            ends.push((next, k, true));
+        }
+        // Counter-clockwise from the direction of +x: first the upper half-plane.
+        let lower = |p: Point2| p[1] < c[1] || (p[1] == c[1] && p[0] < c[0]);
+        ends.sort_by(|x, y| {
+            let (p, q) = (flat[x.0 as usize], flat[y.0 as usize]);
+            lower(p)
+                .cmp(&lower(q))
+                .then_with(|| match orient2d(c, p, q) {
+                    Orientation::Ccw => std::cmp::Ordering::Less,
+                    Orientation::Cw => std::cmp::Ordering::Greater,
+                    Orientation::Collinear => std::cmp::Ordering::Equal,
+                })
+        });
+        let m = ends.len();
+        for i in 0..m {
+            let (_, k, out) = ends[i];
+            let (_, k2, out2) = ends[(i + 1) % m];
+            if out == out2 {
+                let (r1, r2) = (group[k].3, group[k2].3);
+                return Err(Error::InvalidArgument {
+                    what: if r1 == r2 {
+                        format!(
+                            "polygon not simple: ring {} crosses itself at ({}, {}), which it \
+                             passes through more than once",
+                            rings[r1].index, c[0], c[1]
+                        )
+                    } else {
+                        format!(
+                            "polygon not simple: rings {} and {} cross at their common vertex \
+                             ({}, {})",
+                            rings[r1].index, rings[r2].index, c[0], c[1]
+                        )
+                    },
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Winding number of the ring around `p` (not on the ring), exactly.
 fn winding(ring: &Ring, flat: &[Point2], p: Point2) -> i32 {
     let v = &ring.vertices;

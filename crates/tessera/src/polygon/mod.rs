@@ -78,6 +78,7 @@ pub fn triangulate(rings: &[Vec<Point2>]) -> Result<Vec<[u32; 3]>, Error> {
     }
     let rings = check::rings(rings, &flat)?;
     check::simple(&rings, &flat)?;
+    check::passes(&rings, &flat)?;
     check::nesting(&rings, &flat)?;
     earclip::triangulate(&rings, &flat)
 }

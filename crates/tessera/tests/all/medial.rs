@@ -712,7 +712,7 @@ fn earcut_fixtures_vertices_inside_and_radii_exact() {
 fn random_star_polygons() {
     let mut rng = Rng::new(0x6d65_6469_616c);
     let pinched = |r: &[P]| (0..r.len()).any(|i| r[i + 1..].contains(&r[i]));
-    let (mut done, mut splits, mut crossed) = (0, 0usize, 0);
+    let (mut done, mut splits, mut pinched_kept) = (0, 0usize, 0);
     for _ in 0..300 {
         let n = 3 + rng.below(40) as usize;
         let mut angles: Vec<f64> = (0..n)
@@ -731,17 +731,10 @@ fn random_star_polygons() {
             continue;
         }
         for o in [Options::default(), Options::spacing(1.5)] {
-            let axis = match medial_axis(&rings, &o) {
-                Ok(axis) => axis,
-                // A ring through one grid point twice whose two visits cross there (their
-                // interior wedges overlap) is not weakly simple: the exact labelling finds
-                // the interior covered twice. polygon::triangulate lets some of these through.
-                Err(Error::Degenerate { .. }) if pinched(&rings[0]) => {
-                    crossed += 1;
-                    continue;
-                }
-                Err(e) => panic!("{e}: {o:?} {rings:?}"),
-            };
+            // Rings through one grid point twice are kept when the passes only touch there
+            // (polygon::triangulate rejects those that cross).
+            pinched_kept += usize::from(pinched(&rings[0]));
+            let axis = medial_axis(&rings, &o).unwrap_or_else(|e| panic!("{e}: {o:?} {rings:?}"));
             check_structure(&axis);
             assert_eq!(cycles(&axis), 0, "{rings:?}");
             for &v in axis.vertices() {
@@ -755,7 +748,7 @@ fn random_star_polygons() {
         }
         done += 1;
     }
-    println!("{done} star polygons, {splits} recovery splits with the vertices as samples, {crossed} rings crossing at a vertex");
+    println!("{done} star polygons, {splits} recovery splits with the vertices as samples, {pinched_kept} passes through a repeated point");
     assert!(done > 100 && splits > 0);
 }
 

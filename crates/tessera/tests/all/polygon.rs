@@ -386,6 +386,103 @@ fn errors_not_panics() {
 /// with an error when it is not a simple polygon with disjoint holes (touching holes,
 /// self-tangent rings: those are documented limits), never a panic; the real map data
 /// (water, building, rain, the simplified US border) must succeed.
+/// Rings through one point more than once, and rings touching at a vertex: accepted when
+/// the passes only touch (the edges alternate outgoing, incoming around the point), rejected
+/// when they cross there, which no pair of edges shows (they only share the point).
+#[test]
+fn passes_through_one_point_touch_or_cross() {
+    let crossing = |rings: &[Vec<P>]| match triangulate(rings) {
+        Err(Error::InvalidArgument { what }) => {
+            assert!(what.contains("not simple"), "{what}: {rings:?}");
+        }
+        other => panic!("{rings:?} crosses itself, got {other:?}"),
+    };
+    // Two lobes meeting at the origin, both counter-clockwise: a figure eight.
+    check(&[vec![
+        [0.0, 0.0],
+        [2.0, -1.0],
+        [2.0, 1.0],
+        [0.0, 0.0],
+        [-2.0, 1.0],
+        [-2.0, -1.0],
+    ]]);
+    // The second lobe clockwise: a bow tie whose crossing is a vertex.
+    crossing(&[vec![
+        [0.0, 0.0],
+        [2.0, -1.0],
+        [2.0, 1.0],
+        [0.0, 0.0],
+        [-2.0, -1.0],
+        [-2.0, 1.0],
+    ]]);
+    // A loop inside the ring, through one of its corners: clockwise it cuts a notch...
+    let square = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+    let mut notch = square.to_vec();
+    notch.extend([[0.0, 0.0], [1.0, 2.0], [2.0, 1.0]]);
+    check(&[notch]);
+    // ... counter-clockwise it would cover its inside twice.
+    let mut twice = square.to_vec();
+    twice.extend([[0.0, 0.0], [2.0, 1.0], [1.0, 2.0]]);
+    crossing(&[twice]);
+    // A hole touching the outer ring at a corner from inside, and one poking out there (its
+    // other edge then crosses the ring).
+    check(&[square.to_vec(), vec![[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]]]);
+    crossing(&[square.to_vec(), vec![[0.0, 0.0], [-1.0, 1.0], [1.0, 2.0]]]);
+    // Two holes touching at a vertex, and two whose wedges there overlap.
+    let big = vec![[-9.0, -9.0], [9.0, -9.0], [9.0, 9.0], [-9.0, 9.0]];
+    check(&[
+        big.clone(),
+        vec![[0.0, 0.0], [2.0, -1.0], [2.0, 1.0]],
+        vec![[0.0, 0.0], [-2.0, 1.0], [-2.0, -1.0]],
+    ]);
+    crossing(&[
+        big,
+        vec![[0.0, 0.0], [2.0, -1.0], [2.0, 1.0]],
+        vec![[0.0, 0.0], [3.0, -2.0], [1.0, 3.0]],
+    ]);
+    // Found by the medial-axis tests: a star ring through (16, 5) twice, the second pass's
+    // wedge overlapping the first's.
+    crossing(&[vec![
+        [8.0, 1.0],
+        [16.0, 5.0],
+        [6.0, 2.0],
+        [7.0, 2.0],
+        [16.0, 5.0],
+        [3.0, 3.0],
+        [5.0, 6.0],
+        [4.0, 9.0],
+        [-1.0, 14.0],
+        [-0.0, 3.0],
+        [-1.0, 6.0],
+        [-4.0, 18.0],
+        [-4.0, 12.0],
+        [-5.0, 12.0],
+        [-6.0, 14.0],
+        [-6.0, 12.0],
+        [-16.0, 5.0],
+        [-3.0, -0.0],
+        [-8.0, -2.0],
+        [-11.0, -7.0],
+        [-11.0, -9.0],
+        [-7.0, -6.0],
+        [-8.0, -11.0],
+        [-1.0, -2.0],
+        [-3.0, -6.0],
+        [-8.0, -17.0],
+        [-4.0, -15.0],
+        [-4.0, -16.0],
+        [-0.0, -15.0],
+        [2.0, -6.0],
+        [1.0, -2.0],
+        [3.0, -4.0],
+        [3.0, -3.0],
+        [12.0, -7.0],
+        [10.0, -3.0],
+        [6.0, -1.0],
+        [4.0, -0.0],
+    ]]);
+}
+
 #[test]
 fn earcut_fixtures() {
     let dir = concat!(
