@@ -4,7 +4,9 @@
 //!
 //! 1. **Check**: every ring has three distinct vertices and an area, no two edges cross or
 //!    overlap (they may share end points: rings touching at vertices; an exact segment test on
-//!    a grid of edge buckets), every hole lies inside the outer ring and outside the others.
+//!    a grid of edge buckets), the passes through a shared point only touch there (its edges
+//!    alternate outgoing and incoming around it, sorted exactly), every hole lies inside the
+//!    outer ring and outside the others.
 //! 2. **Holes become bridges**: holes are taken by their leftmost vertex `h`, left to right;
 //!    each is joined to the polygon built so far by the shortest segment from `h` to a vertex
 //!    that lies in that vertex's interior angle and crosses no edge (or, where the hole
@@ -34,7 +36,8 @@ use crate::{Error, Point2};
 /// repeated closing vertex) is skipped, and so are zero-width spikes (`a → b → a`, common in map
 /// data); holes with no area are ignored. Rings may touch each other or themselves at
 /// vertices (OGC-valid polygons whose holes touch the shell, pinched rings whose lobes turn
-/// the same way), but edges must not cross or overlap. With n used vertices and k holes there
+/// the same way), but edges must not cross or overlap, and the passes through a shared point
+/// must not cross there (a bow tie whose crossing is a vertex). With n used vertices and k holes there
 /// are n + 2k − 2 triangles (n − 2 without holes), two fewer for every point where a hole
 /// touches the rest, every one strictly counter-clockwise: vertices where the boundary goes
 /// straight on are corners of triangles too. Where rings touch, a triangle may use either
@@ -47,8 +50,9 @@ use crate::{Error, Point2};
 /// # Errors
 /// [`Error::TooFewPoints`] for a ring of fewer than 3 distinct vertices or no ring,
 /// [`Error::NonFinite`] naming the flattened index, [`Error::Degenerate`] for a ring with no
-/// area, [`Error::InvalidArgument`] naming the ring and vertices when edges cross or touch,
-/// or a hole is outside the outer ring or inside another hole.
+/// area, [`Error::InvalidArgument`] naming the ring and vertices when edges cross or touch
+/// (or the point where passes cross), or a hole is outside the outer ring or inside another
+/// hole.
 ///
 /// ```
 /// # fn main() -> Result<(), tessera::Error> {
