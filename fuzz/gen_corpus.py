@@ -152,7 +152,7 @@ def write(target, seeds):
 
 if __name__ == "__main__":
     two, three = seeds2(), seeds3()
-    for target in ["hull", "delaunay", "triangulate"]:
+    for target in ["hull", "delaunay", "triangulate", "voronoi"]:
         write(target, two)
     # The predicate check reads the bytes both as 2D and 3D points.
     write("predicates", {**two, **{"3d_" + k: v for k, v in three.items()}})

@@ -48,6 +48,24 @@ impl Dyadic {
         Dyadic::normalized(neg, vec![m], e)
     }
 
+    /// The value as `f · 2^k` with `|f|` in [1, 2) (to within 2⁻⁵² relative: the top 64 bits
+    /// of the mantissa, rounded to 53), or `(0.0, 0)` for zero: an approximation whose
+    /// exponent no `f64` range limits.
+    pub(crate) fn approx(&self) -> (f64, i64) {
+        let n = self.mag.len();
+        if n == 0 {
+            return (0.0, 0);
+        }
+        let top = self.mag[n - 1];
+        let below = if n >= 2 { self.mag[n - 2] } else { 0 };
+        let lz = top.leading_zeros();
+        let window = ((u128::from(top) << 64) | u128::from(below)) << lz;
+        let w = (window >> 64) as u64;
+        let f = w as f64 / (1u64 << 63) as f64;
+        let k = self.exp + 64 * (n as i64 - 1) + 63 - i64::from(lz);
+        (if self.neg { -f } else { f }, k)
+    }
+
     /// The sign of the value.
     pub(crate) fn sign(&self) -> Ordering {
         if self.mag.is_empty() {

@@ -181,27 +181,175 @@ pub(crate) fn exact_line_side(l1: Line, l2: Line, l3: Line) -> Ordering {
 
 /// The circumcentre of `a, b, c` (rounded, computed relative to `a`) and a bound `e` on its
 /// error: the exact circumcentre lies within `e` of it in each coordinate. `e` is infinite for
-/// (nearly) collinear points. A filter for exact tests on circumcentres, never a decision by
-/// itself.
+/// (nearly) collinear points and where the centre is beyond the range of `f64`. A filter for
+/// exact tests on circumcentres, never a decision by itself. Differences far from 1 (where
+/// squares and cubes of them would underflow or overflow, as at 1e±150) are scaled by a power
+/// of two first, which is exact, so the bound holds at every scale.
 pub(crate) fn circumcentre_with_error(a: Point2, b: Point2, c: Point2) -> (Point2, f64) {
     let (bx, by) = (b[0] - a[0], b[1] - a[1]);
     let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
+    let diffs = [bx, by, cx, cy];
+    let mx = diffs.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let mn = diffs
+        .iter()
+        .filter(|x| **x != 0.0)
+        .fold(f64::INFINITY, |m, x| m.min(x.abs()));
+    if mx.is_infinite() {
+        // Differences beyond f64::MAX (points near both ends of the range): the centre of
+        // the halved points (exact) is half the centre.
+        let h = |p: Point2| [p[0] * 0.5, p[1] * 0.5];
+        let (c, e) = circumcentre_with_error(h(a), h(b), h(c));
+        return finite_or_unbounded([c[0] * 2.0, c[1] * 2.0], e * 2.0);
+    }
+    // Products of up to three differences in [2^-300, 2^300] stay normal: the plain formula's
+    // bound holds. A power-of-two scaling (exact) brings them there when their spread allows.
+    const LO: f64 = 1.0 / (1u64 << 50) as f64 / (1u64 << 50) as f64 / (1u64 << 50) as f64;
+    const HI: f64 = 1.0 / LO;
+    let spread_ok = mn >= mx * (LO * LO * 4.0);
+    // The translation's rounding, and an absolute 2^-1072 for results in the subnormal range.
+    let far = |u: f64, v: f64| {
+        4.0 * f64::EPSILON * (a[0].abs().max(a[1].abs()) + u.abs().max(v.abs()))
+            + 4.0 * f64::from_bits(1)
+    };
+    let (ux, uy, e) = if mn >= LO && mx <= HI {
+        let (ux, uy, e) = relative(bx, by, cx, cy);
+        (ux, uy, e + far(ux, uy))
+    } else if mx > 0.0 && spread_ok {
+        // Each factor in two halves, so that none overflows at the ends of the range.
+        let k = exponent(mx);
+        let [s1, s2] = unit_scale(mx);
+        let (b1, b2) = (pow2(k / 2), pow2(k - k / 2));
+        let scale = |x: f64| x * s1 * s2;
+        let (ux, uy, e) = relative(scale(bx), scale(by), scale(cx), scale(cy));
+        let (ux, uy) = (ux * b1 * b2, uy * b1 * b2);
+        (ux, uy, e * b1 * b2 + far(ux, uy))
+    } else {
+        (f64::NAN, f64::NAN, f64::INFINITY)
+    };
+    let (centre, e) = finite_or_unbounded([a[0] + ux, a[1] + uy], e);
+    if e.is_finite() {
+        (centre, e)
+    } else {
+        // A sliver (the float denominator cancels), differences too far apart in magnitude
+        // for floats, or an overflow on the way: the exact numerators and denominator, each
+        // rounded once.
+        exact_circumcentre(a, b, c)
+    }
+}
+
+/// `(centre, e)`, with `e` infinite unless both are finite.
+fn finite_or_unbounded(centre: Point2, e: f64) -> (Point2, f64) {
+    if e.is_finite() && centre[0].is_finite() && centre[1].is_finite() {
+        (centre, e)
+    } else {
+        (centre, f64::INFINITY)
+    }
+}
+
+/// Where the bisector of `a` and `b` crosses the line `u v`, as the parameter `t` of
+/// `u + t (v − u)`: `((a − u)·d + (b − u)·d) / (2 (v − u)·d)` with `d = b − a`, from exact big
+/// numbers, rounded once at the end (NaN when the bisector is parallel to the line).
+pub(crate) fn cross_parameter(a: Point2, b: Point2, u: Point2, v: Point2) -> f64 {
+    use super::dyadic::Dyadic;
+    let d = |x: f64, y: f64| &Dyadic::from_f64(x) - &Dyadic::from_f64(y);
+    let dir = [d(b[0], a[0]), d(b[1], a[1])];
+    let dot = |p: [Dyadic; 2]| &(&p[0] * &dir[0]) + &(&p[1] * &dir[1]);
+    let num = &dot([d(a[0], u[0]), d(a[1], u[1])]) + &dot([d(b[0], u[0]), d(b[1], u[1])]);
+    let den = dot([d(v[0], u[0]), d(v[1], u[1])]);
+    if den.sign() == std::cmp::Ordering::Equal {
+        return f64::NAN;
+    }
+    ratio(&num, &den, -1)
+}
+
+/// The circumcentre from exact numerators and denominator (big numbers), each approximated
+/// to 2⁻⁵² relative before one division: a few ulps, at any scale; the error bound covers
+/// that and the translation. Unbounded for collinear points and centres beyond `f64`.
+fn exact_circumcentre(a: Point2, b: Point2, c: Point2) -> (Point2, f64) {
+    use super::dyadic::Dyadic;
+    let d = |x: f64, y: f64| &Dyadic::from_f64(x) - &Dyadic::from_f64(y);
+    let (bx, by, cx, cy) = (d(b[0], a[0]), d(b[1], a[1]), d(c[0], a[0]), d(c[1], a[1]));
+    let b2 = &(&bx * &bx) + &(&by * &by);
+    let c2 = &(&cx * &cx) + &(&cy * &cy);
+    let den = &(&bx * &cy) - &(&by * &cx);
+    if den.sign() == std::cmp::Ordering::Equal {
+        return ([f64::NAN; 2], f64::INFINITY);
+    }
+    let nx = &(&cy * &b2) - &(&by * &c2);
+    let ny = &(&bx * &c2) - &(&cx * &b2);
+    let (ux, uy) = (ratio(&nx, &den, -1), ratio(&ny, &den, -1));
+    let e = 8.0 * f64::EPSILON * ux.abs().max(uy.abs())
+        + 4.0 * f64::EPSILON * (a[0].abs().max(a[1].abs()) + ux.abs().max(uy.abs()))
+        + 4.0 * f64::from_bits(1);
+    finite_or_unbounded([a[0] + ux, a[1] + uy], e)
+}
+
+/// `n / d · 2^shift` for exact big numbers (`d` non-zero), to within 3 · 2⁻⁵³ relative (or
+/// rounded to infinity or zero beyond the range of `f64`).
+fn ratio(n: &super::dyadic::Dyadic, d: &super::dyadic::Dyadic, shift: i64) -> f64 {
+    let (fn_, kn) = n.approx();
+    let (fd, kd) = d.approx();
+    ldexp(fn_ / fd, kn - kd + shift)
+}
+
+/// `x · 2^k` for any `k`, rounded once (to infinity or zero beyond the range; in the
+/// subnormal range a step may round too, by at most 2⁻¹⁰⁷⁴ each).
+fn ldexp(x: f64, k: i64) -> f64 {
+    let k = k.clamp(-2200, 2200) as i32;
+    // Three steps of at most 734 keep every factor a normal power of two, and the values move
+    // one way, so only the last step rounds unless the result is subnormal.
+    let step = |x: f64, k: i32| x * pow2(k);
+    let (k1, k2) = (k / 3, k / 3);
+    step(step(step(x, k1), k2), k - k1 - k2)
+}
+
+/// The circumcentre of `0, (bx, by), (cx, cy)` and a bound on its error from the rounding
+/// of these formulas (the caller adds the rounding of the translation).
+#[inline]
+fn relative(bx: f64, by: f64, cx: f64, cy: f64) -> (f64, f64, f64) {
     let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
     let d = 2.0 * (bx * cy - by * cx);
     let (nx, ny) = (cy * b2 - by * c2, bx * c2 - cx * b2);
     let (ux, uy) = (nx / d, ny / d);
-    let centre = [a[0] + ux, a[1] + uy];
     // Rounded differences (relative error u each) perturb numerators by a few u of their
     // magnitudes and the denominator by a few u of its own; 16 u covers both with room.
     let dm = 2.0 * ((bx * cy).abs() + (by * cx).abs());
     let nm = (cy.abs() * b2 + by.abs() * c2).max(bx.abs() * c2 + cx.abs() * b2);
     let um = ux.abs().max(uy.abs());
-    let e = U16 * (nm + 2.0 * um * dm) / d.abs()
-        + 4.0 * f64::EPSILON * (a[0].abs().max(a[1].abs()) + um);
-    if e.is_finite() && centre[0].is_finite() && centre[1].is_finite() {
-        (centre, e)
+    (ux, uy, U16 * (nm + 2.0 * um * dm) / d.abs())
+}
+
+/// Two powers of two whose product times `m` (positive, finite) is in [1, 2): scaling by
+/// them one after the other is exact and never overflows on the way. `[1, 1]` for 0 and
+/// non-finite `m`.
+pub(crate) fn unit_scale(m: f64) -> [f64; 2] {
+    if m > 0.0 && m.is_finite() {
+        let k = exponent(m);
+        [pow2(-k / 2), pow2(-k - (-k / 2))]
     } else {
-        (centre, f64::INFINITY)
+        [1.0, 1.0]
+    }
+}
+
+/// The binary exponent of a positive finite `x`: `x` is in [2^k, 2^(k+1)).
+fn exponent(x: f64) -> i32 {
+    let bits = x.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i32;
+    if e == 0 {
+        // Subnormal: the position of the leading bit of the fraction.
+        -1074 + (63 - (bits & ((1 << 52) - 1)).leading_zeros() as i32)
+    } else {
+        e - 1023
+    }
+}
+
+/// 2^k for k in −1074..=1023 (exactly; subnormal below −1022). Halves of exponents of
+/// positive finite numbers are in range.
+fn pow2(k: i32) -> f64 {
+    if k >= -1022 {
+        f64::from_bits(((k + 1023) as u64) << 52)
+    } else {
+        f64::from_bits(1u64 << (k + 1074))
     }
 }
 

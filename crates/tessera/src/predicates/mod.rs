@@ -84,7 +84,9 @@ mod lines;
 mod skeleton;
 mod window;
 
-pub(crate) use lines::{circumcentre_with_error, surely_inside_convex, surely_inside_rect};
+pub(crate) use lines::{
+    circumcentre_with_error, cross_parameter, surely_inside_convex, surely_inside_rect, unit_scale,
+};
 pub use lines::{line_side, point_side, Line};
 pub use skeleton::{cmp_apex_angle, cmp_circle_disk, cmp_lune_disk};
 

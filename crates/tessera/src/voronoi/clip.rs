@@ -21,7 +21,8 @@
 use super::diagram::{Neighbour, Voronoi};
 use super::Sites;
 use crate::predicates::{
-    line_side, orient2d, point_side, surely_inside_convex, surely_inside_rect, Line, Orientation,
+    line_side, orient2d, point_side, surely_inside_convex, surely_inside_rect, unit_scale, Line,
+    Orientation,
 };
 use crate::triangulation::NONE;
 use crate::{Error, Point2};
@@ -732,6 +733,18 @@ impl<'a> Builder<'a> {
         }
     }
 
+    /// Claims the coordinates of Voronoi vertices that clipped cells may use, before any
+    /// clip point: a clip point rounding onto one of them then takes its index whichever
+    /// cell comes first, so no edge has zero length and neighbours share the index.
+    fn register_vertices(&mut self, vertices: impl Iterator<Item = u32>) {
+        for c in vertices {
+            let p = self.vor.vertices[c as usize];
+            self.at_point
+                .entry((p[0].to_bits(), p[1].to_bits()))
+                .or_insert(c);
+        }
+    }
+
     /// The vertex index of key `k` (used by cells that need no clipping: Voronoi vertices).
     fn index(&mut self, k: Key) -> u32 {
         if let Key::Vertex(c) = k {
@@ -856,14 +869,44 @@ fn simplify(ring: &mut Vec<u32>) -> bool {
 }
 
 /// Where the bisector of `a` and `b` crosses the line `u v` (rounded; symmetric in `a`, `b`).
+/// The point is `u + t (v − u)` with `t = ((a − u)·d + (b − u)·d) / (2 (v − u)·d)`, `d = b − a`.
+/// Differences of subnormal numbers are exact, and power-of-two scalings (exact) keep every
+/// product in range; near the ends of the range the differences are halved first (uniformly,
+/// so `t` is unchanged); components too far apart for floats take the exact quotient. The
+/// same `t` comes out at 1e±300 as at 1.
 fn cross_point(a: Point2, b: Point2, u: Point2, v: Point2) -> Point2 {
-    let m = [a[0] * 0.5 + b[0] * 0.5, a[1] * 0.5 + b[1] * 0.5];
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let (ex, ey) = (v[0] - u[0], v[1] - u[1]);
-    let num = (m[0] - u[0]) * dx + (m[1] - u[1]) * dy;
-    let den = ex * dx + ey * dy;
-    let t = num / den;
-    [u[0] + t * ex, u[1] + t * ey]
+    let big = |p: Point2| p[0].abs().max(p[1].abs());
+    // Halved (uniformly within each group: `t` is a ratio in both) only where a difference
+    // could overflow, as halving would round subnormal coordinates.
+    let halve = |ps: &[Point2]| {
+        if ps.iter().any(|&p| big(p) > f64::MAX / 4.0) {
+            0.5
+        } else {
+            1.0
+        }
+    };
+    let (kd, k) = (halve(&[a, b]), halve(&[a, b, u, v]));
+    let sub = |p: Point2, q: Point2, k: f64| [p[0] * k - q[0] * k, p[1] * k - q[1] * k];
+    let (p, q, d, e) = (sub(a, u, k), sub(b, u, k), sub(b, a, kd), sub(v, u, k));
+    let [d1, d2] = unit_scale(big(d));
+    let [w1, w2] = unit_scale(big(p).max(big(q)).max(big(e)));
+    let d = d.map(|x| x * d1 * d2);
+    let (ps, qs, es) = (
+        p.map(|x| x * w1 * w2),
+        q.map(|x| x * w1 * w2),
+        e.map(|x| x * w1 * w2),
+    );
+    // Every non-zero scaled component at least 2^-300 of its vector's largest: no product
+    // underflows. Otherwise (components over 300 binary orders apart) the exact quotient.
+    let fine = |x: Point2| x.iter().all(|&c| c == 0.0 || c.abs() >= 1e-90);
+    let t = if fine(d) && fine(ps) && fine(qs) && fine(es) {
+        let dot = |x: Point2| x[0] * d[0] + x[1] * d[1];
+        (dot(ps) + dot(qs)) * 0.5 / dot(es)
+    } else {
+        crate::predicates::cross_parameter(a, b, u, v)
+    };
+    let back = 1.0 / k;
+    [u[0] + back * (t * e[0]), u[1] + back * (t * e[1])]
 }
 
 /// The cells clipped to `region`, with only the clip points as vertices: see
@@ -915,6 +958,8 @@ fn convex_cells<'a>(vor: &'a Voronoi, k: &'a [Point2]) -> Builder<'a> {
         .collect();
     let pieces = star_rings(vor, &inside, &claimed);
     let mut b = Builder::new(vor, k);
+    // Vertices the float filter could not place surely inside: those near the boundary.
+    b.register_vertices((0..sure.len() as u32).filter(|&c| !sure[c as usize]));
     let mut clipper = Clipper::new(vor, k);
     let mut clip = |b: &mut Builder, s: u32, from: u32| {
         let first_ring = b.cells.rings_so_far();
@@ -1209,6 +1254,12 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region) -> Builder<'a> {
     }
     pieces.sort_by_key(|p| p.0);
     let mut b = Builder::new(vor, r);
+    b.register_vertices(pieces.iter().flat_map(|p| {
+        p.1.iter().filter_map(|&(k, _)| match k {
+            Key::Vertex(c) => Some(c),
+            _ => None,
+        })
+    }));
     let mut at = 0;
     for s in 0..vor.points.len() as u32 {
         let (first_piece, first_ring) = (at, b.cells.rings_so_far());
