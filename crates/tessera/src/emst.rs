@@ -1,7 +1,8 @@
 //! The Euclidean minimum spanning tree: [`emst`].
 
+use crate::delaunay::{Built, Local};
 use crate::predicates::cmp_dist2;
-use crate::triangulation::NONE;
+use crate::triangulation::{Triangulation, NONE};
 use crate::{Error, Point2};
 use std::cmp::Ordering;
 
@@ -9,14 +10,14 @@ use std::cmp::Ordering;
 /// indices) in order of increasing length; exact duplicates are joined to their kept copy by
 /// zero-length edges first, so the tree spans every input point: n − 1 edges for n points.
 ///
-/// Kruskal's algorithm on the edges of the Delaunay triangulation, which contains every
+/// Kruskal's algorithm on the Gabriel edges of the Delaunay triangulation, which contain every
 /// minimum spanning tree (the lecture's theorem: an MST edge has an empty diametral circle).
 /// Lengths are compared exactly ([`cmp_dist2`]); among equal lengths the smaller index pair
 /// goes first, so the tree is deterministic. When all points are collinear it is the path
 /// along the line.
 ///
-/// Complexity: O(n log n): the triangulation, a sort of its 3n edges by rounded length with
-/// an exact pass over the near ties, and near-linear union–find.
+/// Complexity: O(n log n): the triangulation, a radix sort of its edges by rounded length
+/// with an exact pass over the near ties, and near-linear union–find.
 ///
 /// # Errors
 /// As [`crate::delaunay::triangulate`]: [`Error::TooFewPoints`] for no points,
@@ -34,107 +35,338 @@ use std::cmp::Ordering;
 /// # }
 /// ```
 pub fn emst(points: &[Point2]) -> Result<Vec<[u32; 2]>, Error> {
-    let tri = crate::delaunay::triangulate(points)?;
-    let mut out: Vec<[u32; 2]> = tri
-        .duplicates()
-        .iter()
-        .map(|&[d, k]| [d.min(k), d.max(k)])
-        .collect();
-    out.sort_unstable();
-    let mut edges: Vec<[u32; 2]> = if tri.triangles().is_empty() {
-        // Collinear: consecutive points along the line.
-        tri.hull().windows(2).map(|w| [w[0], w[1]]).collect()
-    } else {
-        let (t, he) = (tri.triangles(), tri.halfedges());
-        (0..he.len())
-            .filter(|&e| he[e] == NONE || e < he[e] as usize)
-            .map(|e| [t[e / 3][e % 3], t[e / 3][(e % 3 + 1) % 3]])
-            .collect()
-    };
-    for e in &mut edges {
-        if e[0] > e[1] {
-            e.swap(0, 1);
-        }
-    }
-    sort_by_length(points, &mut edges);
-    let mut sets = UnionFind::new(points.len());
-    let distinct = points.len() - tri.duplicates().len();
-    let start = out.len();
-    for e in edges {
-        if out.len() - start + 1 >= distinct {
-            break;
-        }
-        if sets.union(e[0], e[1]) {
-            out.push(e);
-        }
-    }
-    Ok(out)
+    Ok(match crate::delaunay::triangulate_local(points)? {
+        Built::Local(local) => from_local(local),
+        Built::Collinear(tri) => collinear(points, &tri),
+    })
 }
 
-/// Sorts edges by exact length, then index pair: first by the rounded squared length, then
-/// exactly within each run of keys too close for the rounding to decide.
-fn sort_by_length(points: &[Point2], edges: &mut [[u32; 2]]) {
-    let p = |i: u32| points[i as usize];
-    let len2 = |e: &[u32; 2]| {
-        let (a, b) = (p(e[0]), p(e[1]));
-        let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
-        dx * dx + dy * dy
-    };
-    let mut keyed: Vec<(f64, [u32; 2])> = edges.iter().map(|e| (len2(e), *e)).collect();
-    // By key only: runs of equal keys are close runs, ordered by pair and exactly below.
-    radix_sort_by_key(&mut keyed);
-    let exact = |x: &(f64, [u32; 2]), y: &(f64, [u32; 2])| -> Ordering {
-        cmp_dist2(p(x.1[0]), p(x.1[1]), p(y.1[0]), p(y.1[1])).then(x.1.cmp(&y.1))
-    };
-    // Each rounded key is within 4 ulps of the true squared length, unless it underflowed or
-    // overflowed: keys further apart than 16 ulps are in the true order; closer runs (and all
-    // keys in the subnormal or infinite range) are sorted exactly.
+/// An edge: the bits of its sort key (its rounded squared length, or while ties are ordered
+/// another key), high word first, then its two vertices. Plain words, so that the radix sort
+/// can use the triangulation's twin array as its buffer (no fresh pages to fault in).
+type Item = [u32; 4];
+
+fn item(key: u64, pair: [u32; 2]) -> Item {
+    [(key >> 32) as u32, key as u32, pair[0], pair[1]]
+}
+
+fn key(e: &Item) -> u64 {
+    (u64::from(e[0]) << 32) | u64::from(e[1])
+}
+
+/// The rounded squared length of `ab`, the way [`cmp_dist2`]'s filter rounds it: within
+/// 4 ulps of the true value unless it underflows or overflows. Non-negative, never NaN (the
+/// coordinates are finite), so its bits order like the values.
+#[inline]
+fn len2(a: Point2, b: Point2) -> u64 {
+    let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+    (dx * dx + dy * dy).to_bits()
+}
+
+/// The zero-length edges of the duplicates, sorted: they come first in the tree.
+fn zero_length(duplicates: &[[u32; 2]], capacity: usize) -> Vec<[u32; 2]> {
+    let mut out = Vec::with_capacity(capacity);
+    out.extend(duplicates.iter().map(|&[d, k]| [d.min(k), d.max(k)]));
+    out.sort_unstable();
+    out
+}
+
+/// All points on a line: the path through them, in length order.
+fn collinear(points: &[Point2], tri: &Triangulation) -> Vec<[u32; 2]> {
+    let mut out = zero_length(tri.duplicates(), points.len().saturating_sub(1));
+    let mut edges: Vec<Item> = tri
+        .hull()
+        .windows(2)
+        .map(|w| {
+            item(
+                len2(points[w[0] as usize], points[w[1] as usize]),
+                [w[0], w[1]],
+            )
+        })
+        .collect();
+    let sets = UnionFind::new(Vec::new(), points.len());
+    let distinct = points.len() - tri.duplicates().len();
+    let mut tree = Tree::new(sets, distinct, &mut out);
+    sort_by_length(points, &|v| v, &mut edges, Vec::new());
+    tree.take(&edges, &|v| v);
+    out
+}
+
+/// The tree from the triangulation over local vertex ids: lengths read from the coordinates
+/// in insertion (spatial) order, union–find over local ids (the same tree), input ids only
+/// for the tie order and the output.
+fn from_local(local: Local) -> Vec<[u32; 2]> {
+    let Local {
+        pts,
+        order,
+        tri,
+        twin,
+        hull,
+        duplicates,
+    } = local;
+    let n = pts.len();
+    let mut out = zero_length(&duplicates, n.saturating_sub(1));
+    let input = |v: u32| order[v as usize];
+    let mut edges = candidate_edges(&pts, &tri, &twin, hull.len(), &input);
+    // The arrays of the triangulation, no longer needed, become the sort's buffer and the
+    // union–find's parents.
+    sort_by_length(&pts, &input, &mut edges, twin);
+    let sets = UnionFind::new(tri.into_flattened(), n);
+    let mut tree = Tree::new(sets, n - duplicates.len(), &mut out);
+    tree.take(&edges, &input);
+    out
+}
+
+/// The Delaunay edges that are the longest side of neither of their triangles, with their
+/// rounded squared lengths, in local ids (`hull`: the number of hull edges).
+///
+/// The others are never in the tree: the longest side of a triangle, in the order of exact
+/// length then input index pair, is the greatest edge of a cycle (the triangle), and the
+/// tree under a total order has no cycle's greatest edge. Each triangle drops one side, so
+/// that less than half of the 3n Delaunay edges are left for the sort.
+fn candidate_edges(
+    pts: &[Point2],
+    tri: &[[u32; 3]],
+    twin: &[u32],
+    hull: usize,
+    input: &impl Fn(u32) -> u32,
+) -> Vec<Item> {
+    let p = |v: u32| pts[v as usize];
+    // The longest side of each triangle seen so far: side k joins corners k and k + 1.
+    let mut longest: Vec<u8> = Vec::with_capacity(tri.len());
+    // Room for every Delaunay edge, (3 triangles' sides + hull sides) / 2, zeroed lazily:
+    // each side is written at `len` and kept by advancing `len`, without a branch.
+    let mut edges = vec![[0; 4]; (3 * tri.len() + hull) / 2 + 1];
+    let mut len = 0;
+    for (t, v) in tri.iter().enumerate() {
+        let side = |k: usize| (p(v[k]), p(v[(k + 1) % 3]));
+        let l = [0, 1, 2].map(|k| {
+            let (a, b) = side(k);
+            len2(a, b)
+        });
+        // Start from the longest rounded side, so that the exact comparisons are mostly
+        // decided by their filters (a grid's right triangles have two equal legs).
+        let mut m = if l[0] >= l[1] && l[0] >= l[2] {
+            0
+        } else if l[1] >= l[2] {
+            1
+        } else {
+            2
+        };
+        for x in [(m + 1) % 3, (m + 2) % 3] {
+            let ((a, b), (c, d)) = (side(x), side(m));
+            let longer = cmp_dist2(a, b, c, d).then_with(|| {
+                let e = |k: usize| input_pair([v[k], v[(k + 1) % 3]], input);
+                e(x).cmp(&e(m))
+            });
+            if longer == Ordering::Greater {
+                m = x;
+            }
+        }
+        longest.push(m as u8);
+        // Each side is taken from the later of its two triangles, when the earlier one's
+        // longest side is known, or from its only one on the hull.
+        for k in 0..3 {
+            let o = twin[3 * t + k];
+            let keep = k != m
+                && (o == NONE || {
+                    let (u, j) = (o as usize / 3, o as usize % 3);
+                    u < t && usize::from(longest[u]) != j
+                });
+            edges[len] = item(l[k], [v[k], v[(k + 1) % 3]]);
+            len += usize::from(keep);
+        }
+    }
+    edges.truncate(len);
+    edges
+}
+
+/// Sorts edges (vertex ids into `pts`; `input` maps them to input indices) by exact length,
+/// then input index pair; `buf` is spare memory for the radix sort.
+///
+/// First a radix sort on the leading bits of the rounded keys, then each run of equal leading
+/// bits sorted by the whole key. Each rounded key is within 4 ulps of the true squared length
+/// unless it underflowed or overflowed, so keys further apart than 16 ulps are in the true
+/// order; runs of closer keys (and all keys in the subnormal or infinite range) are ordered
+/// exactly ([`order_close_run`]).
+fn sort_by_length(
+    pts: &[Point2],
+    input: &impl Fn(u32) -> u32,
+    edges: &mut [Item],
+    mut buf: Vec<u32>,
+) {
+    // Leading bits sorted by the radix passes: 2 passes of 11 bits. The runs of equal leading
+    // bits they leave are short (a binade splits into 2¹⁷ or more buckets).
+    const LEADING: u32 = 22;
+    let lo = radix_sort(edges, &mut buf, LEADING);
+    drop(buf);
     // 2⁻⁴⁸ = 16 ulps of 1: the width of "too close to trust the rounding" (a grouping for the
     // exact sort, never a decision).
     const CLOSE: f64 = 1.0 / (1u64 << 48) as f64;
-    let close = |a: f64, b: f64| {
-        !(a.is_normal() && b.is_normal()) || (b - a) <= a.abs().max(b.abs()) * CLOSE
+    let close = |a: &Item, b: &Item| {
+        let (a, b) = (f64::from_bits(key(a)), f64::from_bits(key(b)));
+        !(a.is_normal() && b.is_normal()) || (b - a) <= b * CLOSE
     };
+    let mut run = 0; // start of the current close run
     let mut i = 0;
-    while i < keyed.len() {
+    while i < edges.len() {
+        let lead = key(&edges[i]) >> lo;
         let mut j = i + 1;
-        while j < keyed.len() && close(keyed[j - 1].0, keyed[j].0) {
+        while j < edges.len() && key(&edges[j]) >> lo == lead {
             j += 1;
         }
-        if j - i > 1 {
-            // First by (key, pair), which is already the exact order wherever the rounding
-            // was exact (a grid's runs of equal lengths), so the exact pass mostly confirms.
-            keyed[i..j].sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            keyed[i..j].sort_unstable_by(exact);
+        sort_by_key(&mut edges[i..j]);
+        for k in i.max(1)..j {
+            if !close(&edges[k - 1], &edges[k]) {
+                order_close_run(&mut edges[run..k], pts, input);
+                run = k;
+            }
         }
         i = j;
     }
-    for (e, k) in edges.iter_mut().zip(keyed) {
-        *e = k.1;
+    order_close_run(&mut edges[run..], pts, input);
+}
+
+/// The tree under construction.
+struct Tree<'a> {
+    sets: UnionFind,
+    /// Edges still missing.
+    left: usize,
+    out: &'a mut Vec<[u32; 2]>,
+}
+
+impl<'a> Tree<'a> {
+    /// The tree over `distinct` points, appended to `out`.
+    fn new(sets: UnionFind, distinct: usize, out: &'a mut Vec<[u32; 2]>) -> Self {
+        Tree {
+            sets,
+            left: distinct.saturating_sub(1),
+            out,
+        }
+    }
+
+    /// Kruskal: takes the edges in order while the tree is not complete.
+    fn take(&mut self, edges: &[Item], input: &impl Fn(u32) -> u32) {
+        for e in edges {
+            if self.left == 0 {
+                return;
+            }
+            if self.sets.union(e[2], e[3]) {
+                let (i, j) = (input(e[2]), input(e[3]));
+                self.out.push([i.min(j), i.max(j)]);
+                self.left -= 1;
+            }
+        }
     }
 }
 
-/// Sorts by the keys, which are non-negative (squared lengths: +0.0 up to +inf), in the
-/// order of `f64::total_cmp`: for those, the order of their bit patterns. LSD radix sort,
-/// 11 bits a pass, skipping digits that every key shares (squared lengths of one point set
-/// span few exponents). Callers order equal keys themselves.
-fn radix_sort_by_key(items: &mut Vec<(f64, [u32; 2])>) {
+/// The input index pair of an edge, `i < j`, as one number ordered like the pair.
+fn input_pair(pair: [u32; 2], input: &impl Fn(u32) -> u32) -> u64 {
+    let (i, j) = (input(pair[0]), input(pair[1]));
+    (u64::from(i.min(j)) << 32) | u64::from(i.max(j))
+}
+
+/// Orders a run of edges sorted by rounded key exactly: by length ([`cmp_dist2`]), then input
+/// index pair. Equal keys are first ordered by pair, which is already the exact order
+/// wherever the rounding was exact (a grid's runs of equal lengths), so that the exact pass
+/// mostly confirms.
+fn order_close_run(run: &mut [Item], pts: &[Point2], input: &impl Fn(u32) -> u32) {
+    if run.len() < 2 {
+        return;
+    }
+    let mut i = 0;
+    while i < run.len() {
+        let mut j = i + 1;
+        while j < run.len() && key(&run[j]) == key(&run[i]) {
+            j += 1;
+        }
+        if j - i > 1 {
+            sort_by_input_pair(&mut run[i..j], input);
+        }
+        i = j;
+    }
+    let p = |v: u32| pts[v as usize];
+    let exact = |x: &Item, y: &Item| -> Ordering {
+        cmp_dist2(p(x[2]), p(x[3]), p(y[2]), p(y[3]))
+            .then_with(|| input_pair([x[2], x[3]], input).cmp(&input_pair([y[2], y[3]], input)))
+    };
+    if run
+        .windows(2)
+        .any(|w| exact(&w[0], &w[1]) == Ordering::Greater)
+    {
+        run.sort_unstable_by(exact);
+    }
+}
+
+/// Sorts edges of one key by input index pair.
+fn sort_by_input_pair(run: &mut [Item], input: &impl Fn(u32) -> u32) {
+    let by_pair = |e: &Item| input_pair([e[2], e[3]], input);
+    if run.len() < 256 {
+        run.sort_unstable_by_key(by_pair);
+        return;
+    }
+    // Long runs (a grid's equal lengths): radix on the pair, the key put back afterwards.
+    let k = key(&run[0]);
+    for e in run.iter_mut() {
+        *e = item(by_pair(e), [e[2], e[3]]);
+    }
+    radix_sort(run, &mut Vec::new(), 64);
+    for e in run.iter_mut() {
+        *e = item(k, [e[2], e[3]]);
+    }
+}
+
+/// Sorts a short run by key: insertion sort, as runs are mostly of one to three edges.
+fn sort_by_key(run: &mut [Item]) {
+    if run.len() > 16 {
+        run.sort_unstable_by_key(key);
+        return;
+    }
+    for i in 1..run.len() {
+        let x = run[i];
+        let mut j = i;
+        while j > 0 && key(&run[j - 1]) > key(&x) {
+            run[j] = run[j - 1];
+            j -= 1;
+        }
+        run[j] = x;
+    }
+}
+
+/// Sorts `items` by the `leading` most significant bits of their keys that are not shared by
+/// all keys, and returns the shift `lo` such that the items are sorted by `key >> lo`; `buf`
+/// is grown to the items' size if needed. LSD radix, 11 bits a pass, one counting pass for
+/// all digits, digits that every key shares skipped. Short inputs are sorted by the whole key
+/// (`lo` = 0).
+fn radix_sort(items: &mut [Item], buf: &mut Vec<u32>, leading: u32) -> u32 {
     const BITS: u32 = 11;
     const BUCKETS: usize = 1 << BITS;
     if items.len() < 256 {
-        items.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
-        return;
+        items.sort_unstable_by_key(key);
+        return 0;
     }
-    let mut buf = items.clone();
-    let mut shift = 0;
-    while shift < 64 {
-        let digit = |x: &(f64, [u32; 2])| ((x.0.to_bits() >> shift) as usize) & (BUCKETS - 1);
-        let mut count = vec![0usize; BUCKETS];
-        for x in items.iter() {
-            count[digit(x)] += 1;
+    let first = key(&items[0]);
+    let differ = items.iter().fold(0, |acc, e| acc | (key(e) ^ first));
+    let top = 64 - differ.leading_zeros(); // bits from `top` up are shared
+    let lo = top.saturating_sub(leading);
+    let passes = (top - lo).div_ceil(BITS) as usize;
+    let digit =
+        |e: &Item, pass: usize| ((key(e) >> (lo + pass as u32 * BITS)) as usize) & (BUCKETS - 1);
+    let mut counts = vec![[0usize; BUCKETS]; passes];
+    for e in items.iter() {
+        for (pass, count) in counts.iter_mut().enumerate() {
+            count[digit(e, pass)] += 1;
         }
-        if count.contains(&items.len()) {
-            shift += BITS;
+    }
+    if buf.len() < 4 * items.len() {
+        buf.resize(4 * items.len(), 0);
+    }
+    // The passes alternate between `items` and `buf` (four words an item).
+    let mut in_buf = false;
+    for (pass, count) in counts.iter_mut().enumerate() {
+        if count[digit(&items[0], pass)] == items.len() && !in_buf
+            || in_buf && count[digit(&from_words(buf, 0), pass)] == items.len()
+        {
             continue;
         }
         let mut at = 0;
@@ -143,37 +375,64 @@ fn radix_sort_by_key(items: &mut Vec<(f64, [u32; 2])>) {
             *c = at;
             at += here;
         }
-        for x in items.iter() {
-            let d = digit(x);
-            buf[count[d]] = *x;
-            count[d] += 1;
+        if in_buf {
+            for i in 0..items.len() {
+                let e = from_words(buf, i);
+                let d = digit(&e, pass);
+                items[count[d]] = e;
+                count[d] += 1;
+            }
+        } else {
+            for e in items.iter() {
+                let d = digit(e, pass);
+                buf[4 * count[d]..4 * count[d] + 4].copy_from_slice(e);
+                count[d] += 1;
+            }
         }
-        std::mem::swap(items, &mut buf);
-        shift += BITS;
+        in_buf = !in_buf;
     }
+    if in_buf {
+        for (i, e) in items.iter_mut().enumerate() {
+            *e = from_words(buf, i);
+        }
+    }
+    lo
 }
 
-/// Disjoint sets with path halving and union by size.
+/// Item `i` of a buffer of four words an item.
+fn from_words(buf: &[u32], i: usize) -> Item {
+    [buf[4 * i], buf[4 * i + 1], buf[4 * i + 2], buf[4 * i + 3]]
+}
+
+/// Disjoint sets with path halving and union by rank.
 struct UnionFind {
     parent: Vec<u32>,
-    size: Vec<u32>,
+    rank: Vec<u8>,
 }
 
 impl UnionFind {
-    fn new(n: usize) -> Self {
+    /// `n` singletons, the parents stored in `spare` (grown if needed).
+    fn new(mut spare: Vec<u32>, n: usize) -> Self {
+        spare.resize(n, 0);
+        for (i, p) in spare.iter_mut().enumerate() {
+            *p = i as u32;
+        }
         UnionFind {
-            parent: (0..n as u32).collect(),
-            size: vec![1; n],
+            parent: spare,
+            rank: vec![0; n],
         }
     }
 
     fn find(&mut self, mut x: u32) -> u32 {
-        while self.parent[x as usize] != x {
-            let g = self.parent[self.parent[x as usize] as usize];
+        loop {
+            let p = self.parent[x as usize];
+            if p == x {
+                return x;
+            }
+            let g = self.parent[p as usize];
             self.parent[x as usize] = g;
             x = g;
         }
-        x
     }
 
     /// Joins the sets of `a` and `b`; false when they were one already.
@@ -182,11 +441,13 @@ impl UnionFind {
         if a == b {
             return false;
         }
-        if self.size[a as usize] < self.size[b as usize] {
+        if self.rank[a as usize] < self.rank[b as usize] {
             std::mem::swap(&mut a, &mut b);
         }
         self.parent[b as usize] = a;
-        self.size[a as usize] += self.size[b as usize];
+        if self.rank[a as usize] == self.rank[b as usize] {
+            self.rank[a as usize] += 1;
+        }
         true
     }
 }
