@@ -63,6 +63,19 @@ fn len2(a: Point2, b: Point2) -> u64 {
     (dx * dx + dy * dy).to_bits()
 }
 
+/// Whether two rounded squared lengths ([`len2`]) are too close for their order to be the
+/// order of the true lengths. Each is within 4 ulps of the true value unless it underflowed or
+/// overflowed, so normal keys further apart than 16 ulps are in the true order; closer ones
+/// and all keys in the subnormal or infinite range are compared exactly. A grouping for the
+/// exact comparisons, never a decision.
+#[inline]
+fn close(a: u64, b: u64) -> bool {
+    // 2⁻⁴⁸ = 16 ulps of 1.
+    const CLOSE: f64 = 1.0 / (1u64 << 48) as f64;
+    let (a, b) = (f64::from_bits(a), f64::from_bits(b));
+    !(a.is_normal() && b.is_normal()) || (b - a).abs() <= a.max(b) * CLOSE
+}
+
 /// The zero-length edges of the duplicates, sorted: they come first in the tree.
 fn zero_length(duplicates: &[[u32; 2]], capacity: usize) -> Vec<[u32; 2]> {
     let mut out = Vec::with_capacity(capacity);
@@ -144,8 +157,9 @@ fn candidate_edges(
             let (a, b) = side(k);
             len2(a, b)
         });
-        // Start from the longest rounded side, so that the exact comparisons are mostly
-        // decided by their filters (a grid's right triangles have two equal legs).
+        // Start from the longest rounded side: the others are then mostly shorter by more than
+        // the rounding, and the exact comparisons left are decided by their filters (a grid's
+        // right triangles have two equal legs).
         let mut m = if l[0] >= l[1] && l[0] >= l[2] {
             0
         } else if l[1] >= l[2] {
@@ -154,6 +168,10 @@ fn candidate_edges(
             2
         };
         for x in [(m + 1) % 3, (m + 2) % 3] {
+            if !close(l[x], l[m]) {
+                // Shorter by more than the rounding: decided.
+                continue;
+            }
             let ((a, b), (c, d)) = (side(x), side(m));
             let longer = cmp_dist2(a, b, c, d).then_with(|| {
                 let e = |k: usize| input_pair([v[k], v[(k + 1) % 3]], input);
@@ -185,10 +203,8 @@ fn candidate_edges(
 /// then input index pair; `buf` is spare memory for the radix sort.
 ///
 /// First a radix sort on the leading bits of the rounded keys, then each run of equal leading
-/// bits sorted by the whole key. Each rounded key is within 4 ulps of the true squared length
-/// unless it underflowed or overflowed, so keys further apart than 16 ulps are in the true
-/// order; runs of closer keys (and all keys in the subnormal or infinite range) are ordered
-/// exactly ([`order_close_run`]).
+/// bits sorted by the whole key; runs of keys too [`close`] for the rounding to decide are
+/// then ordered exactly ([`order_close_run`]).
 fn sort_by_length(
     pts: &[Point2],
     input: &impl Fn(u32) -> u32,
@@ -199,14 +215,6 @@ fn sort_by_length(
     // bits they leave are short (a binade splits into 2¹⁷ or more buckets).
     const LEADING: u32 = 22;
     let lo = radix_sort(edges, &mut buf, LEADING);
-    drop(buf);
-    // 2⁻⁴⁸ = 16 ulps of 1: the width of "too close to trust the rounding" (a grouping for the
-    // exact sort, never a decision).
-    const CLOSE: f64 = 1.0 / (1u64 << 48) as f64;
-    let close = |a: &Item, b: &Item| {
-        let (a, b) = (f64::from_bits(key(a)), f64::from_bits(key(b)));
-        !(a.is_normal() && b.is_normal()) || (b - a) <= b * CLOSE
-    };
     let mut run = 0; // start of the current close run
     let mut i = 0;
     while i < edges.len() {
@@ -217,14 +225,14 @@ fn sort_by_length(
         }
         sort_by_key(&mut edges[i..j]);
         for k in i.max(1)..j {
-            if !close(&edges[k - 1], &edges[k]) {
-                order_close_run(&mut edges[run..k], pts, input);
+            if !close(key(&edges[k - 1]), key(&edges[k])) {
+                order_close_run(&mut edges[run..k], pts, input, &mut buf);
                 run = k;
             }
         }
         i = j;
     }
-    order_close_run(&mut edges[run..], pts, input);
+    order_close_run(&mut edges[run..], pts, input, &mut buf);
 }
 
 /// The tree under construction.
@@ -269,8 +277,13 @@ fn input_pair(pair: [u32; 2], input: &impl Fn(u32) -> u32) -> u64 {
 /// Orders a run of edges sorted by rounded key exactly: by length ([`cmp_dist2`]), then input
 /// index pair. Equal keys are first ordered by pair, which is already the exact order
 /// wherever the rounding was exact (a grid's runs of equal lengths), so that the exact pass
-/// mostly confirms.
-fn order_close_run(run: &mut [Item], pts: &[Point2], input: &impl Fn(u32) -> u32) {
+/// mostly confirms. `buf`: spare memory for the radix sort.
+fn order_close_run(
+    run: &mut [Item],
+    pts: &[Point2],
+    input: &impl Fn(u32) -> u32,
+    buf: &mut Vec<u32>,
+) {
     if run.len() < 2 {
         return;
     }
@@ -281,7 +294,7 @@ fn order_close_run(run: &mut [Item], pts: &[Point2], input: &impl Fn(u32) -> u32
             j += 1;
         }
         if j - i > 1 {
-            sort_by_input_pair(&mut run[i..j], input);
+            sort_by_input_pair(&mut run[i..j], pts.len(), input, buf);
         }
         i = j;
     }
@@ -290,27 +303,37 @@ fn order_close_run(run: &mut [Item], pts: &[Point2], input: &impl Fn(u32) -> u32
         cmp_dist2(p(x[2]), p(x[3]), p(y[2]), p(y[3]))
             .then_with(|| input_pair([x[2], x[3]], input).cmp(&input_pair([y[2], y[3]], input)))
     };
-    if run
-        .windows(2)
-        .any(|w| exact(&w[0], &w[1]) == Ordering::Greater)
-    {
+    // Each neighbour pair in order; of equal keys, ordered by pair already (pairs are
+    // distinct), so only the lengths are left to check.
+    let in_order = |x: &Item, y: &Item| {
+        if key(x) == key(y) {
+            cmp_dist2(p(x[2]), p(x[3]), p(y[2]), p(y[3])) != Ordering::Greater
+        } else {
+            exact(x, y) == Ordering::Less
+        }
+    };
+    if !run.windows(2).all(|w| in_order(&w[0], &w[1])) {
         run.sort_unstable_by(exact);
     }
 }
 
-/// Sorts edges of one key by input index pair.
-fn sort_by_input_pair(run: &mut [Item], input: &impl Fn(u32) -> u32) {
+/// Sorts edges of one key by input index pair (input indices below `n`); `buf`: spare memory
+/// for the radix sort.
+fn sort_by_input_pair(run: &mut [Item], n: usize, input: &impl Fn(u32) -> u32, buf: &mut Vec<u32>) {
     let by_pair = |e: &Item| input_pair([e[2], e[3]], input);
     if run.len() < 256 {
         run.sort_unstable_by_key(by_pair);
         return;
     }
-    // Long runs (a grid's equal lengths): radix on the pair, the key put back afterwards.
+    // Long runs (a grid's equal lengths): radix on the pair as the number i·n + j (ordered
+    // like the pair, below n² ≤ 2⁶⁴: fewer digits than i·2³² + j), the key put back afterwards.
     let k = key(&run[0]);
     for e in run.iter_mut() {
-        *e = item(by_pair(e), [e[2], e[3]]);
+        let (i, j) = (input(e[2]), input(e[3]));
+        let rank = u64::from(i.min(j)) * n as u64 + u64::from(i.max(j));
+        *e = item(rank, [e[2], e[3]]);
     }
-    radix_sort(run, &mut Vec::new(), 64);
+    radix_sort(run, buf, 64);
     for e in run.iter_mut() {
         *e = item(k, [e[2], e[3]]);
     }
