@@ -100,7 +100,8 @@ fn collinear(points: &[Point2], tri: &Triangulation) -> Vec<[u32; 2]> {
     let sets = UnionFind::new(Vec::new(), points.len());
     let distinct = points.len() - tri.duplicates().len();
     let mut tree = Tree::new(sets, distinct, &mut out);
-    sort_by_length(points, &|v| v, &mut edges, Vec::new());
+    let differ = differing(&edges);
+    sort_by_length(points, &|v| v, &mut edges, differ, Vec::new());
     tree.take(&edges, &|v| v);
     out
 }
@@ -120,10 +121,10 @@ fn from_local(local: Local) -> Vec<[u32; 2]> {
     let n = pts.len();
     let mut out = zero_length(&duplicates, n.saturating_sub(1));
     let input = |v: u32| order[v as usize];
-    let mut edges = candidate_edges(&pts, &tri, &twin, hull.len(), &input);
+    let (mut edges, differ) = candidate_edges(&pts, &tri, &twin, hull.len(), &input);
     // The arrays of the triangulation, no longer needed, become the sort's buffer and the
     // union–find's parents.
-    sort_by_length(&pts, &input, &mut edges, twin);
+    sort_by_length(&pts, &input, &mut edges, differ, twin);
     let sets = UnionFind::new(tri.into_flattened(), n);
     let mut tree = Tree::new(sets, n - duplicates.len(), &mut out);
     tree.take(&edges, &input);
@@ -131,7 +132,9 @@ fn from_local(local: Local) -> Vec<[u32; 2]> {
 }
 
 /// The Delaunay edges that are the longest side of neither of their triangles, with their
-/// rounded squared lengths, in local ids (`hull`: the number of hull edges).
+/// rounded squared lengths, in local ids (`hull`: the number of hull edges), and the bits in
+/// which those keys differ (for [`radix_sort`]: any bit set in some key and clear in another
+/// is set at or below the highest bit of least ⊕ greatest).
 ///
 /// The others are never in the tree: the longest side of a triangle, in the order of exact
 /// length then input index pair, is the greatest edge of a cycle (the triangle), and the
@@ -143,10 +146,13 @@ fn candidate_edges(
     twin: &[u32],
     hull: usize,
     input: &impl Fn(u32) -> u32,
-) -> Vec<Item> {
+) -> (Vec<Item>, u64) {
     let p = |v: u32| pts[v as usize];
-    // The longest side of each triangle seen so far: side k joins corners k and k + 1.
-    let mut longest: Vec<u8> = Vec::with_capacity(tri.len());
+    // The longest side of each triangle (of those seen so far): side k joins corners k and
+    // k + 1.
+    let mut longest = vec![0u8; tri.len()];
+    // The least and greatest key kept.
+    let (mut least, mut most) = (u64::MAX, 0);
     // Room for every Delaunay edge, (3 triangles' sides + hull sides) / 2, zeroed lazily:
     // each side is written at `len` and kept by advancing `len`, without a branch.
     let mut edges = vec![[0; 4]; (3 * tri.len() + hull) / 2 + 1];
@@ -181,22 +187,24 @@ fn candidate_edges(
                 m = x;
             }
         }
-        longest.push(m as u8);
+        longest[t] = m as u8;
         // Each side is taken from the later of its two triangles, when the earlier one's
-        // longest side is known, or from its only one on the hull.
+        // longest side is known, or from its only one on the hull. Without branches: which
+        // triangle comes first is a coin toss.
         for k in 0..3 {
             let o = twin[3 * t + k];
-            let keep = k != m
-                && (o == NONE || {
-                    let (u, j) = (o as usize / 3, o as usize % 3);
-                    u < t && usize::from(longest[u]) != j
-                });
+            let (u, j) = (o as usize / 3, o % 3);
+            let earlier = (u < t) & (u32::from(longest[u.min(t)]) != j);
+            let keep = (k != m) & ((o == NONE) | earlier);
             edges[len] = item(l[k], [v[k], v[(k + 1) % 3]]);
             len += usize::from(keep);
+            let kept = if keep { l[k] } else { least };
+            least = least.min(kept);
+            most = most.max(kept);
         }
     }
     edges.truncate(len);
-    edges
+    (edges, least ^ most)
 }
 
 /// Sorts edges (vertex ids into `pts`; `input` maps them to input indices) by exact length,
@@ -209,12 +217,13 @@ fn sort_by_length(
     pts: &[Point2],
     input: &impl Fn(u32) -> u32,
     edges: &mut [Item],
+    differ: u64,
     mut buf: Vec<u32>,
 ) {
     // Leading bits sorted by the radix passes: 2 passes of 11 bits. The runs of equal leading
     // bits they leave are short (a binade splits into 2¹⁷ or more buckets).
     const LEADING: u32 = 22;
-    let lo = radix_sort(edges, &mut buf, LEADING);
+    let lo = radix_sort(edges, differ, &mut buf, LEADING);
     let mut run = 0; // start of the current close run
     let mut i = 0;
     while i < edges.len() {
@@ -333,7 +342,8 @@ fn sort_by_input_pair(run: &mut [Item], n: usize, input: &impl Fn(u32) -> u32, b
         let rank = u64::from(i.min(j)) * n as u64 + u64::from(i.max(j));
         *e = item(rank, [e[2], e[3]]);
     }
-    radix_sort(run, buf, 64);
+    let differ = differing(run);
+    radix_sort(run, differ, buf, 64);
     for e in run.iter_mut() {
         *e = item(k, [e[2], e[3]]);
     }
@@ -356,20 +366,25 @@ fn sort_by_key(run: &mut [Item]) {
     }
 }
 
+/// The bits in which the keys of `items` differ from the first one's.
+fn differing(items: &[Item]) -> u64 {
+    let first = items.first().map_or(0, key);
+    items.iter().fold(0, |acc, e| acc | (key(e) ^ first))
+}
+
 /// Sorts `items` by the `leading` most significant bits of their keys that are not shared by
-/// all keys, and returns the shift `lo` such that the items are sorted by `key >> lo`; `buf`
-/// is grown to the items' size if needed. LSD radix, 11 bits a pass, one counting pass for
-/// all digits, digits that every key shares skipped. Short inputs are sorted by the whole key
-/// (`lo` = 0).
-fn radix_sort(items: &mut [Item], buf: &mut Vec<u32>, leading: u32) -> u32 {
+/// all keys, and returns the shift `lo` such that the items are sorted by `key >> lo`.
+/// `differ`: a number whose highest set bit is the highest bit in which two keys differ;
+/// `buf`: spare memory, grown to the items' size if needed. LSD radix, 11 bits a pass, one
+/// counting pass for all digits, digits that every key shares skipped. Short inputs are
+/// sorted by the whole key (`lo` = 0).
+fn radix_sort(items: &mut [Item], differ: u64, buf: &mut Vec<u32>, leading: u32) -> u32 {
     const BITS: u32 = 11;
     const BUCKETS: usize = 1 << BITS;
     if items.len() < 256 {
         items.sort_unstable_by_key(key);
         return 0;
     }
-    let first = key(&items[0]);
-    let differ = items.iter().fold(0, |acc, e| acc | (key(e) ^ first));
     let top = 64 - differ.leading_zeros(); // bits from `top` up are shared
     let lo = top.saturating_sub(leading);
     let passes = (top - lo).div_ceil(BITS) as usize;
@@ -387,9 +402,7 @@ fn radix_sort(items: &mut [Item], buf: &mut Vec<u32>, leading: u32) -> u32 {
     // The passes alternate between `items` and `buf` (four words an item).
     let mut in_buf = false;
     for (pass, count) in counts.iter_mut().enumerate() {
-        if count[digit(&items[0], pass)] == items.len() && !in_buf
-            || in_buf && count[digit(&from_words(buf, 0), pass)] == items.len()
-        {
+        if count.contains(&items.len()) {
             continue;
         }
         let mut at = 0;
@@ -427,10 +440,20 @@ fn from_words(buf: &[u32], i: usize) -> Item {
     [buf[4 * i], buf[4 * i + 1], buf[4 * i + 2], buf[4 * i + 3]]
 }
 
-/// Disjoint sets with path halving and union by rank.
+/// Disjoint sets with path halving and randomized linking: the root of lower priority goes
+/// under the other, priorities a fixed pseudo-random permutation of the ids. For random
+/// priorities that is as fast as linking by rank (Goel, Khanna, Larkin, Tarjan, "Disjoint set
+/// union with randomized linking", SODA 2014), and never worse than O(log n) amortized (any
+/// linking with path halving), without a rank or size array to miss in the cache (measured:
+/// about 2% of the 10⁶-point EMST).
 struct UnionFind {
     parent: Vec<u32>,
-    rank: Vec<u8>,
+}
+
+/// The linking priority of a root: multiplication by an odd constant permutes the u32 ids.
+#[inline]
+fn priority(x: u32) -> u32 {
+    x.wrapping_mul(0x9E37_79B9)
 }
 
 impl UnionFind {
@@ -440,10 +463,7 @@ impl UnionFind {
         for (i, p) in spare.iter_mut().enumerate() {
             *p = i as u32;
         }
-        UnionFind {
-            parent: spare,
-            rank: vec![0; n],
-        }
+        UnionFind { parent: spare }
     }
 
     fn find(&mut self, mut x: u32) -> u32 {
@@ -460,17 +480,16 @@ impl UnionFind {
 
     /// Joins the sets of `a` and `b`; false when they were one already.
     fn union(&mut self, a: u32, b: u32) -> bool {
-        let (mut a, mut b) = (self.find(a), self.find(b));
+        let (a, b) = (self.find(a), self.find(b));
         if a == b {
             return false;
         }
-        if self.rank[a as usize] < self.rank[b as usize] {
-            std::mem::swap(&mut a, &mut b);
-        }
-        self.parent[b as usize] = a;
-        if self.rank[a as usize] == self.rank[b as usize] {
-            self.rank[a as usize] += 1;
-        }
+        let (low, high) = if priority(a) < priority(b) {
+            (a, b)
+        } else {
+            (b, a)
+        };
+        self.parent[low as usize] = high;
         true
     }
 }
