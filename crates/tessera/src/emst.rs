@@ -10,14 +10,16 @@ use std::cmp::Ordering;
 /// indices) in order of increasing length; exact duplicates are joined to their kept copy by
 /// zero-length edges first, so the tree spans every input point: n − 1 edges for n points.
 ///
-/// Kruskal's algorithm on the Gabriel edges of the Delaunay triangulation, which contain every
-/// minimum spanning tree (the lecture's theorem: an MST edge has an empty diametral circle).
-/// Lengths are compared exactly ([`cmp_dist2`]); among equal lengths the smaller index pair
-/// goes first, so the tree is deterministic. When all points are collinear it is the path
-/// along the line.
+/// Kruskal's algorithm on the edges of the Delaunay triangulation, which contain every
+/// minimum spanning tree (the lecture's theorem: an MST edge has an empty diametral circle),
+/// less the longest side of each triangle (the greatest edge of a cycle is in no minimum
+/// spanning tree), which leaves about 1.3n of the 3n edges of random points. Lengths are
+/// compared exactly ([`cmp_dist2`]); among equal lengths the smaller index pair goes first,
+/// so the tree is deterministic. When all points are collinear it is the path along the
+/// line.
 ///
-/// Complexity: O(n log n): the triangulation, a radix sort of its edges by rounded length
-/// with an exact pass over the near ties, and near-linear union–find.
+/// Complexity: O(n log n): the triangulation, a radix sort of the edges left by rounded
+/// length with an exact pass over the near ties, and near-linear union–find.
 ///
 /// # Errors
 /// As [`crate::delaunay::triangulate`]: [`Error::TooFewPoints`] for no points,
@@ -174,15 +176,16 @@ fn candidate_edges(
             2
         };
         for x in [(m + 1) % 3, (m + 2) % 3] {
-            if !close(l[x], l[m]) {
-                // Shorter by more than the rounding: decided.
-                continue;
-            }
-            let ((a, b), (c, d)) = (side(x), side(m));
-            let longer = cmp_dist2(a, b, c, d).then_with(|| {
-                let e = |k: usize| input_pair([v[k], v[(k + 1) % 3]], input);
-                e(x).cmp(&e(m))
-            });
+            let longer = if close(l[x], l[m]) {
+                let ((a, b), (c, d)) = (side(x), side(m));
+                cmp_dist2(a, b, c, d).then_with(|| {
+                    let e = |k: usize| input_pair([v[k], v[(k + 1) % 3]], input);
+                    e(x).cmp(&e(m))
+                })
+            } else {
+                // Apart by more than the rounding: the rounded order is the true one.
+                l[x].cmp(&l[m])
+            };
             if longer == Ordering::Greater {
                 m = x;
             }
@@ -196,7 +199,11 @@ fn candidate_edges(
             let (u, j) = (o as usize / 3, o % 3);
             let earlier = (u < t) & (u32::from(longest[u.min(t)]) != j);
             let keep = (k != m) & ((o == NONE) | earlier);
-            edges[len] = item(l[k], [v[k], v[(k + 1) % 3]]);
+            let e = item(l[k], [v[k], v[(k + 1) % 3]]);
+            match edges.get_mut(len) {
+                Some(slot) => *slot = e,
+                None => edges.push(e), // past the count above: never, but no panic
+            }
             len += usize::from(keep);
             let kept = if keep { l[k] } else { least };
             least = least.min(kept);
@@ -232,10 +239,14 @@ fn sort_by_length(
         while j < edges.len() && key(&edges[j]) >> lo == lead {
             j += 1;
         }
-        sort_by_key(&mut edges[i..j]);
+        if j - i > 1 {
+            sort_by_key(&mut edges[i..j]);
+        }
         for k in i.max(1)..j {
             if !close(key(&edges[k - 1]), key(&edges[k])) {
-                order_close_run(&mut edges[run..k], pts, input, &mut buf);
+                if k - run > 1 {
+                    order_close_run(&mut edges[run..k], pts, input, &mut buf);
+                }
                 run = k;
             }
         }
