@@ -103,8 +103,7 @@ fn collinear(points: &[Point2], tri: &Triangulation) -> Vec<[u32; 2]> {
     let distinct = points.len() - tri.duplicates().len();
     let mut tree = Tree::new(sets, distinct, &mut out);
     let differ = differing(&edges);
-    sort_by_length(points, &|v| v, &mut edges, differ, Vec::new());
-    tree.take(&edges, &|v| v);
+    sort_and_take(points, &|v| v, &mut edges, differ, Vec::new(), &mut tree);
     out
 }
 
@@ -126,10 +125,9 @@ fn from_local(local: Local) -> Vec<[u32; 2]> {
     let (mut edges, differ) = candidate_edges(&pts, &tri, &twin, hull.len(), &input);
     // The arrays of the triangulation, no longer needed, become the sort's buffer and the
     // union–find's parents.
-    sort_by_length(&pts, &input, &mut edges, differ, twin);
     let sets = UnionFind::new(tri.into_flattened(), n);
     let mut tree = Tree::new(sets, n - duplicates.len(), &mut out);
-    tree.take(&edges, &input);
+    sort_and_take(&pts, &input, &mut edges, differ, twin, &mut tree);
     out
 }
 
@@ -215,17 +213,20 @@ fn candidate_edges(
 }
 
 /// Sorts edges (vertex ids into `pts`; `input` maps them to input indices) by exact length,
-/// then input index pair; `buf` is spare memory for the radix sort.
+/// then input index pair, and gives them in that order to `tree` until it is complete;
+/// `buf` is spare memory for the radix sort.
 ///
 /// First a radix sort on the leading bits of the rounded keys, then each run of equal leading
 /// bits sorted by the whole key; runs of keys too [`close`] for the rounding to decide are
-/// then ordered exactly ([`order_close_run`]).
-fn sort_by_length(
+/// then ordered exactly ([`order_close_run`]). One pass: each run goes to the tree as soon as
+/// it is in order, while its edges are still in the cache.
+fn sort_and_take(
     pts: &[Point2],
     input: &impl Fn(u32) -> u32,
     edges: &mut [Item],
     differ: u64,
     mut buf: Vec<u32>,
+    tree: &mut Tree,
 ) {
     // Leading bits sorted by the radix passes: 2 passes of 11 bits. The runs of equal leading
     // bits they leave are short (a binade splits into 2¹⁷ or more buckets).
@@ -233,7 +234,7 @@ fn sort_by_length(
     let lo = radix_sort(edges, differ, &mut buf, LEADING);
     let mut run = 0; // start of the current close run
     let mut i = 0;
-    while i < edges.len() {
+    while i < edges.len() && !tree.done() {
         let lead = key(&edges[i]) >> lo;
         let mut j = i + 1;
         while j < edges.len() && key(&edges[j]) >> lo == lead {
@@ -247,12 +248,16 @@ fn sort_by_length(
                 if k - run > 1 {
                     order_close_run(&mut edges[run..k], pts, input, &mut buf);
                 }
+                tree.take(&edges[run..k], input);
                 run = k;
             }
         }
         i = j;
     }
-    order_close_run(&mut edges[run..], pts, input, &mut buf);
+    if !tree.done() {
+        order_close_run(&mut edges[run..], pts, input, &mut buf);
+        tree.take(&edges[run..], input);
+    }
 }
 
 /// The tree under construction.
@@ -271,6 +276,10 @@ impl<'a> Tree<'a> {
             left: distinct.saturating_sub(1),
             out,
         }
+    }
+
+    fn done(&self) -> bool {
+        self.left == 0
     }
 
     /// Kruskal: takes the edges in order while the tree is not complete.
