@@ -203,9 +203,8 @@ fn candidate_edges(
                 None => edges.push(e), // past the count above: never, but no panic
             }
             len += usize::from(keep);
-            let kept = if keep { l[k] } else { least };
-            least = least.min(kept);
-            most = most.max(kept);
+            least = least.min(if keep { l[k] } else { u64::MAX });
+            most = most.max(if keep { l[k] } else { 0 });
         }
     }
     edges.truncate(len);
@@ -228,9 +227,11 @@ fn sort_and_take(
     mut buf: Vec<u32>,
     tree: &mut Tree,
 ) {
-    // Leading bits sorted by the radix passes: 2 passes of 11 bits. The runs of equal leading
-    // bits they leave are short (a binade splits into 2¹⁷ or more buckets).
-    const LEADING: u32 = 22;
+    // Leading bits sorted by the radix passes: 2 passes (11 and 8 bits). The runs of equal
+    // leading bits they leave are short: random points' keys span a few binades, each split
+    // into 2¹³ or more buckets. (Measured at 10⁶ uniform points: 16 to 22 bits within 3 ms,
+    // 19 the best; 33 bits, a third pass, 15 ms slower.)
+    const LEADING: u32 = 19;
     let lo = radix_sort(edges, differ, &mut buf, LEADING);
     let mut run = 0; // start of the current close run
     let mut i = 0;
