@@ -227,10 +227,11 @@ fn sort_and_take(
     mut buf: Vec<u32>,
     tree: &mut Tree,
 ) {
-    // Leading bits sorted by the radix passes: 2 passes (11 and 8 bits). The runs of equal
-    // leading bits they leave are short: random points' keys span a few binades, each split
-    // into 2¹³ or more buckets. (Measured at 10⁶ uniform points: 16 to 22 bits within 3 ms,
-    // 19 the best; 33 bits, a third pass, 15 ms slower.)
+    // Leading bits sorted by the radix passes: 2 passes (11 and 8 bits), and the runs of equal
+    // leading bits they leave sorted in the cache. At 10⁶ uniform points the keys span 6
+    // binary exponent bits, so 13 mantissa bits are sorted: runs of 16 edges on average, 75
+    // at most. Measured there: 16 to 22 bits within 3 ms of each other, 19 the best; 33 bits
+    // (a third pass, runs of one) 15 ms slower.
     const LEADING: u32 = 19;
     let lo = radix_sort(edges, differ, &mut buf, LEADING);
     let mut run = 0; // start of the current close run
