@@ -371,7 +371,7 @@ fn sort_by_input_pair(run: &mut [Item], n: usize, input: &impl Fn(u32) -> u32, b
     }
 }
 
-/// Sorts a short run by key: insertion sort, as runs are mostly of one to three edges.
+/// Sorts a run by key: insertion sort up to 16 edges, the library sort beyond.
 fn sort_by_key(run: &mut [Item]) {
     if run.len() > 16 {
         run.sort_unstable_by_key(key);
