@@ -258,7 +258,9 @@ fn emst_is_the_brute_force_kruskal_tree() {
             }
         }
     }
-    assert!(cases > 5000, "{cases} cases");
+    // Thousands of sets in release (a debug build runs a sixth of them).
+    let floor = if cfg!(debug_assertions) { 1000 } else { 5000 };
+    assert!(cases > floor, "{cases} cases");
 }
 
 #[test]
