@@ -64,15 +64,15 @@ fn bbox(points: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
 fn tessera_cells(points: &[[f64; 2]], parallel: bool) -> Result<usize, String> {
     let (lo, hi) = bbox(points);
     let region = Region::rect(lo, hi).map_err(|e| e.to_string())?;
-    let tri = if parallel {
-        tessera::delaunay::triangulate_parallel(points)
+    // `into_cells`: the diagram's vertex array becomes the cells' (no copy).
+    let vor = if parallel {
+        let tri = tessera::delaunay::triangulate_parallel(points).map_err(|e| e.to_string())?;
+        Voronoi::from_triangulation(points, tri)
     } else {
-        tessera::delaunay::triangulate(points)
+        Voronoi::new(points)
     }
     .map_err(|e| e.to_string())?;
-    let cells = Voronoi::from_triangulation(points, tri)
-        .map_err(|e| e.to_string())?
-        .cells(&region);
+    let cells = vor.into_cells(&region);
     Ok(cells.iter().filter(|c| !c.is_empty()).count())
 }
 
@@ -171,9 +171,10 @@ pub fn render(out: &mut String, info: &crate::markdown::RunInfo, suite: &Suite) 
     let _ = writeln!(
         out,
         "Uniform sites; tessera builds every cell clipped exactly to the sites' bounding box \
-         (`Voronoi::from_triangulation` + `cells(&Region::rect(..))`, cells sharing their \
-         vertices), the peers only the Voronoi vertices (delaunator: one circumcentre per \
-         triangle, computed in the bench crate) or spade's Voronoi edges with both ends' \
+         (`Voronoi::new(..).into_cells(&Region::rect(..))`; on every core \
+         `from_triangulation(triangulate_parallel(..))`; cells sharing their vertices), the \
+         peers only the Voronoi vertices (delaunator: one circumcentre per triangle, computed \
+         in the bench crate) or spade's Voronoi edges with both ends' \
          positions — less work, unclipped. Cells: median ms, ratio to tessera's one-thread \
          column; the count is what each built (non-empty cells, circumcentres, edge ends).\n"
     );
