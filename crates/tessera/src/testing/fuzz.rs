@@ -939,7 +939,7 @@ pub fn check_voronoi(data: &[u8]) {
         .iter()
         .map(|&p| nearest_gap(p))
         .fold(f64::INFINITY, f64::min);
-    let resolved = min_gap > magnitude * f64::EPSILON * (1u64 << 12) as f64
+    let resolved = min_gap > magnitude * ROUNDING * (1u64 << 12) as f64
         && min_gap > f64::MIN_POSITIVE * (1u64 << 52) as f64;
     let kept: Vec<bool> = {
         let mut k = vec![true; pts.len()];
@@ -971,7 +971,7 @@ pub fn check_voronoi(data: &[u8]) {
             // the coordinates, the cell cannot round away.
             let p = pts[s as usize];
             let gap = nearest_gap(p);
-            let roomy = gap.is_finite() && gap > magnitude * f64::EPSILON * 1024.0;
+            let roomy = gap.is_finite() && gap > magnitude * ROUNDING * 1024.0;
             if roomy && region.contains(p) && !on_region_boundary(&region, p) {
                 assert!(!cell.is_empty(), "site {s} inside has no cell: {}", what());
             }
@@ -1007,7 +1007,7 @@ pub fn check_voronoi(data: &[u8]) {
             let [rlo, rhi] = region.bbox();
             let big = rlo.iter().chain(&rhi).fold(0.0f64, |m, x| m.max(x.abs()));
             let per = 2.0 * ((rhi[0] - rlo[0]) + (rhi[1] - rlo[1])) * 2.0;
-            let tol = (1e-9 * area).max(8.0 * per * big * f64::EPSILON);
+            let tol = (1e-9 * area).max(8.0 * per * big * ROUNDING);
             assert!(
                 (total - area).abs() <= tol,
                 "cell areas sum to {total}, region {area}: {}",
@@ -1036,6 +1036,10 @@ pub fn check_voronoi(data: &[u8]) {
         }
     }
 }
+
+/// The relative spacing of `f64` at 1 (2⁻⁵²): the oracle's tolerances for rounded
+/// coordinates (areas, resolution) are in its units. Never a decision of the library.
+const ROUNDING: f64 = 1.0 / (1u64 << 52) as f64;
 
 /// Is `p` on the boundary of `region` (exactly: on one of its edges)?
 fn on_region_boundary(region: &crate::voronoi::Region, p: Point2) -> bool {
