@@ -9,6 +9,11 @@ fn same(p: Point2, q: Point2) -> bool {
     p[0] == q[0] && p[1] == q[1]
 }
 
+/// The coordinates' bits with −0 as +0: equal keys exactly when [`same`].
+fn key(p: Point2) -> [u64; 2] {
+    [(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()]
+}
+
 /// The rings with consecutive repeats skipped, the outer ring counter-clockwise and the holes
 /// clockwise (their orientation decided exactly at their lowest, then leftmost, vertex).
 pub(super) fn rings(input: &[Vec<Point2>], flat: &[Point2]) -> Result<Vec<Ring>, Error> {
@@ -190,7 +195,6 @@ pub(super) fn simple(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
 /// half-plane (coordinate comparisons) and [`orient2d`].
 pub(super) fn passes(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
     // Every pass: (point, previous vertex, next vertex, ring), grouped by point.
-    let key = |p: Point2| [(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()];
     let mut at: Vec<([u64; 2], u32, u32, usize)> = Vec::new();
     for (r, ring) in rings.iter().enumerate() {
         let v = &ring.vertices;
@@ -271,7 +275,6 @@ fn winding(ring: &Ring, flat: &[Point2], p: Point2) -> i32 {
 /// Every hole inside the outer ring and outside the others. No edges meet (checked before),
 /// so one vertex of a ring decides its position.
 pub(super) fn nesting(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
-    let key = |p: Point2| [(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()];
     let mut owners: std::collections::HashMap<[u64; 2], usize> = std::collections::HashMap::new();
     for (r, ring) in rings.iter().enumerate() {
         for &v in &ring.vertices {
