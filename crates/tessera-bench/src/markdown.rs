@@ -750,12 +750,13 @@ pub struct Goal {
     pub met: Option<bool>,
 }
 
-/// The goals of the benchmark issue, checked against `report`.
+/// The goals of the benchmark issues (hulls, Delaunay, Voronoi and proximity), checked
+/// against `report`.
 ///
 /// ```
 /// // An empty report measured nothing.
 /// let goals = tessera_bench::markdown::goals(&Default::default());
-/// assert_eq!(goals.len(), 11);
+/// assert_eq!(goals.len(), 12);
 /// assert!(goals.iter().all(|g| g.met.is_none()));
 /// ```
 pub fn goals(report: &Report) -> Vec<Goal> {
@@ -950,6 +951,7 @@ fn proximity_goals(report: &Report, out: &mut Vec<Goal>) {
         "EMST of 10⁶ uniform points ≥ 2× faster than the faster of delaunator / spade + Kruskal";
     let s = report.emst.iter().find(|s| s.dist == "uniform");
     let t = s.and_then(|s| s.median("tessera-emst", n));
+    let par = s.and_then(|s| s.median("tessera-emst-parallel", n));
     let peer = s.and_then(|s| {
         ["delaunator-kruskal", "spade-kruskal"]
             .into_iter()
@@ -960,10 +962,15 @@ fn proximity_goals(report: &Report, out: &mut Vec<Goal>) {
         (Some(t), Some((id, p))) => Goal {
             goal: goal.into(),
             measured: format!(
-                "tessera {}, {id} {}: {}",
+                "tessera {}, {id} {}: {}{}",
                 seconds(t),
                 seconds(p),
-                faster(t, p)
+                faster(t, p),
+                par.map_or(String::new(), |q| format!(
+                    "; emst_parallel on every core {}: {}",
+                    seconds(q),
+                    faster(q, p)
+                ))
             ),
             met: Some(p.as_secs_f64() >= 2.0 * t.as_secs_f64()),
         },
@@ -1479,7 +1486,8 @@ mod tests {
     #[test]
     fn delaunay_goals_are_checked_against_the_numbers() {
         let g = goals(&delaunay_report());
-        assert_eq!(g.len(), 11);
+        // 4 hull goals, 5 Delaunay goals, 3 of issue 4 (Voronoi, EMST, nearest sites).
+        assert_eq!(g.len(), 12);
         // 200 ms against delaunator's 450 ms: 2.25×.
         assert_eq!(g[4].met, Some(true), "{}", g[4].measured);
         assert!(
@@ -1576,7 +1584,7 @@ mod tests {
     #[test]
     fn goals_are_checked_against_the_numbers() {
         let g = goals(&report());
-        assert_eq!(g.len(), 11);
+        assert_eq!(g.len(), 12);
         // No Delaunay suite in this report: nothing measured.
         assert!(g[4..].iter().all(|g| g.met.is_none()), "{g:?}");
         // 500 ms vs 100 ms: five times faster.

@@ -50,6 +50,11 @@ pub fn emst_columns() -> Vec<EmstColumn> {
             run: tessera_emst,
         },
         EmstColumn {
+            id: "tessera-emst-parallel",
+            name: "tessera emst_parallel (triangulate_parallel, every core)",
+            run: tessera_emst_parallel,
+        },
+        EmstColumn {
             id: "delaunator-kruskal",
             name: "delaunator triangulate + Kruskal (bench crate)",
             run: delaunator_kruskal,
@@ -69,13 +74,22 @@ fn length(points: &[[f64; 2]], a: usize, b: usize) -> f64 {
 
 fn tessera_emst(points: &[[f64; 2]]) -> Result<Emst, String> {
     let tree = tessera::emst(points).map_err(|e| e.to_string())?;
-    Ok(Emst {
+    Ok(tree_emst(points, &tree))
+}
+
+fn tessera_emst_parallel(points: &[[f64; 2]]) -> Result<Emst, String> {
+    let tree = tessera::emst_parallel(points).map_err(|e| e.to_string())?;
+    Ok(tree_emst(points, &tree))
+}
+
+fn tree_emst(points: &[[f64; 2]], tree: &[[u32; 2]]) -> Emst {
+    Emst {
         edges: tree.len(),
         length: tree
             .iter()
             .map(|e| length(points, e[0] as usize, e[1] as usize))
             .sum(),
-    })
+    }
 }
 
 /// Kruskal over candidate edges `(a, b)` of `n` points: sorted by f64 squared length

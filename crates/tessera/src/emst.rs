@@ -43,6 +43,40 @@ pub fn emst(points: &[Point2]) -> Result<Vec<[u32; 2]>, Error> {
     })
 }
 
+/// [`emst`] with the triangulation built on every core: the same tree (edges and order), from
+/// [`crate::delaunay::triangulate_parallel`] (feature `parallel`). The rest runs on one thread
+/// and reads the coordinates through the input indices, at random, where [`emst`] reads them
+/// in the triangulation's spatial order: that gives back most of what the parallel build
+/// saves (on 10⁶ uniform points and 2 cores, measured 0.475 s against 0.511 s).
+///
+/// # Errors
+/// As [`emst`].
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// let pts = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [1.0, 1.0], [2.0, 0.0]];
+/// assert_eq!(tessera::emst_parallel(&pts)?, tessera::emst(&pts)?);
+/// # Ok(())
+/// # }
+/// ```
+#[cfg(feature = "parallel")]
+pub fn emst_parallel(points: &[Point2]) -> Result<Vec<[u32; 2]>, Error> {
+    let tri = crate::delaunay::triangulate_parallel(points)?;
+    if tri.triangles().is_empty() {
+        return Ok(collinear(points, &tri));
+    }
+    let (n, tri, twin, hull, duplicates) = tri.into_parts();
+    // The triangulation over input ids is a `Local` whose insertion order is the input order.
+    Ok(from_local(Local {
+        pts: points.to_vec(),
+        order: (0..n as u32).collect(),
+        tri,
+        twin,
+        hull,
+        duplicates,
+    }))
+}
+
 /// An edge: the bits of its sort key (its rounded squared length, or while ties are ordered
 /// another key), high word first, then its two vertices. Plain words, so that the radix sort
 /// can use the triangulation's twin array as its buffer (no fresh pages to fault in).

@@ -47,6 +47,8 @@ pub mod validate;
 pub mod voronoi;
 
 pub use emst::emst;
+#[cfg(feature = "parallel")]
+pub use emst::emst_parallel;
 pub use error::Error;
 pub use point::{Point2, Point3};
 pub use triangulation::Triangulation;

@@ -336,3 +336,25 @@ proptest! {
         prop_assert_eq!(tessera::emst(&pts).expect("valid"), brute_kruskal(&pts));
     }
 }
+
+/// The parallel build gives the same tree, edge for edge and in the same order, on sets large
+/// enough to be split (and on small and degenerate ones, which are not).
+#[test]
+fn emst_parallel_is_emst() {
+    for (name, g) in [
+        ("uniform", gen2::uniform as fn(usize, u64) -> Vec<P>),
+        ("grid", gen2::grid),
+        ("duplicates", gen2::duplicates),
+        ("cocircular", gen2::cocircular),
+        ("collinear", gen2::collinear),
+        ("mixed", gen2::mixed),
+    ] {
+        // The parallel build splits from 2¹⁶ points on.
+        for &n in &[1usize, 2, 7, 300, 70_000] {
+            let points = g(n, 3);
+            let one = tessera::emst(&points).expect("finite points");
+            let all = tessera::emst_parallel(&points).expect("finite points");
+            assert_eq!(one, all, "{name} n={n}");
+        }
+    }
+}
