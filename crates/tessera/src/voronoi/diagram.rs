@@ -225,8 +225,10 @@ impl Voronoi {
         &self.tri
     }
 
-    /// The Voronoi vertices (rounded circumcentres), one per group of cocircular Delaunay
-    /// triangles.
+    /// The Voronoi vertices (rounded circumcentres, within a few ulps at every scale), one per
+    /// group of cocircular Delaunay triangles. The centre of a nearly flat triangle can lie
+    /// beyond the range of `f64`: its coordinates are then infinite or NaN, and no clipped
+    /// cell uses it (a finite region never contains it).
     pub fn vertices(&self) -> &[Point2] {
         &self.vertices
     }
