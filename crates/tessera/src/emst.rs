@@ -44,10 +44,9 @@ pub fn emst(points: &[Point2]) -> Result<Vec<[u32; 2]>, Error> {
 }
 
 /// [`emst`] with the triangulation built on every core: the same tree (edges and order), from
-/// [`crate::delaunay::triangulate_parallel`] (feature `parallel`). The rest runs on one thread
-/// and reads the coordinates through the input indices, at random, where [`emst`] reads them
-/// in the triangulation's spatial order: that gives back most of what the parallel build
-/// saves (on 10⁶ uniform points and 2 cores, measured 0.475 s against 0.511 s).
+/// [`crate::delaunay::triangulate_parallel`] (feature `parallel`). The rest runs on one thread,
+/// over the vertices renumbered in the order the triangles meet them (one pass), so that the
+/// coordinates are read in spatial order as in [`emst`].
 ///
 /// # Errors
 /// As [`emst`].
@@ -65,11 +64,27 @@ pub fn emst_parallel(points: &[Point2]) -> Result<Vec<[u32; 2]>, Error> {
     if tri.triangles().is_empty() {
         return Ok(collinear(points, &tri));
     }
-    let (n, tri, twin, hull, duplicates) = tri.into_parts();
-    // The triangulation over input ids is a `Local` whose insertion order is the input order.
+    let (n, mut tri, twin, hull, duplicates) = tri.into_parts();
+    // Vertices renumbered in the order the triangles (built piece by piece along a curve) meet
+    // them, so the lengths are read from coordinates in spatial order; the dropped copies of
+    // duplicates, in no triangle, go last.
+    let mut local = vec![NONE; n];
+    let mut order: Vec<u32> = Vec::with_capacity(n);
+    for t in tri.iter_mut() {
+        for v in t.iter_mut() {
+            let slot = &mut local[*v as usize];
+            if *slot == NONE {
+                *slot = order.len() as u32;
+                order.push(*v);
+            }
+            *v = *slot;
+        }
+    }
+    order.extend((0..n as u32).filter(|&v| local[v as usize] == NONE));
+    let pts = order.iter().map(|&v| points[v as usize]).collect();
     Ok(from_local(Local {
-        pts: points.to_vec(),
-        order: (0..n as u32).collect(),
+        pts,
+        order,
         tri,
         twin,
         hull,
