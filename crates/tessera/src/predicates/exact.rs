@@ -17,7 +17,8 @@ fn d(x: f64) -> Dyadic {
     Dyadic::from_f64(x)
 }
 
-fn diff(a: f64, b: f64) -> Dyadic {
+/// `a − b`, exactly.
+pub(super) fn diff(a: f64, b: f64) -> Dyadic {
     &d(a) - &d(b)
 }
 

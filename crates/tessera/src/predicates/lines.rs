@@ -251,7 +251,7 @@ fn finite_or_unbounded(centre: Point2, e: f64) -> (Point2, f64) {
 /// numbers, rounded once at the end (NaN when the bisector is parallel to the line).
 pub(crate) fn cross_parameter(a: Point2, b: Point2, u: Point2, v: Point2) -> f64 {
     use super::dyadic::Dyadic;
-    let d = |x: f64, y: f64| &Dyadic::from_f64(x) - &Dyadic::from_f64(y);
+    let d = super::exact::diff;
     let dir = [d(b[0], a[0]), d(b[1], a[1])];
     let dot = |p: [Dyadic; 2]| &(&p[0] * &dir[0]) + &(&p[1] * &dir[1]);
     let num = &dot([d(a[0], u[0]), d(a[1], u[1])]) + &dot([d(b[0], u[0]), d(b[1], u[1])]);
@@ -266,8 +266,7 @@ pub(crate) fn cross_parameter(a: Point2, b: Point2, u: Point2, v: Point2) -> f64
 /// to 2⁻⁵² relative before one division: a few ulps, at any scale; the error bound covers
 /// that and the translation. Unbounded for collinear points and centres beyond `f64`.
 fn exact_circumcentre(a: Point2, b: Point2, c: Point2) -> (Point2, f64) {
-    use super::dyadic::Dyadic;
-    let d = |x: f64, y: f64| &Dyadic::from_f64(x) - &Dyadic::from_f64(y);
+    let d = super::exact::diff;
     let (bx, by, cx, cy) = (d(b[0], a[0]), d(b[1], a[1]), d(c[0], a[0]), d(c[1], a[1]));
     let b2 = &(&bx * &bx) + &(&by * &by);
     let c2 = &(&cx * &cx) + &(&cy * &cy);

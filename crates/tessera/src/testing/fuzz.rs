@@ -1044,12 +1044,8 @@ const ROUNDING: f64 = 1.0 / (1u64 << 52) as f64;
 /// Is `p` on the boundary of `region` (exactly: on one of its edges)?
 fn on_region_boundary(region: &crate::voronoi::Region, p: Point2) -> bool {
     region.rings().iter().any(|ring| {
-        (0..ring.len()).any(|i| {
-            let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
-            crate::predicates::orient2d(a, b, p) == crate::predicates::Orientation::Collinear
-                && (a[0].min(b[0])..=a[0].max(b[0])).contains(&p[0])
-                && (a[1].min(b[1])..=a[1].max(b[1])).contains(&p[1])
-        })
+        (0..ring.len())
+            .any(|i| crate::polygon::point_on_segment(ring[i], ring[(i + 1) % ring.len()], p))
     })
 }
 
