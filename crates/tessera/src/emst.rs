@@ -116,15 +116,16 @@ fn len2(a: Point2, b: Point2) -> u64 {
 
 /// Whether two rounded squared lengths ([`len2`]) are too close for their order to be the
 /// order of the true lengths. Each is within 4 ulps of the true value unless it underflowed or
-/// overflowed, so normal keys further apart than 16 ulps are in the true order; closer ones
-/// and all keys in the subnormal or infinite range are compared exactly. A grouping for the
-/// exact comparisons, never a decision.
+/// overflowed. For non-negative floats the difference of the bit patterns counts the ulps
+/// between them, so normal keys more than 16 steps apart are in the true order (in one binade
+/// they are more than 16 ulps apart; across a binade boundary the steps above it are ulps of
+/// the larger key, twice those below). Closer ones and all keys in the subnormal or infinite
+/// range are compared exactly. A grouping for the exact comparisons, never a decision.
 #[inline]
 fn close(a: u64, b: u64) -> bool {
-    // 2⁻⁴⁸ = 16 ulps of 1.
-    const CLOSE: f64 = 1.0 / (1u64 << 48) as f64;
-    let (a, b) = (f64::from_bits(a), f64::from_bits(b));
-    !(a.is_normal() && b.is_normal()) || (b - a).abs() <= a.max(b) * CLOSE
+    // Exponent field in 1..=0x7fe: a normal number (the sign bit is clear).
+    let normal = |x: u64| (x >> 52).wrapping_sub(1) < 0x7fe;
+    !(normal(a) & normal(b)) || a.abs_diff(b) <= 16
 }
 
 /// The zero-length edges of the duplicates, sorted: they come first in the tree.
@@ -150,9 +151,9 @@ fn collinear(points: &[Point2], tri: &Triangulation) -> Vec<[u32; 2]> {
         .collect();
     let sets = UnionFind::new(Vec::new(), points.len());
     let distinct = points.len() - tri.duplicates().len();
-    let mut tree = Tree::new(sets, distinct, &mut out);
+    let tree = Tree::new(sets, distinct, &mut out);
     let differ = differing(&edges);
-    sort_and_take(points, &|v| v, &mut edges, differ, Vec::new(), &mut tree);
+    sort_and_take(points, &|v| v, &mut edges, differ, Vec::new(), tree);
     out
 }
 
@@ -175,8 +176,8 @@ fn from_local(local: Local) -> Vec<[u32; 2]> {
     // The arrays of the triangulation, no longer needed, become the sort's buffer and the
     // union–find's parents.
     let sets = UnionFind::new(tri.into_flattened(), n);
-    let mut tree = Tree::new(sets, n - duplicates.len(), &mut out);
-    sort_and_take(&pts, &input, &mut edges, differ, twin, &mut tree);
+    let tree = Tree::new(sets, n - duplicates.len(), &mut out);
+    sort_and_take(&pts, &input, &mut edges, differ, twin, tree);
     out
 }
 
@@ -207,11 +208,13 @@ fn candidate_edges(
     let mut edges = vec![[0; 4]; (3 * tri.len() + hull) / 2 + 1];
     let mut len = 0;
     for (t, v) in tri.iter().enumerate() {
-        let side = |k: usize| (p(v[k]), p(v[(k + 1) % 3]));
-        let l = [0, 1, 2].map(|k| {
-            let (a, b) = side(k);
-            len2(a, b)
-        });
+        let corner = [p(v[0]), p(v[1]), p(v[2])];
+        let side = |k: usize| (corner[k], corner[(k + 1) % 3]);
+        let l = [
+            len2(corner[0], corner[1]),
+            len2(corner[1], corner[2]),
+            len2(corner[2], corner[0]),
+        ];
         // Start from the longest rounded side: the others are then mostly shorter by more than
         // the rounding, and the exact comparisons left are decided by their filters (a grid's
         // right triangles have two equal legs).
@@ -274,7 +277,7 @@ fn sort_and_take(
     edges: &mut [Item],
     differ: u64,
     mut buf: Vec<u32>,
-    tree: &mut Tree,
+    mut tree: Tree,
 ) {
     // Leading bits sorted by the radix passes: 2 passes (11 and 8 bits), and the runs of equal
     // leading bits they leave sorted in the cache. At 10⁶ uniform points the keys span 6
@@ -299,7 +302,7 @@ fn sort_and_take(
                 if k - run > 1 {
                     order_close_run(&mut edges[run..k], pts, input, &mut buf);
                 }
-                tree.take(&edges[run..k], input);
+                tree.take(&edges[run..k]);
                 run = k;
             }
         }
@@ -307,8 +310,9 @@ fn sort_and_take(
     }
     if !tree.done() {
         order_close_run(&mut edges[run..], pts, input, &mut buf);
-        tree.take(&edges[run..], input);
+        tree.take(&edges[run..]);
     }
+    tree.finish(input);
 }
 
 /// The tree under construction.
@@ -316,7 +320,10 @@ struct Tree<'a> {
     sets: UnionFind,
     /// Edges still missing.
     left: usize,
+    /// The zero-length edges, then the tree's edges (in vertex ids until [`Tree::finish`]).
     out: &'a mut Vec<[u32; 2]>,
+    /// Where the tree's edges start in `out`.
+    first: usize,
 }
 
 impl<'a> Tree<'a> {
@@ -325,6 +332,7 @@ impl<'a> Tree<'a> {
         Tree {
             sets,
             left: distinct.saturating_sub(1),
+            first: out.len(),
             out,
         }
     }
@@ -334,16 +342,25 @@ impl<'a> Tree<'a> {
     }
 
     /// Kruskal: takes the edges in order while the tree is not complete.
-    fn take(&mut self, edges: &[Item], input: &impl Fn(u32) -> u32) {
+    fn take(&mut self, edges: &[Item]) {
         for e in edges {
             if self.left == 0 {
                 return;
             }
             if self.sets.union(e[2], e[3]) {
-                let (i, j) = (input(e[2]), input(e[3]));
-                self.out.push([i.min(j), i.max(j)]);
+                self.out.push([e[2], e[3]]);
                 self.left -= 1;
             }
+        }
+    }
+
+    /// Renames the tree's edges to input indices, smaller first. Done once at the end, not
+    /// edge by edge in [`Tree::take`], so that the lookups stay out of the union–find's chain
+    /// of dependent loads.
+    fn finish(self, input: &impl Fn(u32) -> u32) {
+        for e in &mut self.out[self.first..] {
+            let (i, j) = (input(e[0]), input(e[1]));
+            *e = [i.min(j), i.max(j)];
         }
     }
 }

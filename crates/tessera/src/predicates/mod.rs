@@ -166,6 +166,8 @@ const EPS: f64 = f64::EPSILON / 2.0;
 /// Shewchuk's first-stage error bound factors.
 const CCW_A: f64 = (3.0 + 16.0 * EPS) * EPS;
 const ICC_A: f64 = (10.0 + 96.0 * EPS) * EPS;
+/// ICC_A / 3, inflated: the in-circle permanent is at most a third of the squared lift sum.
+const ICC_QUICK: f64 = ICC_A / 3.0 * (1.0 + 1.0 / (1u64 << 40) as f64);
 const O3D_A: f64 = (7.0 + 56.0 * EPS) * EPS;
 const ISP_A: f64 = (16.0 + 224.0 * EPS) * EPS;
 /// Bounds for `a² + b² − (c² + d²)` and its 3D analogue (two and three rounding steps more
@@ -254,6 +256,39 @@ fn orient2d_slow(a: Point2, b: Point2, c: Point2) -> Orientation {
 /// ```
 #[inline]
 pub fn incircle(a: Point2, b: Point2, c: Point2, d: Point2) -> CircleSide {
+    let adx = a[0] - d[0];
+    let bdx = b[0] - d[0];
+    let cdx = c[0] - d[0];
+    let ady = a[1] - d[1];
+    let bdy = b[1] - d[1];
+    let cdy = c[1] - d[1];
+    let alift = adx * adx + ady * ady;
+    let blift = bdx * bdx + bdy * bdy;
+    let clift = cdx * cdx + cdy * cdy;
+    let det = alift * (bdx * cdy - cdx * bdy)
+        + blift * (cdx * ady - adx * cdy)
+        + clift * (adx * bdy - bdx * ady);
+    // A cheaper bound than the full filter's, never below it: each |x·y| of the permanent is
+    // at most (x² + y²)/2, so the permanent is at most alift·blift + blift·clift +
+    // clift·alift ≤ (alift + blift + clift)²/3, up to fewer than 20 roundings (covered by the
+    // 2⁻⁴⁰ in ICC_QUICK) and underflows (covered by the same absolute term). Where it
+    // decides, the full filter would decide the same; it saves the permanent on almost every
+    // call, and keeps this inlined part small.
+    let lifts = alift + blift + clift;
+    let quick = ICC_QUICK * (lifts * lifts) + (lifts + ABS_FLOOR) * ABS_SCALE;
+    if det > quick {
+        CircleSide::Inside
+    } else if det < -quick {
+        CircleSide::Outside
+    } else {
+        incircle_filtered(a, b, c, d)
+    }
+}
+
+/// [`incircle`] past its quick bound: the first-stage filter with the permanent, then the
+/// exact stages.
+#[inline(never)]
+fn incircle_filtered(a: Point2, b: Point2, c: Point2, d: Point2) -> CircleSide {
     let adx = a[0] - d[0];
     let bdx = b[0] - d[0];
     let cdx = c[0] - d[0];
