@@ -37,7 +37,7 @@ pub use parallel::triangulate_parallel;
 #[cfg(all(feature = "parallel", feature = "testing"))]
 pub use parallel::{triangulate_parallel_from, Path};
 
-use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
+use crate::predicates::{incircle, orient2d, orient2d_det_bound, CircleSide, Orientation};
 use crate::triangulation::{next, prev, Triangulation, NONE};
 use crate::{Error, Point2};
 
@@ -46,8 +46,17 @@ const INF: u32 = u32::MAX - 1;
 /// Position in its triangle of the half-edge after / before the one at position `k`.
 const NEXT: [u32; 3] = [1, 2, 0];
 const PREV: [u32; 3] = [2, 0, 1];
-/// `i % 3` for `i < 5`.
-const MOD3: [u32; 5] = [0, 1, 2, 0, 1];
+/// The side to cross for each set of outer sides (bit k: side k) and a random bit.
+const CROSS: [[u32; 2]; 8] = [
+    [0, 0],
+    [0, 0],
+    [1, 1],
+    [0, 1],
+    [2, 2],
+    [0, 2],
+    [1, 2],
+    [0, 1],
+];
 
 /// The Delaunay triangulation of `points`.
 ///
@@ -635,13 +644,13 @@ impl<'a> Builder<'a> {
         self.twin[f as usize] = e;
     }
 
-    /// A random value in 0..3 (xorshift, scaled by a multiply instead of a modulo).
+    /// A random bit (xorshift).
     #[inline]
-    fn rand3(&mut self) -> u32 {
+    fn rand_bit(&mut self) -> usize {
         self.seed ^= self.seed << 13;
         self.seed ^= self.seed >> 17;
         self.seed ^= self.seed << 5;
-        ((u64::from(self.seed) * 3) >> 32) as u32
+        (self.seed >> 31) as usize
     }
 
     /// Remembering stochastic walk from the last insertion: cross any edge that has `p`
@@ -659,31 +668,45 @@ impl<'a> Builder<'a> {
             }
         }
         let mut from = NONE;
-        'walk: loop {
-            let r = self.rand3() as usize;
+        loop {
+            let corners = self.tri[t as usize];
+            let q = corners.map(|v| self.pts[v as usize]);
+            // All three sides at once, then one branch: which sides have `p` strictly on
+            // their outer side (the entry side never has). Cheaper than a branch per test,
+            // whose outcome the predictor cannot guess.
+            let mut outer = 0usize;
+            let mut unsure = 0usize;
+            for k in 0..3 {
+                let (det, bound) = orient2d_det_bound(q[k], q[NEXT[k] as usize], p);
+                let entry = 3 * t + k as u32 == from;
+                outer |= usize::from((det < -bound) & !entry) << k;
+                // Not `<=`: an overflow makes `det` NaN, which only the exact stages settle.
+                let sure = det.abs() > bound;
+                unsure |= usize::from(!sure & !entry) << k;
+            }
             let mut on = [false; 3];
-            for i in 0..3 {
-                let k = MOD3[r + i];
-                let e = 3 * t + k;
-                if e == from {
-                    continue;
-                }
-                let a = self.pts[self.v(e) as usize];
-                let b = self.pts[self.v(3 * t + NEXT[k as usize]) as usize];
-                match orient2d(a, b, p) {
-                    Orientation::Cw => {
-                        let f = self.twin[e as usize];
-                        let u = f / 3;
-                        if self.is_ghost(u) {
-                            return Location::Face(u);
+            if unsure != 0 {
+                for k in 0..3 {
+                    if unsure & (1 << k) != 0 {
+                        match orient2d(q[k], q[NEXT[k] as usize], p) {
+                            Orientation::Cw => outer |= 1 << k,
+                            Orientation::Collinear => on[k] = true,
+                            Orientation::Ccw => {}
                         }
-                        from = f;
-                        t = u;
-                        continue 'walk;
                     }
-                    Orientation::Collinear => on[k as usize] = true,
-                    Orientation::Ccw => {}
                 }
+            }
+            if outer != 0 {
+                // Of two outer sides, a random one: the stochastic walk, which always ends.
+                let k = CROSS[outer][self.rand_bit()];
+                let f = self.twin[(3 * t + k) as usize];
+                let u = f / 3;
+                if self.is_ghost(u) {
+                    return Location::Face(u);
+                }
+                from = f;
+                t = u;
+                continue;
             }
             // On the lines of two edges means on their common vertex.
             return match on {

@@ -226,6 +226,16 @@ pub fn orient2d(a: Point2, b: Point2, c: Point2) -> Orientation {
     }
 }
 
+/// The determinant of [`orient2d`] as rounded and its filter's error bound: the sign of `det`
+/// is the exact orientation wherever `|det| > bound`, elsewhere only [`orient2d`] decides. For
+/// callers that compare several orientations before branching.
+#[inline]
+pub(crate) fn orient2d_det_bound(a: Point2, b: Point2, c: Point2) -> (f64, f64) {
+    let l = (a[0] - c[0]) * (b[1] - c[1]);
+    let r = (a[1] - c[1]) * (b[0] - c[0]);
+    (l - r, CCW_A * (l.abs() + r.abs()) + ABS)
+}
+
 #[inline(never)]
 fn orient2d_slow(a: Point2, b: Point2, c: Point2) -> Orientation {
     match Window::find(&[a, b, c], 2) {
