@@ -19,6 +19,7 @@
 //! remains is traced into parts and holes.
 
 use super::diagram::{Neighbour, Voronoi};
+use super::grid::{down, up, BoundaryGrid, Side};
 use super::Sites;
 use crate::predicates::{
     line_side, orient2d, point_side, surely_inside_convex, surely_inside_rect, unit_scale, Line,
@@ -715,6 +716,20 @@ struct Builder<'a> {
     of_cross: HashMap<Key, u32>,
     /// Vertices of clipped cells by coordinates (bit patterns).
     at_point: HashMap<(u64, u64), u32>,
+    /// With the fast polygon path: the cells kept unclipped.
+    inside: Option<Inside<'a>>,
+}
+
+/// The cells a polygon region keeps unclipped: their rings are the first `ring_vertices` of
+/// the cells' ring vertices, and none of their vertices is in a marked cell of `grid`.
+struct Inside<'a> {
+    grid: BoundaryGrid<'a>,
+    ring_vertices: usize,
+    /// Their vertices by coordinates, built when first needed.
+    at_point: Option<HashMap<(u64, u64), u32>>,
+    /// How many cells are inside, outside, and to clip (hull sites included).
+    #[cfg_attr(not(feature = "testing"), allow(dead_code))]
+    sides: [usize; 3],
 }
 
 impl<'a> Builder<'a> {
@@ -730,7 +745,33 @@ impl<'a> Builder<'a> {
             of_corner: vec![NONE; region.len()],
             of_cross: HashMap::new(),
             at_point: HashMap::new(),
+            inside: None,
         }
+    }
+
+    /// A Voronoi vertex of an unclipped cell at exactly `p`, if any. Clipping every cell
+    /// would have registered them all ([`register_vertices`](Self::register_vertices)), so a
+    /// clip point rounding onto one takes its index; registering them here instead, only
+    /// when a clip point might, keeps the unclipped cells' cost at nothing. Their vertices
+    /// all lie in unmarked grid cells (each in its cell's box, whose block is unmarked), so
+    /// a point in a marked one (every clip point whose rounding error is below the marking's
+    /// margin) is none of them.
+    fn unclipped_vertex_at(&mut self, p: Point2) -> Option<u32> {
+        let inside = self.inside.as_mut()?;
+        if inside.grid.is_marked(p) {
+            return None;
+        }
+        let ring = &self.cells.ring_vertices[..inside.ring_vertices];
+        let vertices = &self.vor.vertices;
+        let map = inside.at_point.get_or_insert_with(|| {
+            let mut map = HashMap::new();
+            for &c in ring {
+                let q = vertices[c as usize];
+                map.entry((q[0].to_bits(), q[1].to_bits())).or_insert(c);
+            }
+            map
+        });
+        map.get(&(p[0].to_bits(), p[1].to_bits())).copied()
     }
 
     /// Claims the coordinates of Voronoi vertices that clipped cells may use, before any
@@ -793,6 +834,10 @@ impl<'a> Builder<'a> {
         let bits = (p[0].to_bits(), p[1].to_bits());
         let i = match self.at_point.get(&bits) {
             Some(&i) if known == NONE => i,
+            None if known == NONE => match self.unclipped_vertex_at(p) {
+                Some(c) => c,
+                None => self.index(k),
+            },
             _ => self.index(k),
         };
         match k {
@@ -915,7 +960,29 @@ pub(super) fn cells(vor: &Voronoi, region: &Region) -> Cells {
     if region.is_convex() {
         convex_cells(vor, &region.points).cells
     } else {
-        polygon_cells(vor, region).cells
+        polygon_cells(vor, region, true).cells
+    }
+}
+
+/// [`cells`] with every cell of a polygon region clipped (no fast path): the tests' oracle.
+#[cfg(feature = "testing")]
+pub(super) fn cells_all_clipped(vor: &Voronoi, region: &Region) -> Cells {
+    if region.is_convex() {
+        convex_cells(vor, &region.points).cells
+    } else {
+        polygon_cells(vor, region, false).cells
+    }
+}
+
+/// How many cells a polygon region's fast path finds inside, outside, and to clip.
+#[cfg(feature = "testing")]
+pub(super) fn polygon_sides(vor: &Voronoi, region: &Region) -> [usize; 3] {
+    if region.is_convex() {
+        return [0; 3];
+    }
+    match polygon_cells(vor, region, true).inside {
+        Some(inside) => inside.sides,
+        None => [0, 0, vor.points.len()],
     }
 }
 
@@ -956,7 +1023,7 @@ fn convex_cells<'a>(vor: &'a Voronoi, k: &'a [Point2]) -> Builder<'a> {
         .iter()
         .map(|&kept| AtomicBool::new(!kept))
         .collect();
-    let pieces = star_rings(vor, &inside, &claimed);
+    let pieces = star_rings(vor, &inside, &claimed, false);
     let mut b = Builder::new(vor, k);
     // Vertices the float filter could not place surely inside: those near the boundary.
     b.register_vertices((0..sure.len() as u32).filter(|&c| !sure[c as usize]));
@@ -1003,6 +1070,7 @@ fn convex_cells<'a>(vor: &'a Voronoi, k: &'a [Point2]) -> Builder<'a> {
             ring: Vec::new(),
             empty: piece.empty,
             slow: piece.slow,
+            ..StarRings::default()
         })
         .chain(pieces)
         .collect();
@@ -1042,9 +1110,14 @@ fn convex_cells<'a>(vor: &'a Voronoi, k: &'a [Point2]) -> Builder<'a> {
 }
 
 /// The cells of interior sites whose Voronoi vertices are all inside (their rings of vertex
-/// indices), and the other sites met, for clipping; over pieces of the triangle list, on
-/// every core with the `parallel` feature.
-fn star_rings(vor: &Voronoi, inside: &[bool], claimed: &[AtomicBool]) -> Vec<StarRings> {
+/// indices, with boxes containing the exact cells if `boxes`), and the other sites met, for
+/// clipping; over pieces of the triangle list, on every core with the `parallel` feature.
+fn star_rings(
+    vor: &Voronoi,
+    inside: &[bool],
+    claimed: &[AtomicBool],
+    boxes: bool,
+) -> Vec<StarRings> {
     let nt = vor.tri.triangles().len();
     #[cfg(feature = "parallel")]
     {
@@ -1059,12 +1132,15 @@ fn star_rings(vor: &Voronoi, inside: &[bool], claimed: &[AtomicBool]) -> Vec<Sta
         let count = nt.div_ceil(piece).max(1);
         (0..count)
             .into_par_iter()
-            .map(|i| star_rings_of(vor, inside, claimed, i * piece..((i + 1) * piece).min(nt)))
+            .map(|i| {
+                let triangles = i * piece..((i + 1) * piece).min(nt);
+                star_rings_of(vor, inside, claimed, triangles, boxes)
+            })
             .collect()
     }
     #[cfg(not(feature = "parallel"))]
     {
-        vec![star_rings_of(vor, inside, claimed, 0..nt)]
+        vec![star_rings_of(vor, inside, claimed, 0..nt, boxes)]
     }
 }
 
@@ -1079,6 +1155,10 @@ struct StarRings {
     empty: Vec<u32>,
     /// Sites to clip, each with a half-edge leaving it.
     slow: Vec<(u32, u32)>,
+    /// When asked for: a box `[lo, hi]` containing the exact cell of each of `sites`, and of
+    /// each of `empty`.
+    boxes: Vec<[Point2; 2]>,
+    empty_boxes: Vec<[Point2; 2]>,
 }
 
 fn star_rings_of(
@@ -1086,6 +1166,7 @@ fn star_rings_of(
     inside: &[bool],
     claimed: &[AtomicBool],
     triangles: std::ops::Range<usize>,
+    boxes: bool,
 ) -> StarRings {
     let tris = vor.tri.triangles();
     let he = vor.tri.halfedges();
@@ -1097,6 +1178,8 @@ fn star_rings_of(
         ring: Vec::with_capacity(3 * triangles.len() + 64),
         empty: Vec::new(),
         slow: Vec::new(),
+        boxes: Vec::with_capacity(if boxes { triangles.len() / 2 + 8 } else { 0 }),
+        empty_boxes: Vec::new(),
     };
     out.starts.push(0);
     // Sites in the order the triangles meet them: the triangles follow the Delaunay build's
@@ -1161,6 +1244,8 @@ fn star_rings_of(
                 continue;
             }
             let ring = &mut lane.ring;
+            // Before `simplify`, which may drop a spike's tip: the exact cell reaches it.
+            let cell_box = boxes.then(|| ring_box(vor, ring));
             // Only groups formed by rounding can make spikes; exact groups are contiguous.
             if vor.rounded {
                 simplify(ring);
@@ -1169,14 +1254,48 @@ fn star_rings_of(
             }
             if ring.len() < 3 {
                 out.empty.push(lane.site);
+                out.empty_boxes.extend(cell_box);
                 continue;
             }
             out.sites.push(lane.site);
+            out.boxes.extend(cell_box);
             out.ring.extend_from_slice(ring);
             out.starts.push(out.ring.len() as u32);
         }
     }
     out
+}
+
+/// A box containing the exact cell whose Voronoi vertices (each one at least once) are
+/// `ring`: the cell is the convex hull of its vertices' exact circumcentres, each within
+/// `vertex_error` (per coordinate) of the rounded vertex, so the box of the rounded vertices
+/// grown by the largest error contains it. The growth is rounded outwards by one float step
+/// ([`down`], [`up`]). Infinite or NaN when a vertex is (the caller then clips the cell).
+fn ring_box(vor: &Voronoi, ring: &[u32]) -> [Point2; 2] {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    let mut error = 0.0f64;
+    for &c in ring {
+        let p = vor.vertices[c as usize];
+        for k in 0..2 {
+            // NaN sticks (`min`/`max` would drop it).
+            lo[k] = if p[k] < lo[k] || p[k].is_nan() {
+                p[k]
+            } else {
+                lo[k]
+            };
+            hi[k] = if p[k] > hi[k] || p[k].is_nan() {
+                p[k]
+            } else {
+                hi[k]
+            };
+        }
+        let e = vor.vertex_error[c as usize];
+        error = if e > error || e.is_nan() { e } else { error };
+    }
+    [
+        [down(lo[0] - error), down(lo[1] - error)],
+        [up(hi[0] + error), up(hi[1] + error)],
+    ]
 }
 
 /// One star walk of [`convex_cells`].
@@ -1210,37 +1329,140 @@ fn kept_sites(vor: &Voronoi) -> Vec<bool> {
     kept
 }
 
-/// The cells clipped to a polygon (holes allowed): triangle by triangle, then glued.
-fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region) -> Builder<'a> {
+/// The cells clipped to a polygon (holes allowed). With `fast`, every bounded cell whose
+/// box is certainly inside the region keeps its Voronoi vertex ring as is, and every cell
+/// certainly outside is empty ([`BoundaryGrid`]); the others are clipped triangle by triangle
+/// of the region's triangulation, then glued.
+fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builder<'a> {
     let r = &region.points;
+    let n = vor.points.len();
+    let mut b = Builder::new(vor, r);
+    // Where each cell lies, and a box containing it (the whole plane for cells to clip).
+    let mut side = vec![Side::Near; n];
+    let whole = [[f64::NEG_INFINITY; 2], [f64::INFINITY; 2]];
+    let mut boxes = vec![whole; n];
+    let lengths: Vec<usize> = region.rings.iter().map(Vec::len).collect();
+    let grid = fast
+        .then(|| BoundaryGrid::new(r, &lengths, 2 * n))
+        .flatten();
+    if let Some(mut grid) = grid {
+        let claimed: Vec<AtomicBool> = kept_sites(vor)
+            .iter()
+            .map(|&kept| AtomicBool::new(!kept))
+            .collect();
+        let all = vec![true; vor.vertices.len()];
+        // As in `convex_cells`: the first piece listed that meets a site decides it.
+        let mut done = vec![0u64; n.div_ceil(64)];
+        let mut first_time = |s: u32| {
+            let (word, bit) = (s as usize / 64, 1u64 << (s % 64));
+            let fresh = done[word] & bit == 0;
+            done[word] |= bit;
+            fresh
+        };
+        for piece in star_rings(vor, &all, &claimed, true) {
+            for (i, &s) in piece.sites.iter().enumerate() {
+                if !first_time(s) {
+                    continue;
+                }
+                let [lo, hi] = piece.boxes[i];
+                side[s as usize] = grid.classify(vor.points[s as usize], lo, hi);
+                boxes[s as usize] = [lo, hi];
+                if side[s as usize] == Side::Inside {
+                    let ring = &piece.ring[piece.starts[i] as usize..piece.starts[i + 1] as usize];
+                    let first = b.cells.rings_so_far();
+                    b.cells.push_ring(ring, false);
+                    b.cells.end_cell(s, first);
+                }
+            }
+            for (i, &s) in piece.empty.iter().enumerate() {
+                if first_time(s) {
+                    let [lo, hi] = piece.empty_boxes[i];
+                    // Inside or outside, a collapsed ring is an empty cell; near the
+                    // boundary, clipping may leave a sliver.
+                    side[s as usize] = grid.classify(vor.points[s as usize], lo, hi);
+                    boxes[s as usize] = [lo, hi];
+                }
+            }
+        }
+        let mut sides = [0; 3];
+        for s in &side {
+            sides[*s as usize] += 1;
+        }
+        b.inside = Some(Inside {
+            grid,
+            ring_vertices: b.cells.ring_vertices.len(),
+            at_point: None,
+            sides,
+        });
+    }
     let sites = Sites::from_triangulation(&vor.points, &vor.tri);
     let mut clipper = Clipper::new(vor, r);
     // (site, piece) for every triangle and every cell meeting it with positive area.
     let mut pieces: Vec<(u32, Vec<(Key, L)>)> = Vec::new();
-    let mut stamp = vec![u32::MAX; vor.points.len()];
+    let mut stamp = vec![u32::MAX; n];
     let mut queue: Vec<u32> = Vec::new();
     let mut star: Vec<Neighbour> = Vec::new();
     let incident = vor.tri.incident_halfedges();
     let from = |s: u32| incident.get(s as usize).copied().unwrap_or(NONE);
+    // Region points given twice (rings touching, holes bridged at a shared vertex) are one
+    // label: the two triangles along a diagonal then name it alike, so the glue cancels it.
+    let mut first_at: HashMap<(u64, u64), u32> = HashMap::new();
+    let canon: Vec<u32> = (0..r.len() as u32)
+        .map(|i| {
+            // + 0.0 makes -0.0 into 0.0: the same point.
+            let p = r[i as usize];
+            *first_at
+                .entry(((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()))
+                .or_insert(i)
+        })
+        .collect();
+    // Per triangle, a walk over the Delaunay graph from the cell of a corner through the
+    // cells that meet the triangle (they form a connected set: they tile it). The walk
+    // without the fast path expands exactly the cells whose clip is not empty. With it,
+    // it expands every cell not outside whose box meets the triangle's box: a superset,
+    // as a cell meeting the triangle has its box meet the triangle's, and an outside cell
+    // meets no point of the region. So it still reaches every cell to clip that meets the
+    // triangle, and clips it exactly as before: the same pieces, in the same order.
     for (ti, t) in region.triangles.iter().enumerate() {
+        let t = t.map(|i| canon[i as usize]);
+        let corners = t.map(|i| r[i as usize]);
+        let (mut tlo, mut thi) = (corners[0], corners[0]);
+        for p in &corners[1..] {
+            for k in 0..2 {
+                tlo[k] = tlo[k].min(p[k]);
+                thi[k] = thi[k].max(p[k]);
+            }
+        }
         let start = Poly {
             v: t.iter().map(|&i| V::Corner(i)).collect(),
             e: (0..3).map(|k| L::Clip(t[k], t[(k + 1) % 3])).collect(),
         };
-        let first = sites.nearest(r[t[0] as usize]);
+        let first = sites.nearest(corners[0]);
         queue.clear();
         queue.push(first);
         stamp[first as usize] = ti as u32;
         while let Some(s) = queue.pop() {
-            clipper.set_site(s, from(s));
-            let mut poly = start.clone();
-            if !clipper.clip_cell(&mut poly) {
-                continue;
-            }
-            if poly.v.len() >= 3 {
-                let keyed = clipper.keyed(&poly);
-                if keyed.len() >= 3 {
-                    pieces.push((s, keyed));
+            let [lo, hi] = boxes[s as usize];
+            let meets = lo[0] <= thi[0] && tlo[0] <= hi[0] && lo[1] <= thi[1] && tlo[1] <= hi[1];
+            match side[s as usize] {
+                Side::Outside => continue,
+                Side::Inside if !meets => continue,
+                Side::Inside => {}
+                Side::Near => {
+                    if !meets {
+                        continue;
+                    }
+                    clipper.set_site(s, from(s));
+                    let mut poly = start.clone();
+                    if !clipper.clip_cell(&mut poly) {
+                        continue;
+                    }
+                    if poly.v.len() >= 3 {
+                        let keyed = clipper.keyed(&poly);
+                        if keyed.len() >= 3 {
+                            pieces.push((s, keyed));
+                        }
+                    }
                 }
             }
             vor.star(s, from(s), &mut star);
@@ -1253,23 +1475,16 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region) -> Builder<'a> {
         }
     }
     pieces.sort_by_key(|p| p.0);
-    let mut b = Builder::new(vor, r);
     b.register_vertices(pieces.iter().flat_map(|p| {
         p.1.iter().filter_map(|&(k, _)| match k {
             Key::Vertex(c) => Some(c),
             _ => None,
         })
     }));
-    let mut at = 0;
-    for s in 0..vor.points.len() as u32 {
-        let (first_piece, first_ring) = (at, b.cells.rings_so_far());
-        while at < pieces.len() && pieces[at].0 == s {
-            at += 1;
-        }
-        if at > first_piece {
-            glue(&mut b, &pieces[first_piece..at]);
-        }
-        b.cells.end_cell(s, first_ring);
+    for cell in pieces.chunk_by(|p, q| p.0 == q.0) {
+        let first_ring = b.cells.rings_so_far();
+        glue(&mut b, cell);
+        b.cells.end_cell(cell[0].0, first_ring);
     }
     b
 }

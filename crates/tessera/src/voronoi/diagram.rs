@@ -342,6 +342,50 @@ impl Voronoi {
         cells.with_vertices(self.vertices)
     }
 
+    /// [`cells`](Self::cells) with every cell of a polygon region clipped triangle by
+    /// triangle (no cell kept whole): the oracle the tests compare the fast path with.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// use tessera::voronoi::{Region, Voronoi};
+    /// let frame = Region::polygon(&[
+    ///     vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]],
+    ///     vec![[1.0, 1.0], [1.0, 2.0], [2.0, 2.0], [2.0, 1.0]],
+    /// ])?;
+    /// let v = Voronoi::new(&[[0.5, 0.5], [3.5, 3.5], [3.0, 0.5]])?;
+    /// let (fast, slow) = (v.cells(&frame), v.cells_all_clipped(&frame));
+    /// assert_eq!(fast.cell(1).area(), slow.cell(1).area());
+    /// # Ok(())
+    /// # }
+    /// ```
+    #[cfg(feature = "testing")]
+    #[doc(hidden)]
+    pub fn cells_all_clipped(&self, region: &Region) -> Cells {
+        clip::cells_all_clipped(self, region).with_vertices(self.vertices.clone())
+    }
+
+    /// How many cells [`cells`](Self::cells) keeps whole inside a polygon region, leaves
+    /// empty outside it, and clips (hull sites and dropped duplicates included); all zero for
+    /// a convex region.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// use tessera::voronoi::{Region, Voronoi};
+    /// let frame = Region::polygon(&[
+    ///     vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]],
+    ///     vec![[1.0, 1.0], [1.0, 2.0], [2.0, 2.0], [2.0, 1.0]],
+    /// ])?;
+    /// let v = Voronoi::new(&[[0.5, 0.5], [3.5, 3.5], [3.0, 0.5]])?;
+    /// assert_eq!(v.polygon_sides(&frame).iter().sum::<usize>(), 3);
+    /// # Ok(())
+    /// # }
+    /// ```
+    #[cfg(feature = "testing")]
+    #[doc(hidden)]
+    pub fn polygon_sides(&self, region: &Region) -> [usize; 3] {
+        clip::polygon_sides(self, region)
+    }
+
     /// The neighbours `q` of site `s` in counter-clockwise order, each with the Delaunay
     /// half-edges `s → q` and `q → s` ([`NONE`] where there is none: beyond the hull, and for
     /// collinear sites). `from` is any half-edge leaving `s` ([`NONE`] when `s` is in no

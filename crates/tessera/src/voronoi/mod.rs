@@ -8,6 +8,7 @@
 
 mod clip;
 mod diagram;
+mod grid;
 mod nearest;
 
 pub(crate) use clip::ring_moments;

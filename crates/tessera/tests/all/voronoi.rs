@@ -522,3 +522,206 @@ fn bad_input_is_an_error() {
     assert!(Region::polygon(&[bow]).is_err());
     assert!(Region::polygon(&[vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]]).is_err());
 }
+
+/// A fixture under `../shared/data`, or `None` (with a note) when the data is missing.
+fn data_path(rel: &str) -> Option<String> {
+    let p = format!("{}/../../../shared/data/{rel}", env!("CARGO_MANIFEST_DIR"));
+    if std::path::Path::new(&p).exists() {
+        Some(p)
+    } else {
+        println!("note: {p} is missing, skipping");
+        None
+    }
+}
+
+/// Rings of an array-of-rings JSON file (the earcut and derived Natural Earth format).
+fn read_rings(path: &str) -> Vec<Vec<P>> {
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).expect("readable")).expect("json");
+    v.as_array()
+        .expect("rings")
+        .iter()
+        .map(|r| {
+            r.as_array()
+                .expect("a ring")
+                .iter()
+                .map(|p| [p[0].as_f64().expect("x"), p[1].as_f64().expect("y")])
+                .collect()
+        })
+        .collect()
+}
+
+/// Real outlines: a country with a hole, a lake with islands, earcut's water polygons, a
+/// drawn figure with holes, a Hilbert curve (every edge axis-parallel).
+fn real_regions() -> Vec<(&'static str, Region)> {
+    let mut out = Vec::new();
+    for (name, rel) in [
+        (
+            "south africa",
+            "naturalearth/derived/south_africa_with_lesotho_hole.json",
+        ),
+        (
+            "lake superior",
+            "naturalearth/derived/lake_superior_50m_9_holes.json",
+        ),
+        ("water-huge3", "earcut/fixtures/water-huge3.json"),
+        ("touching-holes6", "earcut/fixtures/touching-holes6.json"),
+        ("self-touching", "earcut/fixtures/self-touching.json"),
+        ("dude", "earcut/fixtures/dude.json"),
+        ("hilbert", "earcut/fixtures/hilbert.json"),
+    ] {
+        if let Some(path) = data_path(rel) {
+            let region = Region::polygon(&read_rings(&path))
+                .unwrap_or_else(|e| panic!("{name} should be a region: {e}"));
+            out.push((name, region));
+        }
+    }
+    out
+}
+
+/// `pts` moved into the box of `region` grown by a tenth each side (so some sites are
+/// outside), by a power-of-two scale and a shift to a multiple of it: exact, so grids stay
+/// grids and cocircular sites cocircular.
+fn into_box(pts: &[P], region: &Region) -> Vec<P> {
+    let (lo, hi) = bbox(pts);
+    let [rlo, rhi] = region.bbox();
+    let side = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-300);
+    let want = (rhi[0] - rlo[0]).max(rhi[1] - rlo[1]) * 1.2;
+    let scale = 2f64.powi((want / side).log2().floor() as i32);
+    let shift =
+        |k: usize| ((rlo[k] - 0.1 * (rhi[k] - rlo[k])) / scale).floor() * scale - lo[k] * scale;
+    let (sx, sy) = (shift(0), shift(1));
+    pts.iter()
+        .map(|p| [p[0] * scale + sx, p[1] * scale + sy])
+        .collect()
+}
+
+/// The fast path's cells against every cell clipped: the same rings (vertex index cycles up
+/// to their starting vertex) over the same vertex array.
+fn check_same_as_all_clipped(what: &str, sites: &[P], region: &Region) {
+    let Ok(vor) = Voronoi::new(sites) else {
+        return;
+    };
+    let (fast, slow) = (vor.cells(region), vor.cells_all_clipped(region));
+    assert_eq!(fast.vertices(), slow.vertices(), "{what}: vertices");
+    assert_eq!(fast.len(), slow.len(), "{what}");
+    let rotated = |ring: &[u32]| -> Vec<u32> {
+        let low = (0..ring.len()).min_by_key(|&i| ring[i]).unwrap_or(0);
+        let mut r = ring.to_vec();
+        r.rotate_left(low);
+        r
+    };
+    for s in 0..sites.len() as u32 {
+        let (a, b) = (fast.cell(s), slow.cell(s));
+        let parts = |c: tessera::voronoi::Cell| -> Vec<Vec<u32>> {
+            let mut all: Vec<Vec<u32>> = c.part_indices().map(rotated).collect();
+            all.sort();
+            all
+        };
+        let holes = |c: tessera::voronoi::Cell| -> Vec<Vec<u32>> {
+            let mut all: Vec<Vec<u32>> = c.hole_indices().map(rotated).collect();
+            all.sort();
+            all
+        };
+        assert_eq!(parts(a), parts(b), "{what}: parts of cell {s}");
+        assert_eq!(holes(a), holes(b), "{what}: holes of cell {s}");
+    }
+}
+
+#[test]
+fn polygon_fast_path_matches_clipping_every_cell() {
+    for (name, g) in generators() {
+        for &n in &[5usize, 60, 700, 4000] {
+            for seed in 0..2 {
+                let sites = g(n, seed);
+                for (rname, region) in regions(&sites) {
+                    let what = format!("{name} n={n} seed={seed} {rname}");
+                    check_same_as_all_clipped(&what, &sites, &region);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn polygon_fast_path_matches_clipping_every_cell_on_real_outlines() {
+    for (rname, region) in real_regions() {
+        for (name, g) in [
+            ("uniform", gen2::uniform as Gen),
+            ("gaussian", gen2::gaussian),
+            ("grid", gen2::grid),
+            ("duplicates", gen2::duplicates),
+            ("cocircular", gen2::cocircular),
+        ] {
+            for &n in &[300usize, 20_000] {
+                let sites = into_box(&g(n, 3), &region);
+                check_same_as_all_clipped(&format!("{name} n={n} {rname}"), &sites, &region);
+            }
+        }
+    }
+}
+
+#[test]
+fn polygon_fast_path_cells_tile_real_outlines() {
+    let mut r = Rng::new(11);
+    for (rname, region) in real_regions() {
+        for (name, g) in [("uniform", gen2::uniform as Gen), ("grid", gen2::grid)] {
+            let sites = into_box(&g(3000, 4), &region);
+            check_cells(&format!("{name} {rname}"), &sites, &region, &mut r);
+        }
+    }
+}
+
+/// Lattice sites whose cells' edges lie exactly on the region's edges (half-integer
+/// coordinates) or whose sites lie on them (integer ones), at awkward scales and offsets.
+#[test]
+fn polygon_fast_path_on_lattices_that_straddle_the_boundary() {
+    let mut r = Rng::new(12);
+    let sites: Vec<P> = (0..1600)
+        .map(|i| [f64::from(i % 40), f64::from(i / 40)])
+        .collect();
+    for offset in [0.5, 0.0] {
+        let at = |x: f64, y: f64| [x + offset, y + offset];
+        let outer = vec![
+            at(-3.0, -3.0),
+            at(30.0, -3.0),
+            at(30.0, 12.0),
+            at(20.0, 12.0),
+            at(20.0, 30.0),
+            at(-3.0, 30.0),
+        ];
+        let hole = vec![at(4.0, 4.0), at(4.0, 9.0), at(12.0, 9.0), at(12.0, 4.0)];
+        for &(scale, shift) in &[
+            (1.0, 0.0),
+            (1e-100, 0.0),
+            (1e100, 0.0),
+            (1.0, 1e9),
+            (1e-6, 1e6),
+        ] {
+            let move_all = |ps: &[P]| gen2::scaled(ps, scale, shift);
+            let region = Region::polygon(&[move_all(&outer), move_all(&hole)]).expect("a region");
+            let moved = move_all(&sites);
+            let what = format!("lattice offset {offset} x{scale}+{shift}");
+            check_same_as_all_clipped(&what, &moved, &region);
+            check_cells(&what, &moved, &region, &mut r);
+        }
+    }
+}
+
+#[test]
+fn polygon_fast_path_keeps_most_cells_whole() {
+    let sites = gen2::uniform(10_000, 21);
+    let region = Region::polygon(&[
+        vec![[-0.1, -0.1], [1.1, -0.1], [1.1, 1.1], [-0.1, 1.1]],
+        vec![[0.4, 0.4], [0.4, 0.45], [0.45, 0.45], [0.45, 0.4]],
+    ])
+    .expect("a region");
+    let vor = Voronoi::new(&sites).expect("sites");
+    let [inside, outside, clipped] = vor.polygon_sides(&region);
+    assert_eq!(inside + outside + clipped, sites.len());
+    assert!(
+        inside > 9_500,
+        "only {inside} of 10000 cells kept whole ({clipped} clipped)"
+    );
+    check_same_as_all_clipped("square with a small hole", &sites, &region);
+}
