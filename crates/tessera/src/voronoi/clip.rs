@@ -19,11 +19,10 @@
 //! remains is traced into parts and holes.
 
 use super::diagram::{Neighbour, Voronoi};
-use super::grid::{down, up, BoundaryGrid, Side};
-use super::Sites;
+use super::grid::{down, surely_apart, up, BoundaryGrid, Side};
 use crate::predicates::{
-    line_side, orient2d, point_side, surely_inside_convex, surely_inside_rect, unit_scale, Line,
-    Orientation,
+    cmp_dist2, line_side, orient2d, point_side, surely_inside_convex, surely_inside_rect,
+    unit_scale, Line, Orientation,
 };
 use crate::triangulation::NONE;
 use crate::{Error, Point2};
@@ -1341,6 +1340,14 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
     let mut side = vec![Side::Near; n];
     let whole = [[f64::NEG_INFINITY; 2], [f64::INFINITY; 2]];
     let mut boxes = vec![whole; n];
+    // A box with a NaN (from a vertex beyond f64) would fail every overlap test.
+    let usable = |b: [Point2; 2]| {
+        if b.iter().flatten().any(|v| v.is_nan()) {
+            whole
+        } else {
+            b
+        }
+    };
     let lengths: Vec<usize> = region.rings.iter().map(Vec::len).collect();
     let grid = fast
         .then(|| BoundaryGrid::new(r, &lengths, 2 * n))
@@ -1366,7 +1373,7 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
                 }
                 let [lo, hi] = piece.boxes[i];
                 side[s as usize] = grid.classify(vor.points[s as usize], lo, hi);
-                boxes[s as usize] = [lo, hi];
+                boxes[s as usize] = usable([lo, hi]);
                 if side[s as usize] == Side::Inside {
                     let ring = &piece.ring[piece.starts[i] as usize..piece.starts[i + 1] as usize];
                     let first = b.cells.rings_so_far();
@@ -1380,7 +1387,7 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
                     // Inside or outside, a collapsed ring is an empty cell; near the
                     // boundary, clipping may leave a sliver.
                     side[s as usize] = grid.classify(vor.points[s as usize], lo, hi);
-                    boxes[s as usize] = [lo, hi];
+                    boxes[s as usize] = usable([lo, hi]);
                 }
             }
         }
@@ -1395,7 +1402,9 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
             sides,
         });
     }
-    let sites = Sites::from_triangulation(&vor.points, &vor.tri);
+    // Walks start from a kept site (a dropped duplicate has no neighbours).
+    let kept = kept_sites(vor);
+    let mut prev_first = kept.iter().position(|&k| k).unwrap_or(0) as u32;
     let mut clipper = Clipper::new(vor, r);
     // (site, piece) for every triangle and every cell meeting it with positive area.
     let mut pieces: Vec<(u32, Vec<(Key, L)>)> = Vec::new();
@@ -1437,13 +1446,18 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
             v: t.iter().map(|&i| V::Corner(i)).collect(),
             e: (0..3).map(|k| L::Clip(t[k], t[(k + 1) % 3])).collect(),
         };
-        let first = sites.nearest(corners[0]);
+        let first = nearest_site(vor, corners[0], prev_first, from, &mut star);
+        prev_first = first;
         queue.clear();
         queue.push(first);
         stamp[first as usize] = ti as u32;
         while let Some(s) = queue.pop() {
             let [lo, hi] = boxes[s as usize];
-            let meets = lo[0] <= thi[0] && tlo[0] <= hi[0] && lo[1] <= thi[1] && tlo[1] <= hi[1];
+            let meets = lo[0] <= thi[0]
+                && tlo[0] <= hi[0]
+                && lo[1] <= thi[1]
+                && tlo[1] <= hi[1]
+                && !surely_apart(lo, hi, corners);
             match side[s as usize] {
                 Side::Outside => continue,
                 Side::Inside if !meets => continue,
@@ -1489,6 +1503,32 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
     b
 }
 
+/// A site nearest to `q` (its closed cell contains `q`): the greedy walk over the Delaunay
+/// graph from site `start`, moving while a neighbour is strictly nearer (exact distance
+/// comparisons). On a Delaunay graph a site no neighbour beats is a nearest one. Each step
+/// brings the walk strictly nearer, so it ends.
+fn nearest_site(
+    vor: &Voronoi,
+    q: Point2,
+    start: u32,
+    from: impl Fn(u32) -> u32,
+    star: &mut Vec<Neighbour>,
+) -> u32 {
+    let mut s = start;
+    loop {
+        vor.star(s, from(s), star);
+        let here = vor.points[s as usize];
+        let nearer = star
+            .iter()
+            .map(|n| n.site)
+            .find(|&u| cmp_dist2(q, vor.points[u as usize], q, here) == Ordering::Less);
+        match nearer {
+            Some(u) => s = u,
+            None => return s,
+        }
+    }
+}
+
 /// Glues the pieces of one cell along the diagonals they share and appends its rings.
 fn glue(b: &mut Builder, pieces: &[(u32, Vec<(Key, L)>)]) {
     // Directed edges: (piece, position); edge (p, k) runs from pieces[p][k] to the next vertex.
@@ -1496,23 +1536,36 @@ fn glue(b: &mut Builder, pieces: &[(u32, Vec<(Key, L)>)]) {
         let ring = &pieces[p].1;
         (ring[k].0, ring[(k + 1) % ring.len()].0, ring[k].1.key())
     };
-    let mut by_ends: HashMap<(Key, Key, L), (usize, usize)> = HashMap::new();
+    let total: usize = pieces.iter().map(|p| p.1.len()).sum();
+    // The region edges of the pieces by their ends: a table for many, a list searched from
+    // its end for few (most cells: one piece, or two), where hashing would cost more. For
+    // ends listed twice the last one counts, in both.
+    type Ends = (Key, Key, L);
+    let mut by_ends: HashMap<Ends, (usize, usize)> = HashMap::new();
+    let mut listed: Vec<(Ends, (usize, usize))> = Vec::new();
+    let few = total <= 32;
     for (p, piece) in pieces.iter().enumerate() {
         for k in 0..piece.1.len() {
             if matches!(piece.1[k].1, L::Clip(..)) {
-                by_ends.insert(edge(p, k), (p, k));
+                if few {
+                    listed.push((edge(p, k), (p, k)));
+                } else {
+                    by_ends.insert(edge(p, k), (p, k));
+                }
             }
         }
     }
     let twin = |p: usize, k: usize| -> Option<(usize, usize)> {
         let (a, z, l) = edge(p, k);
-        if matches!(l, L::Clip(..)) {
-            by_ends.get(&(z, a, l)).copied()
-        } else {
+        if !matches!(l, L::Clip(..)) {
             None
+        } else if few {
+            let want = (z, a, l);
+            listed.iter().rev().find(|e| e.0 == want).map(|e| e.1)
+        } else {
+            by_ends.get(&(z, a, l)).copied()
         }
     };
-    let total: usize = pieces.iter().map(|p| p.1.len()).sum();
     let succ = |(p, k): (usize, usize)| (p, (k + 1) % pieces[p].1.len());
     // The edge that follows (p, k) on the glued boundary: the next one of its piece, or, where
     // that one is glued away, the one after its twin, and so on around the vertex.

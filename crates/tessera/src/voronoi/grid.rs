@@ -363,3 +363,25 @@ pub(super) fn down(x: f64) -> f64 {
 pub(super) fn up(x: f64) -> f64 {
     -down(-x)
 }
+
+/// Is the box `[lo, hi]` certainly disjoint from the counter-clockwise triangle `t`, all of
+/// it strictly right of one of the triangle's edge lines? A float filter, `false` when
+/// unsure. For each edge `a → b` only the box corner farthest to the left matters; the signs
+/// of the computed `b − a` are exact, so that corner is chosen exactly. Its orientation
+/// `l − r` (`l = (b − a)ₓ (c − a)_y`, `r = (b − a)_y (c − a)ₓ`) is off by at most
+/// `(3u + 16u²)(|l| + |r|)` (the classic first-stage bound), plus `2⁻¹⁰²²` for products
+/// that underflow; `4u` covers the first. Infinite or NaN values fail the comparison.
+pub(super) fn surely_apart(lo: Point2, hi: Point2, t: [Point2; 3]) -> bool {
+    (0..3).any(|k| {
+        let (a, b) = (t[k], t[(k + 1) % 3]);
+        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+        // The left normal is (−ey, ex): the corner maximising it.
+        let c = [
+            if ey < 0.0 { hi[0] } else { lo[0] },
+            if ex > 0.0 { hi[1] } else { lo[1] },
+        ];
+        let (l, r) = (ex * (c[1] - a[1]), ey * (c[0] - a[0]));
+        let bound = 4.0 * UNIT_ROUNDOFF * (l.abs() + r.abs()) + f64::MIN_POSITIVE;
+        l - r < -bound
+    })
+}
