@@ -13,10 +13,20 @@
 //! hence bit-identical coordinates and one index in [`Cells::vertices`].
 //!
 //! A convex region clips each cell directly (cells strictly inside keep their Delaunay vertex
-//! cycle untouched). A general polygon (holes allowed) is triangulated exactly, each triangle
-//! clips the cells it meets (found by a walk over the Delaunay graph), and the pieces of one
-//! cell are glued back along the triangulation's diagonals by cancelling opposite edges; what
-//! remains is traced into parts and holes.
+//! cycle untouched). A general polygon (holes allowed) first sorts the bounded cells on a grid
+//! of its bounding box whose cells the boundary may touch are marked (every rounding of the
+//! marking bounded, so the marks cover the exact boundary; see `grid.rs`): a cell whose box
+//! (its rounded vertices grown by their error bounds, so containing the exact cell) covers
+//! only unmarked grid cells lies in one boundary-free connected set, wholly inside the region
+//! or wholly outside, which one exact ray-crossing test per connected set decides. Inside, it
+//! keeps its vertex cycle; outside, it is empty. Only the others — cells the boundary may
+//! cross, and unbounded ones — are clipped exactly: the region is triangulated exactly, each
+//! triangle clips the cells it meets (found by a walk over the Delaunay graph, which passes
+//! through cells kept whole without clipping them), and the pieces of one cell are glued back
+//! along the triangulation's diagonals by cancelling opposite edges; what remains is traced
+//! into parts and holes. The sorting only ever says "inside" or "outside" when that is
+//! certain, so the cells are those of clipping every cell, vertex for vertex (the tests
+//! compare the two).
 
 use super::diagram::{Neighbour, Voronoi};
 use super::grid::{down, surely_apart, up, BoundaryGrid, Side};
@@ -28,6 +38,7 @@ use crate::triangulation::NONE;
 use crate::{Error, Point2};
 use std::cmp::Ordering;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
 
 /// Where Voronoi cells are clipped: a rectangle, a convex polygon, or any simple polygon with
@@ -703,6 +714,64 @@ pub(crate) fn ring_moments(ring: &[Point2]) -> (f64, Point2) {
     (a2 * 0.5, [o[0] + cx / (3.0 * a2), o[1] + cy / (3.0 * a2)])
 }
 
+/// The hash maps of the clipping: keyed by labels and coordinate bits, never by anything an
+/// adversary would tune to collide (which would cost time, never correctness), and only
+/// looked up, never iterated, so the hasher does not change any result.
+type Map<K, V> = HashMap<K, V, BuildHasherDefault<Mix>>;
+
+/// A multiply–rotate hasher (as rustc's Fx) for the small integer keys of [`Map`]: much
+/// cheaper than the default SipHash on the label keys of every clipped vertex.
+#[derive(Default)]
+struct Mix(u64);
+
+impl Mix {
+    #[inline]
+    fn add(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+impl Hasher for Mix {
+    #[inline]
+    fn finish(&self) -> u64 {
+        // Spread the high bits down: the table indexes with the low ones.
+        self.0 ^ (self.0 >> 29)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.add(u64::from_le_bytes(word));
+        }
+    }
+
+    #[inline]
+    fn write_u8(&mut self, x: u8) {
+        self.add(u64::from(x));
+    }
+
+    #[inline]
+    fn write_u32(&mut self, x: u32) {
+        self.add(u64::from(x));
+    }
+
+    #[inline]
+    fn write_u64(&mut self, x: u64) {
+        self.add(x);
+    }
+
+    #[inline]
+    fn write_usize(&mut self, x: usize) {
+        self.add(x as u64);
+    }
+
+    #[inline]
+    fn write_isize(&mut self, x: isize) {
+        self.add(x as u64);
+    }
+}
+
 /// Assigns vertex indices to keys and coordinates to new vertices.
 struct Builder<'a> {
     vor: &'a Voronoi,
@@ -712,9 +781,9 @@ struct Builder<'a> {
     cells: Cells,
     nv: u32,
     of_corner: Vec<u32>,
-    of_cross: HashMap<Key, u32>,
+    of_cross: Map<Key, u32>,
     /// Vertices of clipped cells by coordinates (bit patterns).
-    at_point: HashMap<(u64, u64), u32>,
+    at_point: Map<(u64, u64), u32>,
     /// With the fast polygon path: the cells kept unclipped.
     inside: Option<Inside<'a>>,
 }
@@ -725,7 +794,7 @@ struct Inside<'a> {
     grid: BoundaryGrid<'a>,
     ring_vertices: usize,
     /// Their vertices by coordinates, built when first needed.
-    at_point: Option<HashMap<(u64, u64), u32>>,
+    at_point: Option<Map<(u64, u64), u32>>,
     /// How many cells are inside, outside, and to clip (hull sites included).
     #[cfg_attr(not(feature = "testing"), allow(dead_code))]
     sides: [usize; 3],
@@ -742,8 +811,8 @@ impl<'a> Builder<'a> {
             cells,
             nv: vor.vertices.len() as u32,
             of_corner: vec![NONE; region.len()],
-            of_cross: HashMap::new(),
-            at_point: HashMap::new(),
+            of_cross: Map::default(),
+            at_point: Map::default(),
             inside: None,
         }
     }
@@ -763,7 +832,7 @@ impl<'a> Builder<'a> {
         let ring = &self.cells.ring_vertices[..inside.ring_vertices];
         let vertices = &self.vor.vertices;
         let map = inside.at_point.get_or_insert_with(|| {
-            let mut map = HashMap::new();
+            let mut map = Map::default();
             for &c in ring {
                 let q = vertices[c as usize];
                 map.entry((q[0].to_bits(), q[1].to_bits())).or_insert(c);
@@ -1415,7 +1484,7 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
     let from = |s: u32| incident.get(s as usize).copied().unwrap_or(NONE);
     // Region points given twice (rings touching, holes bridged at a shared vertex) are one
     // label: the two triangles along a diagonal then name it alike, so the glue cancels it.
-    let mut first_at: HashMap<(u64, u64), u32> = HashMap::new();
+    let mut first_at: Map<(u64, u64), u32> = Map::default();
     let canon: Vec<u32> = (0..r.len() as u32)
         .map(|i| {
             // + 0.0 makes -0.0 into 0.0: the same point.
@@ -1541,7 +1610,7 @@ fn glue(b: &mut Builder, pieces: &[(u32, Vec<(Key, L)>)]) {
     // its end for few (most cells: one piece, or two), where hashing would cost more. For
     // ends listed twice the last one counts, in both.
     type Ends = (Key, Key, L);
-    let mut by_ends: HashMap<Ends, (usize, usize)> = HashMap::new();
+    let mut by_ends: Map<Ends, (usize, usize)> = Map::default();
     let mut listed: Vec<(Ends, (usize, usize))> = Vec::new();
     let few = total <= 32;
     for (p, piece) in pieces.iter().enumerate() {

@@ -342,9 +342,9 @@ fn ring_edges(lengths: &[usize]) -> Vec<[u32; 2]> {
     edges
 }
 
-/// The largest float below `x` (`x` itself when infinite or NaN); for finite `x`, at most
-/// `x − d` whenever `x = fl(x − d + ...)`: rounding to nearest moves a value by at most half
-/// the gap to the next float, so the float below a rounded result is below the exact one.
+/// The largest float below `x` (`x` itself when infinite or NaN). Applied to a rounded
+/// result `x = fl(y)`, it gives a float below the exact `y`: rounding to nearest moves `y` by
+/// at most half the gap below `x`.
 #[inline]
 pub(super) fn down(x: f64) -> f64 {
     if !x.is_finite() {
