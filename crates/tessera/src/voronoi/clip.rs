@@ -1406,9 +1406,15 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
     let n = vor.points.len();
     let mut b = Builder::new(vor, r);
     // Where each cell lies, and a box containing it (the whole plane for cells to clip).
-    let mut side = vec![Side::Near; n];
     let whole = [[f64::NEG_INFINITY; 2], [f64::INFINITY; 2]];
-    let mut boxes = vec![whole; n];
+    let mut at = vec![
+        SiteState {
+            bbox: whole,
+            walk: u32::MAX,
+            side: Side::Near,
+        };
+        n
+    ];
     // A box with a NaN (from a vertex beyond f64) would fail every overlap test.
     let usable = |b: [Point2; 2]| {
         if b.iter().flatten().any(|v| v.is_nan()) {
@@ -1418,9 +1424,7 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
         }
     };
     let lengths: Vec<usize> = region.rings.iter().map(Vec::len).collect();
-    let grid = fast
-        .then(|| BoundaryGrid::new(r, &lengths, 2 * n))
-        .flatten();
+    let grid = fast.then(|| BoundaryGrid::new(r, &lengths, n)).flatten();
     if let Some(mut grid) = grid {
         let claimed: Vec<AtomicBool> = kept_sites(vor)
             .iter()
@@ -1441,9 +1445,10 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
                     continue;
                 }
                 let [lo, hi] = piece.boxes[i];
-                side[s as usize] = grid.classify(vor.points[s as usize], lo, hi);
-                boxes[s as usize] = usable([lo, hi]);
-                if side[s as usize] == Side::Inside {
+                let state = &mut at[s as usize];
+                state.side = grid.classify(vor.points[s as usize], lo, hi);
+                state.bbox = usable([lo, hi]);
+                if state.side == Side::Inside {
                     let ring = &piece.ring[piece.starts[i] as usize..piece.starts[i + 1] as usize];
                     let first = b.cells.rings_so_far();
                     b.cells.push_ring(ring, false);
@@ -1455,14 +1460,15 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
                     let [lo, hi] = piece.empty_boxes[i];
                     // Inside or outside, a collapsed ring is an empty cell; near the
                     // boundary, clipping may leave a sliver.
-                    side[s as usize] = grid.classify(vor.points[s as usize], lo, hi);
-                    boxes[s as usize] = usable([lo, hi]);
+                    let state = &mut at[s as usize];
+                    state.side = grid.classify(vor.points[s as usize], lo, hi);
+                    state.bbox = usable([lo, hi]);
                 }
             }
         }
         let mut sides = [0; 3];
-        for s in &side {
-            sides[*s as usize] += 1;
+        for state in &at {
+            sides[state.side as usize] += 1;
         }
         b.inside = Some(Inside {
             grid,
@@ -1477,7 +1483,6 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
     let mut clipper = Clipper::new(vor, r);
     // (site, piece) for every triangle and every cell meeting it with positive area.
     let mut pieces: Vec<(u32, Vec<(Key, L)>)> = Vec::new();
-    let mut stamp = vec![u32::MAX; n];
     let mut queue: Vec<u32> = Vec::new();
     let mut star: Vec<Neighbour> = Vec::new();
     let incident = vor.tri.incident_halfedges();
@@ -1519,15 +1524,15 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
         prev_first = first;
         queue.clear();
         queue.push(first);
-        stamp[first as usize] = ti as u32;
+        at[first as usize].walk = ti as u32;
         while let Some(s) = queue.pop() {
-            let [lo, hi] = boxes[s as usize];
+            let [lo, hi] = at[s as usize].bbox;
             let meets = lo[0] <= thi[0]
                 && tlo[0] <= hi[0]
                 && lo[1] <= thi[1]
                 && tlo[1] <= hi[1]
                 && !surely_apart(lo, hi, corners);
-            match side[s as usize] {
+            match at[s as usize].side {
                 Side::Outside => continue,
                 Side::Inside if !meets => continue,
                 Side::Inside => {}
@@ -1550,8 +1555,9 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
             }
             vor.star(s, from(s), &mut star);
             for n in &star {
-                if stamp[n.site as usize] != ti as u32 {
-                    stamp[n.site as usize] = ti as u32;
+                let state = &mut at[n.site as usize];
+                if state.walk != ti as u32 {
+                    state.walk = ti as u32;
                     queue.push(n.site);
                 }
             }
@@ -1570,6 +1576,17 @@ fn polygon_cells<'a>(vor: &'a Voronoi, region: &'a Region, fast: bool) -> Builde
         b.cells.end_cell(cell[0].0, first_ring);
     }
     b
+}
+
+/// What [`polygon_cells`] knows of one site, in one place: the walks read all of it for each
+/// site they meet, in no spatial order (sites are in input order), so one cache line each.
+#[derive(Clone, Copy)]
+struct SiteState {
+    /// Contains the exact cell.
+    bbox: [Point2; 2],
+    /// The last triangle whose walk met the site.
+    walk: u32,
+    side: Side,
 }
 
 /// A site nearest to `q` (its closed cell contains `q`): the greedy walk over the Delaunay

@@ -316,7 +316,7 @@ impl Voronoi {
 
     /// The cells clipped to `region`: see [`Cells`]. O(n) for a convex region (plus the
     /// region's size times the number of cells it cuts). For a general polygon, O(n) for the
-    /// cells certainly inside or outside it (decided on a grid of about 2n cells), plus work
+    /// cells certainly inside or outside it (decided on a grid of about n cells), plus work
     /// proportional to the pieces its triangles cut from the cells its boundary may cross.
     pub fn cells(&self, region: &Region) -> Cells {
         clip::cells(self, region).with_vertices(self.vertices.clone())
