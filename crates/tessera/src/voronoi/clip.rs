@@ -714,9 +714,9 @@ pub(crate) fn ring_moments(ring: &[Point2]) -> (f64, Point2) {
     (a2 * 0.5, [o[0] + cx / (3.0 * a2), o[1] + cy / (3.0 * a2)])
 }
 
-/// The hash maps of the clipping: keyed by labels and coordinate bits, never by anything an
-/// adversary would tune to collide (which would cost time, never correctness), and only
-/// looked up, never iterated, so the hasher does not change any result.
+/// The hash maps of the clipping, keyed by labels and coordinate bits. They are only looked
+/// up, never iterated, so the hasher changes no result; input crafted to collide would cost
+/// time, never correctness.
 type Map<K, V> = HashMap<K, V, BuildHasherDefault<Mix>>;
 
 /// A multiply–rotate hasher (as rustc's Fx) for the small integer keys of [`Map`]: much
