@@ -232,10 +232,21 @@ pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>, extra: usize) -> 
     let (hull, ghosts) = ghost_ring(&tri, &twin);
     let duplicates = resolve_duplicates(dups, &mut order);
     let mut hull: Vec<u32> = hull.into_iter().map(|v| order[v as usize]).collect();
-    // Start at the lowest point (smallest y, then x); it is always a hull vertex.
-    let lowest = (0..hull.len())
-        .min_by(|&i, &j| cmp_yx(points[hull[i] as usize], points[hull[j] as usize]))
-        .unwrap_or(0);
+    // Start at the lowest point (smallest y, then x); it is always a hull vertex. On a long
+    // hull (points on a circle) a pass over the points in index order finds it faster than
+    // the hull's order, which reads the coordinates at random.
+    let len = subset.map_or(points.len(), <[u32]>::len);
+    let lowest = if hull.len() > 4096 && 8 * hull.len() > len {
+        let lowest = lowest_kept(points, subset);
+        hull.iter().position(|&v| v == lowest)
+    } else {
+        None
+    };
+    let lowest = lowest.unwrap_or_else(|| {
+        (0..hull.len())
+            .min_by(|&i, &j| cmp_yx(points[hull[i] as usize], points[hull[j] as usize]))
+            .unwrap_or(0)
+    });
     hull.rotate_left(lowest);
     let (tri, twin) = strip_ghosts(tri, twin, ghosts, extra);
     Built::Local(Local {
@@ -246,6 +257,26 @@ pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>, extra: usize) -> 
         hull,
         duplicates,
     })
+}
+
+/// The index of the lowest of `points[subset[..]]` (all points when `subset` is `None`),
+/// smallest y then x, and of its copies the smallest index: the kept one, as on the hull.
+fn lowest_kept(points: &[Point2], subset: Option<&[u32]>) -> u32 {
+    let mut best: Option<u32> = None;
+    let mut consider = |i: u32| {
+        // Indices come in increasing order: a copy never replaces the first of its group.
+        let lower = best.map_or(true, |b| {
+            cmp_yx(points[i as usize], points[b as usize]) == std::cmp::Ordering::Less
+        });
+        if lower {
+            best = Some(i);
+        }
+    };
+    match subset {
+        Some(ids) => ids.iter().for_each(|&i| consider(i)),
+        None => (0..points.len() as u32).for_each(&mut consider),
+    }
+    best.unwrap_or(0)
 }
 
 /// The all-collinear (or all-equal) case: no triangles, the distinct points along the line
@@ -885,6 +916,30 @@ mod tests {
             .collect();
         set.sort_unstable();
         set
+    }
+
+    #[test]
+    fn long_hulls_start_at_the_lowest_kept_point() {
+        // Every point on the hull (a parabola through integer points), the lowest one given
+        // three times: the hull starts at its smallest index, with or without a subset.
+        let mut points: Vec<Point2> = (-6000..=6000)
+            .map(|x| [f64::from(x), f64::from(x * x)])
+            .collect();
+        points.rotate_left(3000); // the lowest point, (0, 0), at index 3000
+        points.insert(1000, [0.0, 0.0]);
+        points.push([0.0, 0.0]);
+        let t = triangulate_subset(&points, None);
+        assert_eq!(t.hull().len(), 12_001);
+        assert_eq!(t.hull()[0], 1000);
+        assert_eq!(t.duplicates(), &[[3001, 1000], [12_002, 1000]]);
+        let subset: Vec<u32> = (0..points.len() as u32).filter(|&i| i != 1000).collect();
+        let part = triangulate_subset(&points, Some(&subset));
+        assert_eq!(part.hull()[0], 3001);
+        // The other hull vertices follow counter-clockwise: x increasing from the lowest.
+        assert!(part.hull()[1..]
+            .windows(2)
+            .take(5000)
+            .all(|w| points[w[0] as usize][0] < points[w[1] as usize][0]));
     }
 
     #[test]
