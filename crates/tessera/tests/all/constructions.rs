@@ -3,6 +3,7 @@
 //!
 //! Timings: `cargo test --release -p tessera --test all constructions::timings -- --ignored --nocapture`.
 
+use crate::data_path;
 use std::collections::{BTreeSet, HashSet};
 
 use tessera::hull::{convex_hull_with, Algorithm, HullOptions};
@@ -397,16 +398,6 @@ fn larger_degenerate_sets() {
     }
 }
 
-fn data(rel: &str) -> Option<String> {
-    let p = format!("{}/../../../shared/data/{rel}", env!("CARGO_MANIFEST_DIR"));
-    if std::path::Path::new(&p).exists() {
-        Some(p)
-    } else {
-        println!("note: {p} is missing, skipping");
-        None
-    }
-}
-
 fn read_rbox(path: &str) -> Vec<[f64; 2]> {
     let text = std::fs::read_to_string(path).unwrap();
     text.lines()
@@ -437,7 +428,7 @@ fn real_data() {
         "square_plus_center_2d",
         "square_random_1000_2d",
     ] {
-        if let Some(p) = data(&format!("qhull-rbox/{f}.txt")) {
+        if let Some(p) = data_path(&format!("qhull-rbox/{f}.txt")) {
             sets.push((f.to_string(), read_rbox(&p)));
         }
     }
@@ -458,7 +449,7 @@ fn real_data() {
         "delaunator-rs/fixtures/robust2",
         "delaunator-rs/fixtures/robust6",
     ] {
-        if let Some(p) = data(&format!("{f}.json")) {
+        if let Some(p) = data_path(&format!("{f}.json")) {
             sets.push((f.to_string(), read_json(&p)));
         }
     }
@@ -469,7 +460,7 @@ fn real_data() {
         }
     }
     // ukraine: 867 distinct points, 21 on the hull, so 2·867 − 2 − 21 = 1711 triangles.
-    if let Some(p) = data("delaunator/fixtures/ukraine.json") {
+    if let Some(p) = data_path("delaunator/fixtures/ukraine.json") {
         let t = triangulate(&read_json(&p), Method::Scan).unwrap();
         assert_eq!(t.triangles().len(), 1711);
     }

@@ -6,6 +6,7 @@
 //! The timing report is `#[ignore]`d:
 //! `cargo test --release -p tessera --test all hull::timing -- --ignored --nocapture`.
 
+use crate::data_path;
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use tessera::hull::measures::{
@@ -386,16 +387,6 @@ fn extreme_magnitudes() {
 
 // ---------------------------------------------------------------------------------------------
 // Real data.
-
-fn data_path(rel: &str) -> Option<String> {
-    let p = format!("{}/../../../shared/data/{rel}", env!("CARGO_MANIFEST_DIR"));
-    if std::path::Path::new(&p).exists() {
-        Some(p)
-    } else {
-        println!("note: {p} is missing, skipping");
-        None
-    }
-}
 
 fn read_rbox(path: &str) -> Vec<[f64; 2]> {
     let text = std::fs::read_to_string(path).unwrap();

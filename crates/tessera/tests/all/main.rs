@@ -17,3 +17,15 @@ mod predicates;
 mod proximity;
 mod triangulation;
 mod voronoi;
+
+/// A fixture under `../shared/data` (CI has it there too), or `None` with a note when the
+/// data is missing.
+fn data_path(rel: &str) -> Option<String> {
+    let p = format!("{}/../../../shared/data/{rel}", env!("CARGO_MANIFEST_DIR"));
+    if std::path::Path::new(&p).exists() {
+        Some(p)
+    } else {
+        println!("note: {p} is missing, skipping");
+        None
+    }
+}

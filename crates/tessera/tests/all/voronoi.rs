@@ -5,6 +5,7 @@
 //! nearest site, no edge has zero length (cocircular sites and grids), and the unclipped
 //! diagram's vertices and edges are equidistant from their sites.
 
+use crate::data_path;
 use std::collections::HashMap;
 use tessera::testing::{gen2, rng::Rng};
 use tessera::voronoi::{lloyd, Cells, EdgeKind, Region, Voronoi};
@@ -521,17 +522,6 @@ fn bad_input_is_an_error() {
     let bow = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
     assert!(Region::polygon(&[bow]).is_err());
     assert!(Region::polygon(&[vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]]).is_err());
-}
-
-/// A fixture under `../shared/data`, or `None` (with a note) when the data is missing.
-fn data_path(rel: &str) -> Option<String> {
-    let p = format!("{}/../../../shared/data/{rel}", env!("CARGO_MANIFEST_DIR"));
-    if std::path::Path::new(&p).exists() {
-        Some(p)
-    } else {
-        println!("note: {p} is missing, skipping");
-        None
-    }
 }
 
 /// Rings of an array-of-rings JSON file (the earcut and derived Natural Earth format).
