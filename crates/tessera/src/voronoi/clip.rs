@@ -1025,20 +1025,21 @@ fn cross_point(a: Point2, b: Point2, u: Point2, v: Point2) -> Point2 {
 /// The cells clipped to `region`, with only the clip points as vertices: see
 /// [`Cells::with_vertices`].
 pub(super) fn cells(vor: &Voronoi, region: &Region) -> Cells {
-    if region.is_convex() {
-        convex_cells(vor, &region.points).cells
-    } else {
-        polygon_cells(vor, region, true).cells
-    }
+    cells_with(vor, region, true)
 }
 
 /// [`cells`] with every cell of a polygon region clipped (no fast path): the tests' oracle.
 #[cfg(feature = "testing")]
 pub(super) fn cells_all_clipped(vor: &Voronoi, region: &Region) -> Cells {
+    cells_with(vor, region, false)
+}
+
+/// [`cells`], with or without the polygon fast path (`fast`).
+fn cells_with(vor: &Voronoi, region: &Region, fast: bool) -> Cells {
     if region.is_convex() {
         convex_cells(vor, &region.points).cells
     } else {
-        polygon_cells(vor, region, false).cells
+        polygon_cells(vor, region, fast).cells
     }
 }
 
