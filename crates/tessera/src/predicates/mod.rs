@@ -31,7 +31,14 @@
 //!    subnormal range. When the computed value clears the bound its sign is the exact sign.
 //!    Overflow makes the value or the bound infinite or NaN, and every comparison with those is
 //!    false, so overflowing calls fall through instead of answering.
-//! 2. **Window** (out of line): the exponent fields of all coordinates are scanned. If they fit in
+//! 2. **Integers** (out of line; `orient2d` and `incircle`): when the call's coordinates span
+//!    at most 61 binary orders of magnitude (from the lowest set bit of any to the top of the
+//!    largest), they are integers on a common power-of-two grid, and the determinant is
+//!    evaluated in `i64`/`i128` and a two-word 256-bit sum, where nothing rounds. This is the
+//!    usual case of a near-degenerate test in a Delaunay build (neighbouring points on a
+//!    circle, lattices), several times cheaper than the adaptive expansions. Otherwise:
+//!
+//!    **Window**: the exponent fields of all coordinates are scanned. If they fit in
 //!    a window where no exact intermediate can overflow and no non-zero one can become subnormal,
 //!    the coordinates are multiplied by one power of two (exact, and it scales the determinant by
 //!    a positive factor) to move them into it. Inside the window, in order:
@@ -66,10 +73,11 @@
 //!
 //! Measured on the shared 2-core development machine (fastest of ten batches; see the ignored
 //! `predicates_speed` test): random inputs take 2 ns (orient2d), 7 ns (incircle, orient3d),
-//! 2–6 ns (derived signs), about as fast as the `robust` crate's first stage; exactly
-//! degenerate integer data take 13 ns (collinear orient2d), about 100 ns (cocircular incircle,
-//! coplanar orient3d) and 230 ns (cospherical insphere), two to four times faster than
-//! `robust` there; calls mixing 1e-300 with 1e300 take 1 µs (orient2d) to 20 µs (incircle).
+//! 2–6 ns (derived signs), about as fast as the `robust` crate's first stage. Exactly
+//! degenerate integer data take 15 ns (collinear orient2d), 35 ns (cocircular incircle, where
+//! `robust` takes 470 ns), 100 ns (coplanar orient3d) and 150 ns (cospherical insphere);
+//! incircle on points rounded onto a circle, 130 ns against `robust`'s 1.4 µs. Calls mixing
+//! 1e-300 with 1e300 take 1 µs (orient2d) to 30 µs (incircle).
 //!
 //! Non-finite inputs (NaN, infinities) give an unspecified answer but never panic;
 //! [`crate::input::check_points`] rejects them at the library boundary.
@@ -80,6 +88,7 @@ use std::cmp::Ordering;
 mod dyadic;
 pub mod exact;
 mod expansion;
+mod fixed;
 mod lines;
 mod skeleton;
 mod window;
@@ -238,6 +247,9 @@ pub(crate) fn orient2d_det_bound(a: Point2, b: Point2, c: Point2) -> (f64, f64) 
 
 #[inline(never)]
 fn orient2d_slow(a: Point2, b: Point2, c: Point2) -> Orientation {
+    if let Some(o) = fixed::orient2d(a, b, c) {
+        return to_orientation(o);
+    }
     match Window::find(&[a, b, c], 2) {
         Window::AllZero => Orientation::Collinear,
         Window::Shift(s) => {
@@ -334,6 +346,9 @@ fn incircle_filtered(a: Point2, b: Point2, c: Point2, d: Point2) -> CircleSide {
 
 #[inline(never)]
 fn incircle_slow(a: Point2, b: Point2, c: Point2, d: Point2) -> CircleSide {
+    if let Some(o) = fixed::incircle(a, b, c, d) {
+        return to_circle(o);
+    }
     match Window::find(&[a, b, c, d], 4) {
         Window::AllZero => CircleSide::On,
         Window::Shift(s) => {

@@ -1132,6 +1132,16 @@ fn predicates_speed() {
             std::array::from_fn(|_| g.pick(&q))
         })
         .collect();
+    // Points on the unit circle, rounded: the filter fails on them (the determinant is of the
+    // order of the rounding), as in a Delaunay build of points on a circle.
+    let n2: Vec<[P2; 4]> = (0..n)
+        .map(|_| {
+            std::array::from_fn(|_| {
+                let t = g.rng.range(0.0, std::f64::consts::TAU);
+                [t.cos(), t.sin()]
+            })
+        })
+        .collect();
     // Mixed magnitudes (1e-300 with 1e300): the big-number stage.
     let m2: Vec<[P2; 4]> = (0..256)
         .map(|_| {
@@ -1174,6 +1184,14 @@ fn predicates_speed() {
         "incircle cocircular",
         time_per_call(&c2, |p| pr::incircle(p[0], p[1], p[2], p[3])),
         time_per_call(&c2, |p| {
+            robust::incircle(rc(p[0]), rc(p[1]), rc(p[2]), rc(p[3]))
+        }),
+        f64::NAN,
+    );
+    row(
+        "incircle on a circle",
+        time_per_call(&n2, |p| pr::incircle(p[0], p[1], p[2], p[3])),
+        time_per_call(&n2, |p| {
             robust::incircle(rc(p[0]), rc(p[1]), rc(p[2]), rc(p[3]))
         }),
         f64::NAN,
