@@ -40,6 +40,7 @@ pub use parallel::{triangulate_parallel_from, Path};
 use crate::predicates::{incircle, orient2d, orient2d_det_bound, CircleSide, Orientation};
 use crate::triangulation::{next, prev, Triangulation, NONE};
 use crate::{Error, Point2};
+use std::ops::DerefMut;
 
 /// The virtual vertex at infinity shared by all ghost triangles.
 const INF: u32 = u32::MAX - 1;
@@ -116,7 +117,7 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 /// [`triangulate`] before the renaming to input indices (see [`Local`]), with its checks.
 pub(crate) fn triangulate_local(points: &[Point2]) -> Result<Built, Error> {
     check(points)?;
-    Ok(build(points, None, 0))
+    Ok(build(points, None))
 }
 
 /// The input checks of [`triangulate`].
@@ -140,17 +141,7 @@ fn check(points: &[Point2]) -> Result<(), Error> {
 /// `subset` non-empty and strictly increasing, so that among duplicates the kept copy is the
 /// smallest index of the whole set.
 pub(crate) fn triangulate_subset(points: &[Point2], subset: Option<&[u32]>) -> Triangulation {
-    triangulate_reserving(points, subset, 0)
-}
-
-/// [`triangulate_subset`] whose output arrays keep room for `extra` more triangles, so that a
-/// caller appending to them (the parallel build) never reallocates.
-pub(crate) fn triangulate_reserving(
-    points: &[Point2],
-    subset: Option<&[u32]>,
-    extra: usize,
-) -> Triangulation {
-    match build(points, subset, extra) {
+    match build(points, subset) {
         Built::Local(local) => local.into_triangulation(points.len()),
         Built::Collinear(t) => t,
     }
@@ -201,8 +192,110 @@ impl Local {
     }
 }
 
-/// [`triangulate_reserving`] up to the renaming to input indices.
-pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>, extra: usize) -> Built {
+/// [`triangulate_subset`] up to the renaming to input indices.
+pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>) -> Built {
+    let cap = capacity(subset.map_or(points.len(), <[u32]>::len));
+    match build_in(
+        points,
+        subset,
+        Vec::with_capacity(cap),
+        Vec::with_capacity(3 * cap),
+    ) {
+        Err(line) => Built::Collinear(line),
+        Ok(Raw {
+            pts,
+            order,
+            mut tri,
+            mut twin,
+            count,
+            hull,
+            duplicates,
+        }) => {
+            tri.truncate(count);
+            twin.truncate(3 * count);
+            // Inputs with most points on the hull (a circle) leave half the arrays unused.
+            if tri.capacity() - count > count / 8 {
+                tri.shrink_to_fit();
+                twin.shrink_to_fit();
+            }
+            Built::Local(Local {
+                pts,
+                order,
+                tri,
+                twin,
+                hull,
+                duplicates,
+            })
+        }
+    }
+}
+
+/// The room a build of `len` points needs, in triangles (ghosts included): 2·len − 2 for
+/// len distinct points in general position, fewer with duplicates or collinear ones.
+pub(crate) fn capacity(len: usize) -> usize {
+    2 * len + 2
+}
+
+/// A piece of the parallel build, written in place by [`triangulate_into`].
+#[cfg(feature = "parallel")]
+pub(crate) struct Piece {
+    /// Its triangles are the first `count` of the slice it was given.
+    pub(crate) count: usize,
+    /// As [`Triangulation::hull`].
+    pub(crate) hull: Vec<u32>,
+    /// As [`Triangulation::duplicates`].
+    pub(crate) duplicates: Vec<[u32; 2]>,
+}
+
+/// [`triangulate_subset`] of a non-empty `subset` written into the front of `tri` and `twin`
+/// (room for [`capacity`]`(subset.len())` triangles), vertices in input indices and twins as
+/// half-edge ids within `tri`; `None` when the points are collinear (no triangles). Two of
+/// these on disjoint parts of one buffer make the parallel build's output without a copy.
+#[cfg(feature = "parallel")]
+pub(crate) fn triangulate_into(
+    points: &[Point2],
+    subset: &[u32],
+    tri: &mut [[u32; 3]],
+    twin: &mut [u32],
+) -> Option<Piece> {
+    let raw = build_in(points, Some(subset), Slab::new(tri), Slab::new(twin)).ok()?;
+    let Raw {
+        order,
+        mut tri,
+        count,
+        hull,
+        duplicates,
+        ..
+    } = raw;
+    for t in &mut tri[..count] {
+        *t = t.map(|i| order[i as usize]);
+    }
+    Some(Piece {
+        count,
+        hull,
+        duplicates,
+    })
+}
+
+/// A build's arrays with the ghosts removed: the first `count` triangles, over local vertices.
+struct Raw<A, B> {
+    pts: Vec<Point2>,
+    order: Vec<u32>,
+    tri: A,
+    twin: B,
+    count: usize,
+    hull: Vec<u32>,
+    duplicates: Vec<[u32; 2]>,
+}
+
+/// The build itself, into `tri` and `twin` (empty, with room for [`capacity`] triangles);
+/// `Err` with the answer for collinear points, which have no triangles.
+fn build_in<A: Grow<[u32; 3]>, B: Grow<u32>>(
+    points: &[Point2],
+    subset: Option<&[u32]>,
+    tri: A,
+    twin: B,
+) -> Result<Raw<A, B>, Triangulation> {
     let mut order = hilbert_order(points, subset);
     let pts: Vec<Point2> = order.iter().map(|&i| points[i as usize]).collect();
 
@@ -215,9 +308,9 @@ pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>, extra: usize) -> 
     });
     let (Some(second), Some(third)) = (second, third) else {
         drop(pts);
-        return Built::Collinear(collinear(points, subset));
+        return Err(collinear(points, subset));
     };
-    let mut b = Builder::new(&pts, second as u32, third as u32, extra);
+    let mut b = Builder::new(&pts, second as u32, third as u32, tri, twin);
     // Points skipped while looking for the first triangle are copies of the first point or
     // collinear with the first two.
     for v in (1..second)
@@ -227,7 +320,10 @@ pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>, extra: usize) -> 
         b.insert(v as u32);
     }
     let Builder {
-        tri, twin, dups, ..
+        mut tri,
+        mut twin,
+        dups,
+        ..
     } = b;
     let (hull, ghosts) = ghost_ring(&tri, &twin);
     let duplicates = resolve_duplicates(dups, &mut order);
@@ -248,12 +344,13 @@ pub(crate) fn build(points: &[Point2], subset: Option<&[u32]>, extra: usize) -> 
             .unwrap_or(0)
     });
     hull.rotate_left(lowest);
-    let (tri, twin) = strip_ghosts(tri, twin, ghosts, extra);
-    Built::Local(Local {
+    let count = strip_ghosts(&mut tri, &mut twin, ghosts);
+    Ok(Raw {
         pts,
         order,
         tri,
         twin,
+        count,
         hull,
         duplicates,
     })
@@ -355,12 +452,7 @@ fn ghost_ring(tri: &[[u32; 3]], twin: &[u32]) -> (Vec<u32>, Vec<u32>) {
 /// facing a ghost get `NONE`, then each ghost below the final count is overwritten by a real
 /// triangle from past it, whose neighbours are told its new place. The triangle order changes,
 /// the triangle set does not.
-fn strip_ghosts(
-    mut tri: Vec<[u32; 3]>,
-    mut twin: Vec<u32>,
-    mut ghosts: Vec<u32>,
-    extra: usize,
-) -> (Vec<[u32; 3]>, Vec<u32>) {
+fn strip_ghosts(tri: &mut [[u32; 3]], twin: &mut [u32], mut ghosts: Vec<u32>) -> usize {
     let count = tri.len() - ghosts.len();
     for &g in &ghosts {
         for k in 0..3 {
@@ -376,6 +468,18 @@ fn strip_ghosts(
     let movers: Vec<usize> = (count..tri.len())
         .filter(|&j| !tri[j].contains(&INF))
         .collect();
+    move_into(tri, twin, holes, movers);
+    count
+}
+
+/// Moves triangle `movers[i]` into slot `holes[i]` (as far as both go), with its twins, and
+/// tells its neighbours its new place. A neighbour that moves later carries the news along.
+pub(crate) fn move_into(
+    tri: &mut [[u32; 3]],
+    twin: &mut [u32],
+    holes: impl Iterator<Item = usize>,
+    movers: Vec<usize>,
+) {
     for (g, j) in holes.zip(movers) {
         tri[g] = tri[j];
         for k in 0..3 {
@@ -386,14 +490,6 @@ fn strip_ghosts(
             }
         }
     }
-    tri.truncate(count);
-    twin.truncate(3 * count);
-    // Inputs with most points on the hull (a circle) leave half the arrays unused.
-    if tri.capacity() - count > count / 8 + extra {
-        tri.shrink_to_fit();
-        twin.shrink_to_fit();
-    }
-    (tri, twin)
 }
 
 /// Insertion order of `points[subset[..]]` (all points when `subset` is `None`), as input
@@ -604,11 +700,76 @@ enum Location {
     Vertex(u32),
 }
 
+/// Where a build writes its triangles and twins: vectors that grow (one build), or the front
+/// of a slice of a buffer that the two pieces of the parallel build share, so that its output
+/// needs no copy. Reads and writes go through the filled part.
+trait Grow<T>: DerefMut<Target = [T]> {
+    fn push(&mut self, x: T);
+    fn extend_from_slice(&mut self, xs: &[T]);
+}
+
+impl<T: Copy> Grow<T> for Vec<T> {
+    #[inline]
+    fn push(&mut self, x: T) {
+        Vec::push(self, x);
+    }
+    #[inline]
+    fn extend_from_slice(&mut self, xs: &[T]) {
+        Vec::extend_from_slice(self, xs);
+    }
+}
+
+/// A slice filled from the front; the build's bound on its size ([`capacity`]) is the
+/// slice's length.
+#[cfg(feature = "parallel")]
+struct Slab<'s, T> {
+    buf: &'s mut [T],
+    len: usize,
+}
+
+#[cfg(feature = "parallel")]
+impl<'s, T> Slab<'s, T> {
+    fn new(buf: &'s mut [T]) -> Self {
+        Slab { buf, len: 0 }
+    }
+}
+
+#[cfg(feature = "parallel")]
+impl<T> std::ops::Deref for Slab<'_, T> {
+    type Target = [T];
+    #[inline]
+    fn deref(&self) -> &[T] {
+        &self.buf[..self.len]
+    }
+}
+
+#[cfg(feature = "parallel")]
+impl<T> DerefMut for Slab<'_, T> {
+    #[inline]
+    fn deref_mut(&mut self) -> &mut [T] {
+        &mut self.buf[..self.len]
+    }
+}
+
+#[cfg(feature = "parallel")]
+impl<T: Copy> Grow<T> for Slab<'_, T> {
+    #[inline]
+    fn push(&mut self, x: T) {
+        self.buf[self.len] = x;
+        self.len += 1;
+    }
+    #[inline]
+    fn extend_from_slice(&mut self, xs: &[T]) {
+        self.buf[self.len..self.len + xs.len()].copy_from_slice(xs);
+        self.len += xs.len();
+    }
+}
+
 /// Triangles (with ghosts) under construction, over the points in insertion order.
-struct Builder<'a> {
+struct Builder<'a, A, B> {
     pts: &'a [Point2],
-    tri: Vec<[u32; 3]>,
-    twin: Vec<u32>,
+    tri: A,
+    twin: B,
     stack: Vec<u32>,
     /// Copies met by the walk: `[copy, vertex]` in insertion ids.
     dups: Vec<[u32; 2]>,
@@ -616,15 +777,14 @@ struct Builder<'a> {
     seed: u32,
 }
 
-impl<'a> Builder<'a> {
+impl<'a, A: Grow<[u32; 3]>, B: Grow<u32>> Builder<'a, A, B> {
     /// The first triangle (points 0, `second` and `third`, made counter-clockwise) and its 3
-    /// ghosts.
-    fn new(pts: &'a [Point2], second: u32, third: u32, extra: usize) -> Self {
-        let cap = 2 * pts.len() + 2 + extra;
+    /// ghosts, written into the empty `tri` and `twin`.
+    fn new(pts: &'a [Point2], second: u32, third: u32, tri: A, twin: B) -> Self {
         let mut b = Builder {
             pts,
-            tri: Vec::with_capacity(cap),
-            twin: Vec::with_capacity(3 * cap),
+            tri,
+            twin,
             stack: Vec::with_capacity(64),
             dups: Vec::new(),
             last: 0,
@@ -641,7 +801,7 @@ impl<'a> Builder<'a> {
         for k in 0..3 {
             b.tri.push([v[(k + 1) % 3], v[k], INF]);
         }
-        b.twin.resize(12, NONE);
+        b.twin.extend_from_slice(&[NONE; 12]);
         for e in 0..12 {
             for f in 0..12 {
                 let (e32, f32) = (e as u32, f as u32);

@@ -22,18 +22,19 @@
 //!    found by a flood fill in `DT(S)` from the seam's boundary edges (edges of kept triangles,
 //!    themselves edges of `DT(S)`), never crossing them. `S` is small for spread-out data:
 //!    the points near the line and the two pieces' hulls.
-//! 5. Stitch in place: `L`'s arrays become the output, `R`'s triangles are appended (their
-//!    twin ids shifted), the seam triangles take the dropped triangles' slots, then new ones
-//!    at the end (there are always more: see the counting argument in the code), and twins across the
-//!    seam boundary are matched by their vertex pairs. The hull is `DT(S)`'s (the hull
-//!    vertices of `L ∪ R` are hull vertices of a piece, so they are in `S`).
+//! 5. Stitch in place: both pieces were built into one buffer (L at its front, R after L's
+//!    room), which becomes the output. R's twin ids are shifted, the seam triangles take the
+//!    free slots from the front (dropped triangles, the room left after each piece), twins
+//!    across the seam boundary are matched by their vertex pairs, and the triangles past the
+//!    final count move down into the free slots left below it. The hull is `DT(S)`'s (the
+//!    hull vertices of `L ∪ R` are hull vertices of a piece, so they are in `S`).
 //!
 //! The triangle count is checked against the counting identity `t = 2n − 2 − h`, and whenever
 //! the split does not pay (too few points, a lopsided split, a collinear piece, a seam larger
 //! than a quarter of the points, as for points on one circle) the sequential algorithm runs
 //! instead, so the result is always the one of [`super::triangulate`].
 
-use super::{triangulate_reserving, triangulate_subset};
+use super::{capacity, move_into, triangulate_into, triangulate_subset};
 use crate::predicates::cmp_circle_max_x;
 use crate::triangulation::{next, Triangulation, NONE};
 use crate::{Error, Point2};
@@ -55,13 +56,13 @@ const MIN_PARALLEL: usize = 1 << 16;
 /// sequential algorithm below 2¹⁶ points and when the seam would be large (points on one
 /// circle, most points on the hull).
 ///
-/// Cost: about half the sequential time plus one copy of the right half's triangles on
-/// well-spread input (the seam holds about 0.3 % of 10⁶ uniform points); measured on the
-/// 2-core machine, 10⁷ uniform points: 2.08 s against 3.69 s sequential (×1.78, BENCHMARKS.md).
-/// Memory: the left half's arrays are allocated with room for the right half's triangles and
-/// become the output, so the peak is the sequential one plus the right half's arrays while
-/// they are copied: measured at 10⁶ uniform points, 96 bytes per point of peak heap beyond
-/// the input against the sequential 68.
+/// Cost: about half the sequential time on well-spread input (the seam holds about 0.3 % of
+/// 10⁶ uniform points, and the stitching after the halves takes about 2 % of the time);
+/// measured on the 2-core machine, 10⁷ uniform points: 2.85 s against 5.09 s sequential
+/// (×1.79; BENCHMARKS.md has the latest full run).
+/// Memory: both pieces are built into one buffer, which becomes the output, so nothing is
+/// copied: measured at 10⁶ uniform points, 72 bytes per point of peak heap beyond the input
+/// against the sequential 68.
 ///
 /// # Errors
 /// As [`triangulate`](super::triangulate): [`Error::TooFewPoints`] for an empty input,
@@ -196,26 +197,48 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     if left.len() < n / 4 || right.len() < n / 4 {
         return Err(Path::Lopsided);
     }
-    let (tl, tr) = rayon::join(
-        // Room for R's triangles (2 per point) and the seam's surplus (its hulls): the output
-        // grows into L's arrays without a reallocation.
-        || triangulate_reserving(points, Some(&left), 2 * right.len() + 1024),
-        || triangulate_subset(points, Some(&right)),
-    );
+    // One buffer for both pieces and then the output: piece L builds at its front, piece R
+    // from `base` on, and the output needs no copy. (Zeroed, a large buffer's pages come from
+    // the kernel untouched: each is first written by the thread that builds there.)
+    let (cap_l, cap_r) = (capacity(left.len()), capacity(right.len()));
+    let mut triangles = vec![[0u32; 3]; cap_l + cap_r];
+    let mut halfedges = vec![0u32; 3 * (cap_l + cap_r)];
+    let (pieces, base) = {
+        let (tri_l, tri_r) = triangles.split_at_mut(cap_l);
+        let (he_l, he_r) = halfedges.split_at_mut(3 * cap_l);
+        let pieces = rayon::join(
+            || triangulate_into(points, &left, tri_l, he_l),
+            || triangulate_into(points, &right, tri_r, he_r),
+        );
+        (pieces, cap_l as u32)
+    };
     drop((left, right));
-    if tl.triangles().is_empty() || tr.triangles().is_empty() {
+    let (Some(pl), Some(pr)) = pieces else {
         return Err(Path::Collinear);
-    }
+    };
+    // A piece's triangles and twins (R's twins are still ids within R's part).
+    let view = |piece: usize| {
+        let (from, count) = if piece == 0 {
+            (0, pl.count)
+        } else {
+            (cap_l, pr.count)
+        };
+        (
+            &triangles[from..from + count],
+            &halfedges[3 * from..3 * (from + count)],
+        )
+    };
+    let (vl, vr) = (view(0), view(1));
     // Kept: the closed circumdisk is strictly left of the line (L), or right of it or touching
     // it (R), so no point of the other piece is inside or on the circle.
     let (cl, cr) = rayon::join(
         || {
-            classify(points, &tl, |a, b, c| {
+            classify(points, vl, |a, b, c| {
                 cmp_circle_max_x(a, b, c, m) == Ordering::Less
             })
         },
         || {
-            classify(points, &tr, |a, b, c| {
+            classify(points, vr, |a, b, c| {
                 let mirror = |p: Point2| [-p[0], p[1]];
                 cmp_circle_max_x(mirror(a), mirror(b), mirror(c), -m) != Ordering::Greater
             })
@@ -224,13 +247,13 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
 
     // The seam's vertices, in increasing index order.
     let mut in_seam = vec![false; n];
-    for (t, c) in [(&tl, &cl), (&tr, &cr)] {
+    for ((tri, _), c, hull) in [(vl, &cl, &pl.hull), (vr, &cr, &pr.hull)] {
         for &d in &c.dropped {
-            for v in t.triangles()[d as usize] {
+            for v in tri[d as usize] {
                 in_seam[v as usize] = true;
             }
         }
-        for &v in t.hull() {
+        for &v in hull {
             in_seam[v as usize] = true;
         }
     }
@@ -255,9 +278,9 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     let mut across: HashMap<u32, (usize, u32)> = HashMap::new();
     let mut in_fill = vec![false; s_tri.len()];
     let mut stack = Vec::new();
-    for (piece, (t, c)) in [(&tl, &cl), (&tr, &cr)].into_iter().enumerate() {
+    for (piece, ((tri, _), c)) in [(vl, &cl), (vr, &cr)].into_iter().enumerate() {
         for &e in &c.borders {
-            let tri = t.triangles()[(e / 3) as usize];
+            let tri = tri[(e / 3) as usize];
             let (from, to) = (tri[(e % 3) as usize], tri[((e + 1) % 3) as usize]);
             if let Some(&g) = edge_of.get(&(to, from)) {
                 across.insert(g, (piece, e));
@@ -267,10 +290,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
         }
     }
     drop(edge_of);
-    let kept = [
-        tl.triangles().len() - cl.dropped.len(),
-        tr.triangles().len() - cr.dropped.len(),
-    ];
+    let kept = [pl.count - cl.dropped.len(), pr.count - cr.dropped.len()];
     if kept == [0, 0] {
         // No border at all: the seam is the whole hull (a region bounded by hull edges only).
         stack.extend(0..s_tri.len() as u32);
@@ -289,53 +309,50 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     let filled = in_fill.iter().filter(|&&k| k).count();
 
     // The counting identity catches any inconsistency before it reaches the caller.
-    let distinct = n - tl.duplicates().len() - tr.duplicates().len();
+    let distinct = n - pl.duplicates.len() - pr.duplicates.len();
     let total = kept[0] + kept[1] + filled;
     if total != 2 * distinct - 2 - ts.hull().len() {
         return Err(Path::Inconsistent);
     }
 
-    // In place: L's arrays become the output, R's triangles follow them (ids shifted by L's
-    // count), and the seam triangles take the dropped triangles' slots, then the end. Nothing
-    // is renumbered but those.
-    let len_l = tl.triangles().len() as u32;
-    let (_, mut triangles, mut halfedges, _, mut duplicates) = tl.into_parts();
-    let (_, tri_r, he_r, _, dups_r) = tr.into_parts();
-    let grow = total.saturating_sub(triangles.len()).max(tri_r.len());
-    let shift = 3 * len_l;
-    // The two arrays are copied on two threads.
-    rayon::join(
-        || {
-            triangles.reserve_exact(grow);
-            triangles.extend_from_slice(&tri_r);
-        },
-        || {
-            halfedges.reserve_exact(3 * grow);
-            halfedges.extend(
-                he_r.iter()
-                    .map(|&f| if f == NONE { NONE } else { f + shift }),
-            );
-        },
-    );
-    drop((tri_r, he_r));
-    let mut holes: Vec<u32> = cl.dropped.clone();
-    holes.extend(cr.dropped.iter().map(|&t| t + len_l));
-    // filled − holes = total − |L's| − |R's| = 2 + h_L + h_R − h ≥ 2 (the counting identity;
-    // every hull vertex of L ∪ R is one of a piece): the seam fills every hole and more.
-    if filled < holes.len() {
-        return Err(Path::Inconsistent);
-    }
-    // Final ids of the seam triangles: the holes in order, then new slots at the end.
+    // In place: R's twins become ids in the whole buffer, the seam triangles take the free
+    // slots from the front (L's dropped triangles, the room left after L, R's dropped ones,
+    // the room after R), then the triangles past `total` move down into the free slots left
+    // below it. Nothing else is renumbered.
+    let shift = 3 * base;
+    let r_he = &mut halfedges[3 * cap_l..3 * (cap_l + pr.count)];
+    let (r_a, r_b) = r_he.split_at_mut(r_he.len() / 2);
+    let add = |part: &mut [u32]| {
+        for f in part.iter_mut().filter(|f| **f != NONE) {
+            *f += shift;
+        }
+    };
+    rayon::join(|| add(r_a), || add(r_b));
+    let end_r = (cap_l + pr.count) as u32;
+    let mut slots = (cl.dropped.iter().copied())
+        .chain(pl.count as u32..base)
+        .chain(cr.dropped.iter().map(|&t| t + base))
+        .chain(end_r..(cap_l + cap_r) as u32);
     let mut new_id = vec![NONE; s_tri.len()];
-    let mut slots = holes.iter().copied().chain(triangles.len() as u32..);
+    let mut end = end_r;
     for (t, id) in new_id.iter_mut().enumerate() {
         if in_fill[t] {
-            *id = slots.next().unwrap_or(NONE);
+            // Never short: the buffer holds 2n + 4 triangles, the output at most 2n − 2.
+            let Some(slot) = slots.next() else {
+                return Err(Path::Inconsistent);
+            };
+            *id = slot;
+            end = end.max(slot + 1);
         }
     }
-    let end = (triangles.len() + filled.saturating_sub(holes.len())) as u32;
-    triangles.resize(end as usize, [NONE; 3]);
-    halfedges.resize(3 * end as usize, NONE);
+    // What the seam left free below `end` is dead: marked so that it is not moved.
+    let free: Vec<usize> = slots
+        .take_while(|&slot| slot < end)
+        .map(|slot| slot as usize)
+        .collect();
+    for &slot in &free {
+        triangles[slot] = [NONE; 3];
+    }
     for (t, tri) in s_tri.iter().enumerate() {
         if !in_fill[t] {
             continue;
@@ -369,10 +386,22 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
             }
         }
     }
-    if triangles.len() != total {
+    let end = end as usize;
+    let movers: Vec<usize> = (total..end).filter(|&j| triangles[j][0] != NONE).collect();
+    let holes = free.iter().copied().take_while(|&slot| slot < total);
+    if movers.len() != holes.clone().count() {
         return Err(Path::Inconsistent);
     }
-    duplicates.extend_from_slice(&dups_r);
+    move_into(
+        &mut triangles[..end],
+        &mut halfedges[..3 * end],
+        holes,
+        movers,
+    );
+    triangles.truncate(total);
+    halfedges.truncate(3 * total);
+    let mut duplicates = pl.duplicates;
+    duplicates.extend_from_slice(&pr.duplicates);
     duplicates.sort_unstable();
     let hull = ts.hull().to_vec();
     Ok(Triangulation::from_parts(
@@ -395,13 +424,12 @@ struct Classified {
 /// side of a Delaunay edge, the cap of one circle lies inside the other's).
 fn classify(
     points: &[Point2],
-    t: &Triangulation,
+    (tri, he): (&[[u32; 3]], &[u32]),
     keep: impl Fn(Point2, Point2, Point2) -> bool,
 ) -> Classified {
     const UNSEEN: u8 = 0;
     const KEPT: u8 = 1;
     const DROPPED: u8 = 2;
-    let (tri, he) = (t.triangles(), t.halfedges());
     let p = |i: u32| points[i as usize];
     let mut state = vec![UNSEEN; tri.len()];
     let mut stack = hull_triangles(he);
