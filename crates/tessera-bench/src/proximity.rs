@@ -296,6 +296,15 @@ pub(crate) fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> Result<T, Str
     Ok(pool.install(f))
 }
 
+/// A flat answer of `k` per query, or what it lacks.
+fn full(flat: Vec<u32>, queries: usize, k: usize) -> Result<Vec<u32>, String> {
+    if flat.len() == queries * k {
+        Ok(flat)
+    } else {
+        Err(format!("{} neighbours instead of {}", flat.len(), queries * k))
+    }
+}
+
 fn flatten(lists: Vec<Vec<u32>>, k: usize) -> Result<Vec<u32>, String> {
     let mut out = Vec::with_capacity(lists.len() * k);
     for l in lists {
@@ -319,10 +328,8 @@ impl NearestIndex for TesseraSites {
         lists.map(|l| l.len()).map_err(|e| e.to_string())
     }
     fn k_nearest(&self, queries: &[[f64; 2]], k: usize) -> Result<Vec<u32>, String> {
-        flatten(
-            one_thread(|| self.0.k_nearest_all(queries, k))?.map_err(|e| e.to_string())?,
-            k,
-        )
+        let flat = one_thread(|| self.0.k_nearest_flat(queries, k))?;
+        full(flat.map_err(|e| e.to_string())?, queries.len(), k)
     }
 }
 
@@ -335,12 +342,8 @@ impl NearestIndex for TesseraParallel {
         lists.map(|l| l.len()).map_err(|e| e.to_string())
     }
     fn k_nearest(&self, queries: &[[f64; 2]], k: usize) -> Result<Vec<u32>, String> {
-        flatten(
-            self.0
-                .k_nearest_all(queries, k)
-                .map_err(|e| e.to_string())?,
-            k,
-        )
+        let flat = self.0.k_nearest_flat(queries, k);
+        full(flat.map_err(|e| e.to_string())?, queries.len(), k)
     }
 }
 
@@ -652,8 +655,8 @@ pub fn render_nearest(out: &mut String, info: &crate::markdown::RunInfo, suite: 
          index) against kiddo's `ImmutableKdTree<f64, u32, 2, 32>` (`nearest_one`, \
          `nearest_n` with `SquaredEuclidean`). n uniform sites and n uniform queries (another \
          seed); build and query batches timed apart (median ms); every k = {K} batch ends in \
-         the same product, one flat `Vec<u32>` of site indices (tessera's `Vec<Vec<u32>>` \
-         flattened, kiddo's results copied out query by query; `--bin nearest` also times \
+         the same product, one flat `Vec<u32>` of site indices (tessera's `k_nearest_flat`, \
+         kiddo's results copied out query by query; `--bin nearest` also times \
          each library's own output type). tessera's one-thread column \
          runs its batches in a one-thread rayon pool. *differ*: queries whose answers lie at \
          another distance than tessera's (k = 1 / k = {K}; kiddo names equidistant sites its \

@@ -44,6 +44,8 @@ pub struct Sites {
     adj: Vec<u32>,
     /// A site to start walks from.
     first: u32,
+    /// The number of distinct sites (copies of a point count once).
+    distinct: usize,
 }
 
 impl Sites {
@@ -118,7 +120,23 @@ impl Sites {
             start,
             adj,
             first,
+            distinct: n - tri.duplicates().len(),
         }
+    }
+
+    /// The number of distinct sites: copies of one point count once. Every k-nearest answer
+    /// has `k.min(distinct_sites())` entries.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// let sites = tessera::voronoi::Sites::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]])?;
+    /// assert_eq!(sites.distinct_sites(), 2);
+    /// assert_eq!(sites.k_nearest([0.2, 0.0], 5), vec![0, 1]);
+    /// # Ok(())
+    /// # }
+    /// ```
+    pub fn distinct_sites(&self) -> usize {
+        self.distinct
     }
 
     fn neighbours(&self, v: u32) -> &[u32] {
@@ -534,12 +552,42 @@ impl Sites {
     /// # }
     /// ```
     pub fn k_nearest_all(&self, queries: &[Point2], k: usize) -> Result<Vec<Vec<u32>>, Error> {
+        let m = k.min(self.distinct);
+        let flat = self.k_nearest_flat(queries, k)?;
+        Ok(if m == 0 {
+            vec![Vec::new(); queries.len()]
+        } else {
+            flat.chunks(m).map(<[u32]>::to_vec).collect()
+        })
+    }
+
+    /// [`k_nearest_all`](Self::k_nearest_all) in one flat array, as a k-d tree's batch
+    /// interface gives it: query i's sites, nearest first, are `out[i·m..(i + 1)·m]` with
+    /// m = `k.min(`[`distinct_sites`](Self::distinct_sites)`())`. One allocation instead of
+    /// one per query (about a fifth of the time of 10 nearest among 10⁶ sites).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] naming the first bad query.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// let sites = tessera::voronoi::Sites::new(&[[0.0, 0.0], [4.0, 0.0], [2.0, 3.0], [9.0, 9.0]])?;
+    /// let near = sites.k_nearest_flat(&[[3.9, 0.1], [8.0, 8.0]], 2)?;
+    /// assert_eq!(near, vec![1, 2, 3, 2]);
+    /// # Ok(())
+    /// # }
+    /// ```
+    pub fn k_nearest_flat(&self, queries: &[Point2], k: usize) -> Result<Vec<u32>, Error> {
         crate::input::check_points(queries)?;
+        let m = k.min(self.distinct);
+        if m == 0 {
+            return Ok(Vec::new());
+        }
         let order = curve_order(queries);
         let n = self.points.len();
         // A mark per site pays off over many queries; a few queries keep sorted lists.
         let marks = queries.len().saturating_mul(64) >= n;
-        let answers = in_chunks_with(
+        let pieces = in_pieces(
             &order,
             || {
                 if marks {
@@ -548,24 +596,29 @@ impl Sites {
                     Scratch::default()
                 }
             },
-            |scratch, chunk| {
+            |scratch, piece| {
                 let mut last = self.first;
-                chunk
-                    .iter()
-                    .map(|&i| {
-                        let mut near = Vec::with_capacity(k);
-                        self.k_nearest_into(queries[i as usize], k, last, scratch, &mut near);
-                        if let Some(&f) = near.first() {
-                            last = self.rank[f as usize];
-                        }
-                        near
-                    })
-                    .collect()
+                let mut flat = Vec::with_capacity(piece.len() * m);
+                for &i in piece {
+                    let from = flat.len();
+                    self.k_nearest_into(queries[i as usize], k, last, scratch, &mut flat);
+                    if let Some(&f) = flat.get(from) {
+                        last = self.rank[f as usize];
+                    }
+                    // Every search finds m sites (the Delaunay graph of the distinct sites is
+                    // connected); the resize keeps the layout even if one did not.
+                    debug_assert_eq!(flat.len(), from + m);
+                    flat.resize(from + m, NONE);
+                }
+                flat
             },
         );
-        let mut out = vec![Vec::new(); queries.len()];
-        for (&i, a) in order.iter().zip(answers) {
-            out[i as usize] = a;
+        let mut out = vec![0u32; queries.len() * m];
+        for (piece, answers) in order.chunks(PIECE).zip(&pieces) {
+            for (&i, near) in piece.iter().zip(answers.chunks_exact(m)) {
+                let at = i as usize * m;
+                out[at..at + m].copy_from_slice(near);
+            }
         }
         Ok(out)
     }
@@ -592,6 +645,10 @@ impl Ord for Keyed {
         self.0.total_cmp(&other.0).then(self.1.cmp(&other.1))
     }
 }
+
+/// Queries per piece of a batch: each piece's walks warm-start from one another, and the
+/// pieces run in parallel.
+const PIECE: usize = 1 << 14;
 
 /// Up to this k the candidate list ([`Sites::k_candidates`]); beyond, a heap (sorted
 /// insertion would cost O(k) per site).
@@ -689,33 +746,31 @@ impl Seen {
     }
 }
 
-/// [`in_chunks`] with per-thread state made by `init` and reused across pieces.
-fn in_chunks_with<S, T: Send>(
+/// Runs `f` on consecutive pieces of `order` with per-thread state made by `init` and reused
+/// across pieces, one answer list per piece: on every core with the `parallel` feature.
+fn in_pieces<S, T: Send>(
     order: &[u32],
     init: impl Fn() -> S + Sync + Send,
     f: impl Fn(&mut S, &[u32]) -> Vec<T> + Sync + Send,
-) -> Vec<T> {
-    const PIECE: usize = 1 << 14;
+) -> Vec<Vec<T>> {
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
         order
             .par_chunks(PIECE)
             .map_init(init, |s, c| f(s, c))
-            .flat_map_iter(|v| v)
             .collect()
     }
     #[cfg(not(feature = "parallel"))]
     {
         let mut s = init();
-        order.chunks(PIECE).flat_map(|c| f(&mut s, c)).collect()
+        order.chunks(PIECE).map(|c| f(&mut s, c)).collect()
     }
 }
 
 /// Runs `f` on consecutive pieces of `order` (each walk warm-starts within its piece) and
 /// concatenates the answers in order: on every core with the `parallel` feature.
 fn in_chunks<T: Send>(order: &[u32], f: impl Fn(&[u32]) -> Vec<T> + Sync + Send) -> Vec<T> {
-    const PIECE: usize = 1 << 14;
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;

@@ -137,9 +137,14 @@ fn check_all_k(sites: &[P], qs: &[P], what: &str) {
     let n = sites.len();
     for k in [1, 2, 10, 32, 33, 50, n + 3] {
         let batch = index.k_nearest_all(qs, k).expect("finite queries");
+        let flat = index.k_nearest_flat(qs, k).expect("finite queries");
+        let m = k.min(index.distinct_sites());
+        assert_eq!(flat.len(), qs.len() * m, "{what} flat k={k}");
         for (i, &q) in qs.iter().enumerate() {
             let want = brute(sites, q, k);
+            assert_eq!(want.len(), m, "{what} k={k}: every answer has m sites");
             assert_eq!(batch[i], want, "{what} batch k={k} q={q:?}");
+            assert_eq!(flat[i * m..(i + 1) * m], want, "{what} flat k={k} q={q:?}");
             assert_eq!(index.k_nearest(q, k), want, "{what} k={k} q={q:?}");
             // A warm start anywhere, including a duplicate's index and out of range.
             let start = (i * 7 % (n + 2)) as u32;
@@ -199,10 +204,14 @@ proptest! {
         let qs: Vec<P> = rawq.iter().map(|&(x, y)| [f64::from(x) * 0.5, f64::from(y) * 0.5]).collect();
         let index = Sites::new(&sites).expect("valid sites");
         let batch = index.k_nearest_all(&qs, k).expect("finite");
+        let flat = index.k_nearest_flat(&qs, k).expect("finite");
         let one = index.nearest_all(&qs).expect("finite");
+        let m = k.min(index.distinct_sites());
+        prop_assert_eq!(flat.len(), qs.len() * m);
         for (i, &q) in qs.iter().enumerate() {
             let want = brute(&sites, q, k);
             prop_assert_eq!(&batch[i], &want);
+            prop_assert_eq!(&flat[i * m..(i + 1) * m], &want[..]);
             prop_assert_eq!(one[i], want[0]);
         }
     }
