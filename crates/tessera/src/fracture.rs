@@ -189,16 +189,12 @@ impl Piece {
     }
 }
 
-/// splitmix64: a small, good, seedable generator (the pattern must not depend on a crate's
-/// version).
+/// Uniform numbers in [0, 1) from [`crate::splitmix`] (the pattern must not depend on a
+/// crate's version).
 struct SplitMix(u64);
 
 impl SplitMix {
     fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        (crate::splitmix::next(&mut self.0) >> 11) as f64 / (1u64 << 53) as f64
     }
 }

@@ -39,6 +39,7 @@ pub mod polygon;
 pub mod predicates;
 pub mod proximity;
 pub mod quality;
+mod splitmix;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod triangulate;

@@ -372,7 +372,7 @@ impl<'a> Builder<'a> {
         let mut keyed: Vec<(u32, u32)> = order
             .iter()
             .map(|&q| {
-                let round = splitmix(&mut state).trailing_zeros().min(30);
+                let round = crate::splitmix::next(&mut state).trailing_zeros().min(30);
                 (30 - round, q)
             })
             .collect();
@@ -557,13 +557,4 @@ impl<'a> Builder<'a> {
             .collect();
         (faces, neighbors)
     }
-}
-
-/// SplitMix64: enough randomness for the insertion order, without a dependency.
-fn splitmix(state: &mut u64) -> u64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut x = *state;
-    x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    x ^ (x >> 31)
 }

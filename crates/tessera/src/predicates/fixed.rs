@@ -262,15 +262,11 @@ mod tests {
         assert_eq!(integers([1e300, 1e-300]), None);
     }
 
-    /// A small deterministic generator (splitmix64).
+    /// Test coordinates from [`crate::splitmix`].
     struct Rng(u64);
     impl Rng {
         fn next(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            z ^ (z >> 31)
+            crate::splitmix::next(&mut self.0)
         }
         /// An integer below 2^bits, signed, times 2^scale.
         fn grid(&mut self, bits: u32, scale: i32) -> f64 {
