@@ -58,8 +58,8 @@ const MIN_PARALLEL: usize = 1 << 16;
 ///
 /// Cost: about half the sequential time on well-spread input (the seam holds about 0.3 % of
 /// 10⁶ uniform points, and the stitching after the halves takes about 2 % of the time);
-/// measured on the 2-core machine, 10⁷ uniform points: 2.85 s against 5.09 s sequential
-/// (×1.79; BENCHMARKS.md has the latest full run).
+/// measured on the 2-core machine, 10⁷ uniform points: 2.26 s against 4.01 s sequential
+/// (×1.77, BENCHMARKS.md).
 /// Memory: both pieces are built into one buffer, which becomes the output, so nothing is
 /// copied: measured at 10⁶ uniform points, 72 bytes per point of peak heap beyond the input
 /// against the sequential 68.
@@ -203,14 +203,14 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     let (cap_l, cap_r) = (capacity(left.len()), capacity(right.len()));
     let mut triangles = vec![[0u32; 3]; cap_l + cap_r];
     let mut halfedges = vec![0u32; 3 * (cap_l + cap_r)];
-    let (pieces, base) = {
+    let base = cap_l as u32;
+    let pieces = {
         let (tri_l, tri_r) = triangles.split_at_mut(cap_l);
         let (he_l, he_r) = halfedges.split_at_mut(3 * cap_l);
-        let pieces = rayon::join(
+        rayon::join(
             || triangulate_into(points, &left, tri_l, he_l),
             || triangulate_into(points, &right, tri_r, he_r),
-        );
-        (pieces, cap_l as u32)
+        )
     };
     drop((left, right));
     let (Some(pl), Some(pr)) = pieces else {

@@ -564,7 +564,8 @@ impl Sites {
     /// [`k_nearest_all`](Self::k_nearest_all) in one flat array, as a k-d tree's batch
     /// interface gives it: query i's sites, nearest first, are `out[i·m..(i + 1)·m]` with
     /// m = `k.min(`[`distinct_sites`](Self::distinct_sites)`())`. One allocation instead of
-    /// one per query (about a fifth of the time of 10 nearest among 10⁶ sites).
+    /// one per query: in the benchmark's 10 nearest of 10⁶ queries among 10⁶ sites, the
+    /// per-query vectors and their flattening had taken about 40 % of the time.
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming the first bad query.
