@@ -1,8 +1,10 @@
 //! The Euclidean minimum spanning tree: [`emst`].
 
-use crate::delaunay::{Built, Local};
+use crate::delaunay::local::{triangulate_local, Built, Local};
 use crate::predicates::cmp_dist2;
+use crate::radix::{sort_by_bits, Scratch};
 use crate::triangulation::{Triangulation, NONE};
+use crate::union_find::UnionFind;
 use crate::{Error, Point2};
 use std::cmp::Ordering;
 
@@ -37,7 +39,7 @@ use std::cmp::Ordering;
 /// # }
 /// ```
 pub fn emst(points: &[Point2]) -> Result<Vec<[u32; 2]>, Error> {
-    Ok(match crate::delaunay::triangulate_local(points)? {
+    Ok(match triangulate_local(points)? {
         Built::Local(local) => from_local(local),
         Built::Collinear(tri) => collinear(points, &tri),
     })
@@ -149,7 +151,7 @@ fn collinear(points: &[Point2], tri: &Triangulation) -> Vec<[u32; 2]> {
             )
         })
         .collect();
-    let sets = UnionFind::new(Vec::new(), points.len());
+    let sets = UnionFind::new(points.len());
     let distinct = points.len() - tri.duplicates().len();
     let tree = Tree::new(sets, distinct, &mut out);
     let differ = differing(&edges);
@@ -175,7 +177,7 @@ fn from_local(local: Local) -> Vec<[u32; 2]> {
     let (mut edges, differ) = candidate_edges(&pts, &tri, &twin, hull.len(), &input);
     // The arrays of the triangulation, no longer needed, become the sort's buffer and the
     // union–find's parents.
-    let sets = UnionFind::new(tri.into_flattened(), n);
+    let sets = UnionFind::in_storage(tri.into_flattened(), n);
     let tree = Tree::new(sets, n - duplicates.len(), &mut out);
     sort_and_take(&pts, &input, &mut edges, differ, twin, tree);
     out
@@ -463,121 +465,39 @@ fn differing(items: &[Item]) -> u64 {
 /// Sorts `items` by the `leading` most significant bits of their keys that are not shared by
 /// all keys, and returns the shift `lo` such that the items are sorted by `key >> lo`.
 /// `differ`: a number whose highest set bit is the highest bit in which two keys differ;
-/// `buf`: spare memory, grown to the items' size if needed. LSD radix, 11 bits a pass, one
-/// counting pass for all digits, digits that every key shares skipped. Short inputs are
-/// sorted by the whole key (`lo` = 0).
+/// `buf`: spare memory, grown to the items' size if needed (four words an item). Short
+/// inputs are sorted by the whole key (`lo` = 0).
 fn radix_sort(items: &mut [Item], differ: u64, buf: &mut Vec<u32>, leading: u32) -> u32 {
-    const BITS: u32 = 11;
-    const BUCKETS: usize = 1 << BITS;
     if items.len() < 256 {
         items.sort_unstable_by_key(key);
         return 0;
     }
     let top = 64 - differ.leading_zeros(); // bits from `top` up are shared
     let lo = top.saturating_sub(leading);
-    let passes = (top - lo).div_ceil(BITS) as usize;
-    let digit =
-        |e: &Item, pass: usize| ((key(e) >> (lo + pass as u32 * BITS)) as usize) & (BUCKETS - 1);
-    let mut counts = vec![[0usize; BUCKETS]; passes];
-    for e in items.iter() {
-        for (pass, count) in counts.iter_mut().enumerate() {
-            count[digit(e, pass)] += 1;
-        }
-    }
     if buf.len() < 4 * items.len() {
         buf.resize(4 * items.len(), 0);
     }
-    // The passes alternate between `items` and `buf` (four words an item).
-    let mut in_buf = false;
-    for (pass, count) in counts.iter_mut().enumerate() {
-        if count.contains(&items.len()) {
-            continue;
-        }
-        let mut at = 0;
-        for c in count.iter_mut() {
-            let here = *c;
-            *c = at;
-            at += here;
-        }
-        if in_buf {
-            for i in 0..items.len() {
-                let e = from_words(buf, i);
-                let d = digit(&e, pass);
-                items[count[d]] = e;
-                count[d] += 1;
-            }
-        } else {
-            for e in items.iter() {
-                let d = digit(e, pass);
-                buf[4 * count[d]..4 * count[d] + 4].copy_from_slice(e);
-                count[d] += 1;
-            }
-        }
-        in_buf = !in_buf;
-    }
-    if in_buf {
-        for (i, e) in items.iter_mut().enumerate() {
-            *e = from_words(buf, i);
-        }
-    }
+    sort_by_bits(items, &mut Words(buf), key, lo, top);
     lo
 }
 
-/// Item `i` of a buffer of four words an item.
-fn from_words(buf: &[u32], i: usize) -> Item {
-    [buf[4 * i], buf[4 * i + 1], buf[4 * i + 2], buf[4 * i + 3]]
-}
+/// A buffer of four words an item: the triangulation's arrays reused as radix scratch.
+struct Words<'a>(&'a mut [u32]);
 
-/// Disjoint sets with path halving and randomized linking: the root of lower priority goes
-/// under the other, priorities a fixed pseudo-random permutation of the ids. For random
-/// priorities that is as fast as linking by rank (Goel, Khanna, Larkin, Tarjan, "Disjoint set
-/// union with randomized linking", SODA 2014), and never worse than O(log n) amortized (any
-/// linking with path halving), without a rank or size array to miss in the cache (measured:
-/// about 2% of the 10⁶-point EMST).
-struct UnionFind {
-    parent: Vec<u32>,
-}
-
-/// The linking priority of a root: multiplication by an odd constant permutes the u32 ids.
-#[inline]
-fn priority(x: u32) -> u32 {
-    x.wrapping_mul(0x9E37_79B9)
-}
-
-impl UnionFind {
-    /// `n` singletons, the parents stored in `spare` (grown if needed).
-    fn new(mut spare: Vec<u32>, n: usize) -> Self {
-        spare.resize(n, 0);
-        for (i, p) in spare.iter_mut().enumerate() {
-            *p = i as u32;
-        }
-        UnionFind { parent: spare }
+impl Scratch<Item> for Words<'_> {
+    #[inline]
+    fn room(&self) -> usize {
+        self.0.len() / 4
     }
 
-    fn find(&mut self, mut x: u32) -> u32 {
-        loop {
-            let p = self.parent[x as usize];
-            if p == x {
-                return x;
-            }
-            let g = self.parent[p as usize];
-            self.parent[x as usize] = g;
-            x = g;
-        }
+    #[inline]
+    fn get(&self, i: usize) -> Item {
+        let w = &self.0[4 * i..4 * i + 4];
+        [w[0], w[1], w[2], w[3]]
     }
 
-    /// Joins the sets of `a` and `b`; false when they were one already.
-    fn union(&mut self, a: u32, b: u32) -> bool {
-        let (a, b) = (self.find(a), self.find(b));
-        if a == b {
-            return false;
-        }
-        let (low, high) = if priority(a) < priority(b) {
-            (a, b)
-        } else {
-            (b, a)
-        };
-        self.parent[low as usize] = high;
-        true
+    #[inline]
+    fn put(&mut self, i: usize, v: Item) {
+        self.0[4 * i..4 * i + 4].copy_from_slice(&v);
     }
 }

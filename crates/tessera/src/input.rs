@@ -1,6 +1,7 @@
 //! Checks at the library boundary: finite coordinates, `u32`-addressable counts, exact
 //! duplicates. Past this boundary algorithms assume valid input.
 
+use crate::order::coord_key;
 use crate::Error;
 
 /// Checks that every coordinate is finite and that the points can be indexed by `u32`.
@@ -36,13 +37,6 @@ pub fn check_points<const D: usize>(points: &[[f64; D]]) -> Result<(), Error> {
     Ok(())
 }
 
-/// The key under which two coordinates compare equal exactly (`-0.0` equals `0.0`).
-#[inline]
-fn key(c: f64) -> u64 {
-    // Adding 0.0 turns -0.0 into +0.0 and leaves every other value unchanged.
-    (c + 0.0).to_bits()
-}
-
 /// Exact duplicate points, as pairs `[dropped, kept]`: `kept` is the smallest index with the
 /// same coordinates and `dropped` every later copy. Sorted by `dropped`. O(n) expected time
 /// (one pass with an open-addressing table of `u32` indices), no sorting.
@@ -53,7 +47,7 @@ fn key(c: f64) -> u64 {
 /// ```
 pub fn duplicates<const D: usize>(points: &[[f64; D]]) -> Vec<[u32; 2]> {
     const EMPTY: u32 = u32::MAX;
-    let keys = |i: usize| points[i].map(key);
+    let keys = |i: usize| points[i].map(coord_key);
     let capacity = (points.len() * 2).next_power_of_two().max(16);
     let mask = capacity - 1;
     let mut table = vec![EMPTY; capacity];

@@ -30,20 +30,24 @@ mod emst;
 mod error;
 pub mod flip;
 pub mod fracture;
+mod hash;
 pub mod hull;
 pub mod hull3d;
 pub mod input;
 pub mod medial;
+pub mod order;
 pub mod point;
 pub mod polygon;
 pub mod predicates;
 pub mod proximity;
 pub mod quality;
+mod radix;
 mod splitmix;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod triangulate;
 pub mod triangulation;
+mod union_find;
 pub mod validate;
 pub mod voronoi;
 

@@ -87,6 +87,7 @@ use std::cmp::Ordering;
 use crate::point::{circumcenter, dist2};
 use crate::predicates::{cmp_dist2, dot_sign, incircle, orient2d, CircleSide, Orientation};
 use crate::triangulation::NONE;
+use crate::union_find::UnionFind;
 use crate::{Error, Point2};
 
 /// How the boundary is sampled.
@@ -782,15 +783,6 @@ struct Inside {
     barrier: Vec<bool>,
 }
 
-fn find(parent: &mut [u32], mut x: u32) -> u32 {
-    while parent[x as usize] != x {
-        let up = parent[parent[x as usize] as usize];
-        parent[x as usize] = up;
-        x = up;
-    }
-    x
-}
-
 /// Angle at `a` in the triangle `p a q`, radians (rounded).
 fn apex_angle(p: Point2, a: Point2, q: Point2) -> f64 {
     let (ux, uy) = (p[0] - a[0], p[1] - a[1]);
@@ -832,7 +824,7 @@ fn voronoi_graph(
 ) -> Graph {
     let tris = tri.triangles();
     let half = tri.halfedges();
-    let mut parent: Vec<u32> = (0..tris.len() as u32).collect();
+    let mut groups = UnionFind::new(tris.len());
     let interior = |e: usize| {
         half[e] != NONE
             && (half[e] as usize) > e
@@ -847,18 +839,15 @@ fn voronoi_graph(
         let t = tris[e / 3].map(|i| pts[i as usize]);
         let d = pts[apex(tri, half[e]) as usize];
         if incircle(t[0], t[1], t[2], d) == CircleSide::On {
-            let (a, b) = (
-                find(&mut parent, e as u32 / 3),
-                find(&mut parent, half[e] / 3),
-            );
-            let (lo, hi) = (a.min(b), a.max(b));
-            parent[hi as usize] = lo;
+            groups.union(e as u32 / 3, half[e] / 3);
         }
     }
+    // Each cocircular group is one axis vertex, named by its smallest triangle.
+    let root = groups.smallest_members();
     let mut centre = vec![[f64::NAN; 2]; tris.len()];
     let mut radius = vec![f64::NAN; tris.len()];
     for t in 0..tris.len() {
-        if inside.inside[t] && find(&mut parent, t as u32) == t as u32 {
+        if inside.inside[t] && root[t] == t as u32 {
             let [a, b, c] = tris[t].map(|i| pts[i as usize]);
             centre[t] = circumcenter(a, b, c);
             radius[t] = dist2(centre[t], a);
@@ -871,10 +860,7 @@ fn voronoi_graph(
         if !interior(e) {
             continue;
         }
-        let (a, b) = (
-            find(&mut parent, e as u32 / 3),
-            find(&mut parent, half[e] / 3),
-        );
+        let (a, b) = (root[e / 3], root[half[e] as usize / 3]);
         if a == b {
             continue;
         }
@@ -898,7 +884,7 @@ fn voronoi_graph(
     edges.sort_unstable();
     edges.dedup();
     let lonely = (0..tris.len() as u32)
-        .filter(|&t| inside.inside[t as usize] && parent[t as usize] == t && !touched[t as usize])
+        .filter(|&t| inside.inside[t as usize] && root[t as usize] == t && !touched[t as usize])
         .collect();
     Graph {
         centre,

@@ -231,14 +231,8 @@ impl Triangulation {
                 }
             }
         }
-        let low = |v: u32| {
-            let p = points[v as usize];
-            (p[1], p[0])
-        };
-        let lowest = |a: u32, b: u32| match low(a).partial_cmp(&low(b)) {
-            Some(std::cmp::Ordering::Greater) => b,
-            _ => a,
-        };
+        let low = |a: u32, b: u32| crate::order::cmp_yx(points[a as usize], points[b as usize]);
+        let lowest = |a: u32, b: u32| if low(a, b).is_gt() { b } else { a };
         let duplicates = crate::input::duplicates(points);
         let hull = if triangles.is_empty() {
             let mut dropped = vec![false; n];
@@ -246,11 +240,7 @@ impl Triangulation {
                 dropped[d as usize] = true;
             }
             let mut ids: Vec<u32> = (0..n as u32).filter(|&i| !dropped[i as usize]).collect();
-            ids.sort_unstable_by(|&a, &b| {
-                low(a)
-                    .partial_cmp(&low(b))
-                    .unwrap_or(std::cmp::Ordering::Equal)
-            });
+            ids.sort_unstable_by(|&a, &b| low(a, b));
             ids
         } else {
             let first = (0..n as u32)

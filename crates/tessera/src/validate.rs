@@ -27,6 +27,7 @@
 use std::fmt;
 
 use crate::hull::{convex_hull_with, Algorithm, HullOptions};
+use crate::order::cmp_yx;
 use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
 use crate::triangulation::{next, Triangulation, NONE};
 use crate::Point2;
@@ -388,11 +389,7 @@ fn validate_collinear(points: &[Point2], hull: &[u32], dropped: &[bool]) -> Resu
         .collect();
     order.sort_unstable_by(|&i, &j| {
         let (p, q) = (points[i as usize], points[j as usize]);
-        // Adding 0.0 turns -0.0 into 0.0, so total_cmp is the numeric order here.
-        (p[1] + 0.0)
-            .total_cmp(&(q[1] + 0.0))
-            .then((p[0] + 0.0).total_cmp(&(q[0] + 0.0)))
-            .then(i.cmp(&j))
+        cmp_yx(p, q).then(i.cmp(&j))
     });
     if let (Some(&first), Some(&last)) = (order.first(), order.last()) {
         let (p, q) = (points[first as usize], points[last as usize]);

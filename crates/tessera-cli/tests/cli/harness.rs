@@ -122,15 +122,25 @@ impl Drop for TestEnv {
     }
 }
 
-/// A file of ../shared/data, or `None` (with a printed note) when it is missing.
+/// A file of ../shared/data, or `None` (with a printed note) when it is missing — except
+/// under CI (`CI` set), where a missing file fails the test instead of letting it pass
+/// without running.
 pub fn shared_data(rel: &str) -> Option<PathBuf> {
     let p = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../../shared/data")
         .join(rel);
     if p.exists() {
         Some(p)
+    } else if std::env::var_os("CI").is_some() {
+        panic!(
+            "{} is missing: CI must provide ../shared/data (see .ci/run)",
+            p.display()
+        );
     } else {
-        eprintln!("note: {} is missing; skipping this check", p.display());
+        println!(
+            "note: {} is missing; skipping this check (under CI this fails)",
+            p.display()
+        );
         None
     }
 }

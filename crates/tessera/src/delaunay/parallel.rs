@@ -1,12 +1,14 @@
-//! The Delaunay triangulation on two cores: [`triangulate_parallel`].
+//! The Delaunay triangulation on the threads of rayon's pool: [`triangulate_parallel`].
 //!
-//! ## Algorithm: split, keep what is final, re-triangulate the seam
+//! ## Algorithm: split recursively, keep what is final, re-triangulate each seam
 //!
 //! 1. Split the points at a vertical line `x = m` (m is the median x of a sample): `L` holds
 //!    the points with `x < m`, `R` those with `x ≥ m`. Exact duplicates share their x, so they
 //!    never straddle the line, and each piece keeps its indices in increasing order, so the
-//!    kept copy of a duplicate is the smallest index of the whole set.
-//! 2. Triangulate `L` and `R` at the same time ([`super::triangulate_subset`]).
+//!    kept copy of a duplicate is the smallest index of the whole set. Each piece is split
+//!    again the same way, down to a fixed number of leaves (below).
+//! 2. Triangulate the leaves at the same time ([`super::triangulate_into`]), then stitch the
+//!    pieces back bottom up, the two halves of every split at once.
 //! 3. A triangle of `DT(L)` whose closed circumdisk lies strictly left of the line contains no
 //!    point of `R` inside or on its circle, so it is a triangle of `DT(L ∪ R)` — also under the
 //!    tie rule, which is a function of the four points' coordinates only and so answers alike
@@ -23,46 +25,61 @@
 //!    themselves edges of `DT(S)`), never crossing them. `S` is small for spread-out data:
 //!    the points near the line and the two pieces' hulls.
 //! 5. Stitch in place: both pieces were built into one buffer (L at its front, R after L's
-//!    room), which becomes the output. R's twin ids are shifted, the seam triangles take the
-//!    free slots from the front (dropped triangles, the room left after each piece), twins
-//!    across the seam boundary are matched by their vertex pairs, and the triangles past the
-//!    final count move down into the free slots left below it. The hull is `DT(S)`'s (the
+//!    room), which becomes the piece's output. R's twin ids are shifted, the seam triangles
+//!    take the free slots from the front (dropped triangles, the room left after each piece),
+//!    twins across the seam boundary are matched by their vertex pairs, and the triangles past
+//!    the final count move down into the free slots left below it. The hull is `DT(S)`'s (the
 //!    hull vertices of `L ∪ R` are hull vertices of a piece, so they are in `S`).
 //!
-//! The triangle count is checked against the counting identity `t = 2n − 2 − h`, and whenever
-//! the split does not pay (too few points, a lopsided split, a collinear piece, a seam larger
-//! than a quarter of the points, as for points on one circle) the sequential algorithm runs
-//! instead, so the result is always the one of [`super::triangulate`].
+//! ## The same output for every thread count
+//!
+//! The number of leaves is a function of the number of points only — the largest power of two
+//! at most n / 2¹⁶, at most [`MAX_LEAVES`] — never of the pool's thread count: the threads
+//! only decide which pieces run at the same time (rayon's work stealing over the fixed tree of
+//! splits). Every other choice (the split lines, a split abandoned because the line left fewer
+//! than a quarter of the points on a side, a piece was collinear, or the seam would be large,
+//! as for points on one circle) is a function of the points too. So the triangles, their
+//! order, the twins, the hull and the duplicates are identical for 1, 2, 3, 4, 8 threads (the
+//! tests compare them), and a pool of one thread computes the same result as a pool of many.
+//!
+//! The triangle count is checked against the counting identity `t = 2n − 2 − h` at every
+//! split, and whenever a split does not pay the piece is built sequentially instead, so the
+//! triangle set is always the one of [`super::triangulate`].
 
-use super::{capacity, move_into, triangulate_into, triangulate_subset};
+use super::{capacity, move_into, triangulate_into, triangulate_subset, Piece};
+use crate::hash::FastMap;
+use crate::order::cmp_coord;
 use crate::predicates::cmp_circle_max_x;
 use crate::triangulation::{next, Triangulation, NONE};
 use crate::{Error, Point2};
 use std::cmp::Ordering;
-use std::collections::HashMap;
 
-/// Below this many points one thread is faster than splitting.
+/// Below this many points one thread is faster than splitting; each leaf of the split holds
+/// at least this many.
 const MIN_PARALLEL: usize = 1 << 16;
 
-/// The Delaunay triangulation of `points`, built on two threads of rayon's pool: the same
-/// triangles (as vertex triples), hull and duplicates as [`triangulate`](super::triangulate),
-/// with the triangles in another order.
+/// The most leaves the recursive split makes: pieces for up to this many threads.
+pub const MAX_LEAVES: usize = 16;
+
+/// The Delaunay triangulation of `points`, built on the threads of the current rayon pool
+/// (the global pool, one thread per core, unless the caller runs it inside
+/// `ThreadPool::install` to choose the count): the same triangles (as vertex triples), hull and
+/// duplicates as [`triangulate`](super::triangulate), with the triangles in another order —
+/// one that depends on the points only, identical for every thread count.
 ///
-/// The points are split at a vertical line; the two halves are triangulated at the same time;
-/// the triangles whose circumcircles stay clear of the line are final, and the seam between
-/// them is re-triangulated from its few vertices (see the module source for the argument).
-/// Every decision is exact, and the cocircular tie rule is the sequential one, so the output is
-/// the same set of triangles for every input order and thread count. Falls back to the
-/// sequential algorithm below 2¹⁶ points and when the seam would be large (points on one
-/// circle, most points on the hull).
+/// The points are split recursively at vertical lines into up to [`MAX_LEAVES`] pieces (the
+/// largest power of two at most n / 2¹⁶: 8 at 10⁶ points, 16 from 2²⁰), which are
+/// triangulated at the same time; at each split the triangles whose circumcircles stay clear
+/// of the line are final, and the seam between them is re-triangulated from its few vertices
+/// (see the module source for the argument). Every decision is exact, and the cocircular tie
+/// rule is the sequential one, so the output is the same set of triangles for every input
+/// order. Below 2¹⁷ points, and where a split would not pay (a seam holding many points, as
+/// for points on one circle), pieces are built sequentially.
 ///
-/// Cost: about half the sequential time on well-spread input (the seam holds about 0.3 % of
-/// 10⁶ uniform points, and the stitching after the halves takes about 2 % of the time);
-/// measured on the 2-core machine, 10⁷ uniform points: 2.26 s against 4.01 s sequential
-/// (×1.77, BENCHMARKS.md).
-/// Memory: both pieces are built into one buffer, which becomes the output, so nothing is
-/// copied: measured at 10⁶ uniform points, 72 bytes per point of peak heap beyond the input
-/// against the sequential 68.
+/// Cost: on well-spread input each split's seam holds a fraction of a percent of its points;
+/// the work beyond the sequential build is a few percent, spread over the threads. Measured on
+/// 2 cores: see BENCHMARKS.md (the scaling beyond 2 cores is untested here). Memory: all pieces
+/// are built into one buffer, which becomes the output, so nothing is copied.
 ///
 /// # Errors
 /// As [`triangulate`](super::triangulate): [`Error::TooFewPoints`] for an empty input,
@@ -85,6 +102,12 @@ const MIN_PARALLEL: usize = 1 << 16;
 /// let (par, seq) = (triangulate_parallel(&pts)?, triangulate(&pts)?);
 /// assert_eq!(canon(&par), canon(&seq));
 /// assert_eq!(par.hull(), seq.hull());
+/// // One thread or two: the same arrays.
+/// let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+/// let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+/// let (a, b) = (one.install(|| triangulate_parallel(&pts))?, two.install(|| triangulate_parallel(&pts))?);
+/// assert_eq!(a.triangles(), b.triangles());
+/// assert_eq!(a.halfedges(), b.halfedges());
 /// # Ok(())
 /// # }
 /// ```
@@ -93,9 +116,9 @@ pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error>
     Ok(build(points, MIN_PARALLEL, 4).0)
 }
 
-/// [`triangulate_parallel`] splitting from `min_points` points on (instead of 2¹⁶), so tests
-/// can exercise the seam on small inputs, and with no limit on the seam's size; also says
-/// which way the result was built.
+/// [`triangulate_parallel`] with leaves of at least `min_points` points (instead of 2¹⁶), so
+/// tests can exercise the splits and seams on small inputs, and with no limit on the seam's
+/// size; also says which way the top split went. A test hook: not part of the stable API.
 ///
 /// # Errors
 /// As [`triangulate_parallel`].
@@ -106,19 +129,19 @@ pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error>
 ///     [0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0], [1.0, 2.0], [3.0, 2.5],
 ///     [2.5, 1.0], [1.5, 3.0], [0.5, 1.0], [3.5, 3.5],
 /// ];
-/// let (t, path) = tessera::delaunay::triangulate_parallel_from(&pts, 8)?;
+/// let (t, path) = tessera::delaunay::triangulate_parallel_from(&pts, 5)?;
 /// assert_eq!(path, tessera::delaunay::Path::Split);
 /// assert_eq!(t.triangles().len(), 14); // 2n − 2 − h = 20 − 2 − 4
 /// # Ok(())
 /// # }
 /// ```
-#[cfg(feature = "testing")]
+#[doc(hidden)]
 pub fn triangulate_parallel_from(
     points: &[[f64; 2]],
     min_points: usize,
 ) -> Result<(Triangulation, Path), Error> {
     checked(points)?;
-    Ok(build(points, min_points, 1))
+    Ok(build(points, min_points.max(4), 1))
 }
 
 fn checked(points: &[Point2]) -> Result<(), Error> {
@@ -132,26 +155,70 @@ fn checked(points: &[Point2]) -> Result<(), Error> {
     Ok(())
 }
 
-/// The split from `min_points` on, unless the seam holds more than `1 / seam_share` of the
-/// points.
-fn build(points: &[Point2], min_points: usize, seam_share: usize) -> (Triangulation, Path) {
-    let path = if points.len() >= min_points.max(8) {
-        match split_and_stitch(points, seam_share) {
-            Ok(t) => return (t, Path::Split),
-            Err(why) => why,
-        }
-    } else {
-        Path::Small
-    };
-    (triangulate_subset(points, None), path)
+/// The number of leaves for `len` points, leaves of at least `min_points`: the largest power
+/// of two at most `len / min_points`, at most [`MAX_LEAVES`]. A function of `len` only.
+fn leaves(len: usize, min_points: usize) -> usize {
+    let most = (len / min_points.max(1)).clamp(1, MAX_LEAVES);
+    1 << (usize::BITS - 1 - most.leading_zeros())
 }
 
-/// How [`triangulate_parallel_from`] built its result.
+/// The room a piece of `len` points split into `leaves` needs, in triangles: each leaf's
+/// [`capacity`], 2 more per leaf than a single build of the piece.
+fn room(len: usize, leaves: usize) -> usize {
+    capacity(len) + 2 * (leaves - 1)
+}
+
+/// The recursive split with leaves of at least `min_points`, unless a seam holds more than
+/// `1 / seam_share` of its piece's points.
+fn build(points: &[Point2], min_points: usize, seam_share: usize) -> (Triangulation, Path) {
+    let n = points.len();
+    let leaves = leaves(n, min_points);
+    if leaves < 2 {
+        return (triangulate_subset(points, None), Path::Small);
+    }
+    let cap = room(n, leaves);
+    // Zeroed, a large buffer's pages come from the kernel untouched: each is first written by
+    // the thread that builds there.
+    let mut triangles = vec![[0u32; 3]; cap];
+    let mut halfedges = vec![0u32; 3 * cap];
+    let ids: Vec<u32> = (0..n as u32).collect();
+    let (piece, path) = piece(
+        points,
+        ids,
+        &mut triangles,
+        &mut halfedges,
+        leaves,
+        seam_share,
+    );
+    let Ok(Piece {
+        count,
+        hull,
+        duplicates,
+    }) = piece
+    else {
+        // All points collinear: no triangles.
+        return (triangulate_subset(points, None), Path::Collinear);
+    };
+    triangles.truncate(count);
+    halfedges.truncate(3 * count);
+    // Inputs with most points on the hull (a circle) leave much of the buffer unused.
+    if triangles.capacity() - count > count / 8 {
+        triangles.shrink_to_fit();
+        halfedges.shrink_to_fit();
+    }
+    (
+        Triangulation::from_parts(n, triangles, halfedges, hull, duplicates),
+        path,
+    )
+}
+
+/// How [`triangulate_parallel_from`] built its result (the top split).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[doc(hidden)]
 pub enum Path {
     /// Split, two pieces, seam: the parallel algorithm.
     Split,
-    /// Sequentially, because there were fewer points than the threshold.
+    /// Sequentially, because there were fewer points than two leaves need.
     Small,
     /// Sequentially, because the split line left fewer than a quarter of the points on a side.
     Lopsided,
@@ -165,56 +232,112 @@ pub enum Path {
     Inconsistent,
 }
 
-fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulation, Path> {
-    let n = points.len();
+/// The Delaunay triangulation of `points[ids[..]]` (`ids` strictly increasing) written into
+/// the front of `tri` and `he` (room for [`room`]`(ids.len(), leaves)` triangles), split into
+/// `leaves` pieces when that pays, built sequentially otherwise; for collinear points (no
+/// triangles) `Err` with the ids back. Takes `ids` so that a split can free them once they
+/// are partitioned: the index lists alive at any time add up to about one per point.
+fn piece(
+    points: &[Point2],
+    ids: Vec<u32>,
+    tri: &mut [[u32; 3]],
+    he: &mut [u32],
+    leaves: usize,
+    seam_share: usize,
+) -> (Result<Piece, Vec<u32>>, Path) {
+    let (ids, path) = if leaves > 1 {
+        match split_and_stitch(points, ids, tri, he, leaves, seam_share) {
+            Ok(p) => return (Ok(p), Path::Split),
+            Err((ids, why)) => (ids, why),
+        }
+    } else {
+        (ids, Path::Small)
+    };
+    match triangulate_into(points, &ids, tri, he) {
+        Some(p) => (Ok(p), path),
+        None => (Err(ids), Path::Collinear),
+    }
+}
+
+/// One split of [`piece`]: both halves (each split further into half the leaves), then the
+/// seam, stitched in place at the front of `tri` and `he`. On failure, why, with the ids
+/// back (rebuilt from the halves when they were already partitioned) for the sequential build.
+fn split_and_stitch(
+    points: &[Point2],
+    ids: Vec<u32>,
+    tri: &mut [[u32; 3]],
+    he: &mut [u32],
+    leaves: usize,
+    seam_share: usize,
+) -> Result<Piece, (Vec<u32>, Path)> {
+    let n = ids.len();
     let step = (n / 1021).max(1);
+    let p = |i: u32| points[i as usize];
     if seam_share > 1 {
         // Most of a sample on its hull (points on a circle): the seam would hold most points,
         // and the split would only add work. Decided before any.
-        let sample: Vec<Point2> = points.iter().step_by(step).copied().collect();
+        let sample: Vec<Point2> = ids.iter().step_by(step).map(|&i| p(i)).collect();
         let on_hull =
             crate::hull::convex_hull(&sample, crate::hull::Algorithm::Auto).map_or(0, |h| h.len());
         if on_hull * 4 > sample.len() {
-            return Err(Path::LargeSeam);
+            return Err((ids, Path::LargeSeam));
         }
     }
-    let m = sample_median_x(points, step);
+    let m = sample_median_x(points, &ids, step);
     // Each thread splits half of the indices; the parts are joined in increasing order.
-    let part = |from: usize, to: usize| -> (Vec<u32>, Vec<u32>) {
-        let (mut l, mut r) = (Vec::with_capacity((to - from) / 2 + n / 32), Vec::new());
+    let part = |ids: &[u32]| -> (Vec<u32>, Vec<u32>) {
+        let (mut l, mut r) = (Vec::with_capacity(ids.len() / 2 + n / 32), Vec::new());
         r.reserve(l.capacity());
-        for (i, p) in (from..to).zip(&points[from..to]) {
-            if p[0] < m {
-                l.push(i as u32);
+        for &i in ids {
+            if p(i)[0] < m {
+                l.push(i);
             } else {
-                r.push(i as u32);
+                r.push(i);
             }
         }
         (l, r)
     };
-    let ((la, ra), (lb, rb)) = rayon::join(|| part(0, n / 2), || part(n / 2, n));
+    let (first, second) = ids.split_at(n / 2);
+    let ((la, ra), (lb, rb)) = rayon::join(|| part(first), || part(second));
     let (left, right) = rayon::join(|| [la, lb].concat(), || [ra, rb].concat());
     if left.len() < n / 4 || right.len() < n / 4 {
-        return Err(Path::Lopsided);
+        return Err((ids, Path::Lopsided));
     }
+    drop(ids);
     // One buffer for both pieces and then the output: piece L builds at its front, piece R
-    // from `base` on, and the output needs no copy. (Zeroed, a large buffer's pages come from
-    // the kernel untouched: each is first written by the thread that builds there.)
-    let (cap_l, cap_r) = (capacity(left.len()), capacity(right.len()));
-    let mut triangles = vec![[0u32; 3]; cap_l + cap_r];
-    let mut halfedges = vec![0u32; 3 * (cap_l + cap_r)];
+    // from `base` on, and the output needs no copy.
+    let (half_l, half_r) = (leaves / 2, leaves - leaves / 2);
+    let (cap_l, cap_r) = (room(left.len(), half_l), room(right.len(), half_r));
+    if cap_l + cap_r > tri.len() || 3 * (cap_l + cap_r) > he.len() {
+        // Never: room(n, leaves) is exactly the halves' rooms; but never a panic either.
+        let mut ids = [left, right].concat();
+        ids.sort_unstable();
+        return Err((ids, Path::Inconsistent));
+    }
+    let (triangles, halfedges) = (&mut tri[..cap_l + cap_r], &mut he[..3 * (cap_l + cap_r)]);
     let base = cap_l as u32;
     let pieces = {
         let (tri_l, tri_r) = triangles.split_at_mut(cap_l);
         let (he_l, he_r) = halfedges.split_at_mut(3 * cap_l);
         rayon::join(
-            || triangulate_into(points, &left, tri_l, he_l),
-            || triangulate_into(points, &right, tri_r, he_r),
+            || piece(points, left, tri_l, he_l, half_l, seam_share).0,
+            || piece(points, right, tri_r, he_r, half_r, seam_share).0,
         )
     };
-    drop((left, right));
-    let (Some(pl), Some(pr)) = pieces else {
-        return Err(Path::Collinear);
+    let (pl, pr) = match pieces {
+        (Ok(pl), Ok(pr)) => (pl, pr),
+        // A collinear half: its ids came back; the other half's are its vertices.
+        (l, r) => {
+            let mut ids = Vec::new();
+            for (side, from) in [(l, 0), (r, cap_l)] {
+                match side {
+                    Err(back) => ids.extend_from_slice(&back),
+                    Ok(p) => ids.extend(piece_ids(&triangles[from..from + p.count], &p)),
+                }
+            }
+            ids.sort_unstable();
+            return Err((ids, Path::Collinear));
+        }
     };
     // A piece's triangles and twins (R's twins are still ids within R's part).
     let view = |piece: usize| {
@@ -245,37 +368,52 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
         },
     );
 
-    // The seam's vertices, in increasing index order.
-    let mut in_seam = vec![false; n];
+    // The seam's vertices, in increasing index order (a sort of the few, not a flag per
+    // point: the pieces deep in the split are small next to the whole input).
+    let mut seam: Vec<u32> = Vec::new();
     for ((tri, _), c, hull) in [(vl, &cl, &pl.hull), (vr, &cr, &pr.hull)] {
         for &d in &c.dropped {
-            for v in tri[d as usize] {
-                in_seam[v as usize] = true;
+            seam.extend_from_slice(&tri[d as usize]);
+        }
+        seam.extend_from_slice(hull);
+    }
+    seam.sort_unstable();
+    seam.dedup();
+    // The ids of L ∪ R for the sequential fallback, rebuilt at a failure: the vertices of the
+    // kept triangles (left in their slots until the very end), of the seam, and the dropped
+    // copies (every distinct point is a vertex of its piece).
+    let ids_back = |triangles: &[[u32; 3]]| -> Vec<u32> {
+        let mut ids = seam.clone();
+        for (from, count, dropped) in [(0, pl.count, &cl.dropped), (cap_l, pr.count, &cr.dropped)] {
+            let mut dropped = dropped.iter().peekable();
+            for t in 0..count as u32 {
+                if dropped.next_if_eq(&&t).is_none() {
+                    ids.extend_from_slice(&triangles[from + t as usize]);
+                }
             }
         }
-        for &v in hull {
-            in_seam[v as usize] = true;
-        }
-    }
-    let seam: Vec<u32> = (0..n as u32).filter(|&i| in_seam[i as usize]).collect();
-    drop(in_seam);
+        ids.extend(pl.duplicates.iter().chain(&pr.duplicates).map(|d| d[0]));
+        ids.sort_unstable();
+        ids.dedup();
+        ids
+    };
     if seam.len() > n / seam_share {
-        return Err(Path::LargeSeam);
+        return Err((ids_back(triangles), Path::LargeSeam));
     }
     let ts = triangulate_subset(points, Some(&seam));
-    drop(seam);
 
     // The seam triangles of DT(S): a flood fill from the far side of every border edge, never
     // crossing one. `across` maps each seam-side half-edge of a border to the border (piece,
     // half-edge in the piece).
     let (s_tri, s_he) = (ts.triangles(), ts.halfedges());
-    let mut edge_of: HashMap<(u32, u32), u32> = HashMap::with_capacity(s_he.len());
+    let mut edge_of: FastMap<(u32, u32), u32> =
+        FastMap::with_capacity_and_hasher(s_he.len(), Default::default());
     for (t, tri) in s_tri.iter().enumerate() {
         for k in 0..3 {
             edge_of.insert((tri[k], tri[(k + 1) % 3]), (3 * t + k) as u32);
         }
     }
-    let mut across: HashMap<u32, (usize, u32)> = HashMap::new();
+    let mut across: FastMap<u32, (usize, u32)> = FastMap::default();
     let mut in_fill = vec![false; s_tri.len()];
     let mut stack = Vec::new();
     for (piece, ((tri, _), c)) in [(vl, &cl), (vr, &cr)].into_iter().enumerate() {
@@ -312,7 +450,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     let distinct = n - pl.duplicates.len() - pr.duplicates.len();
     let total = kept[0] + kept[1] + filled;
     if total != 2 * distinct - 2 - ts.hull().len() {
-        return Err(Path::Inconsistent);
+        return Err((ids_back(triangles), Path::Inconsistent));
     }
 
     // In place: R's twins become ids in the whole buffer, the seam triangles take the free
@@ -339,7 +477,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
         if in_fill[t] {
             // Never short: the buffer holds 2n + 4 triangles, the output at most 2n − 2.
             let Some(slot) = slots.next() else {
-                return Err(Path::Inconsistent);
+                return Err((ids_back(triangles), Path::Inconsistent));
             };
             *id = slot;
             end = end.max(slot + 1);
@@ -372,7 +510,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
                 3 * new_id[(f / 3) as usize] + f % 3
             } else {
                 // A seam triangle next to a dropped one: impossible, but never wrong output.
-                return Err(Path::Inconsistent);
+                return Err((ids_back(triangles), Path::Inconsistent));
             };
         }
     }
@@ -382,7 +520,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
             let e = e + if piece == 0 { 0 } else { shift };
             let f = halfedges[e as usize];
             if f != NONE && halfedges[f as usize] != e {
-                return Err(Path::Inconsistent);
+                return Err((ids_back(triangles), Path::Inconsistent));
             }
         }
     }
@@ -390,7 +528,7 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
     let movers: Vec<usize> = (total..end).filter(|&j| triangles[j][0] != NONE).collect();
     let holes = free.iter().copied().take_while(|&slot| slot < total);
     if movers.len() != holes.clone().count() {
-        return Err(Path::Inconsistent);
+        return Err((ids_back(triangles), Path::Inconsistent));
     }
     move_into(
         &mut triangles[..end],
@@ -398,15 +536,23 @@ fn split_and_stitch(points: &[Point2], seam_share: usize) -> Result<Triangulatio
         holes,
         movers,
     );
-    triangles.truncate(total);
-    halfedges.truncate(3 * total);
     let mut duplicates = pl.duplicates;
     duplicates.extend_from_slice(&pr.duplicates);
     duplicates.sort_unstable();
-    let hull = ts.hull().to_vec();
-    Ok(Triangulation::from_parts(
-        n, triangles, halfedges, hull, duplicates,
-    ))
+    Ok(Piece {
+        count: total,
+        hull: ts.hull().to_vec(),
+        duplicates,
+    })
+}
+
+/// The points of a piece: its triangles' vertices and its dropped copies, in increasing order.
+fn piece_ids(tri: &[[u32; 3]], p: &Piece) -> Vec<u32> {
+    let mut ids: Vec<u32> = tri.as_flattened().to_vec();
+    ids.extend(p.duplicates.iter().map(|d| d[0]));
+    ids.sort_unstable();
+    ids.dedup();
+    ids
 }
 
 /// A piece's triangles sorted into kept and dropped.
@@ -497,10 +643,15 @@ fn hull_triangles(he: &[u32]) -> Vec<u32> {
     out
 }
 
-/// The median x of every `step`-th point, about a thousand (the split need not be exact).
-fn sample_median_x(points: &[Point2], step: usize) -> f64 {
-    let mut xs: Vec<f64> = points.iter().step_by(step).map(|p| p[0] + 0.0).collect();
+/// The median x of every `step`-th point of `ids`, about a thousand (the split need not be
+/// exact).
+fn sample_median_x(points: &[Point2], ids: &[u32], step: usize) -> f64 {
+    let mut xs: Vec<f64> = ids
+        .iter()
+        .step_by(step)
+        .map(|&i| points[i as usize][0] + 0.0)
+        .collect();
     let mid = xs.len() / 2;
-    let (_, &mut m, _) = xs.select_nth_unstable_by(mid, f64::total_cmp);
+    let (_, &mut m, _) = xs.select_nth_unstable_by(mid, |a, b| cmp_coord(*a, *b));
     m
 }

@@ -5,6 +5,7 @@
 //! path of [`Algorithm::Auto`](super::Algorithm::Auto).
 
 use super::common::{self, locate_by, Loc};
+use crate::order::same2;
 use crate::predicates::{orient2d, Orientation};
 use crate::{input, Error, Point2};
 
@@ -113,14 +114,15 @@ fn octagon(points: &[Point2]) -> Vec<u32> {
     }
     let mut poly: Vec<u32> = Vec::with_capacity(8);
     for &b in &best {
-        if poly.last().map_or(true, |&l| {
-            !common::same(points[l as usize], points[b as usize])
-        }) {
+        if poly
+            .last()
+            .map_or(true, |&l| !same2(points[l as usize], points[b as usize]))
+        {
             poly.push(b);
         }
     }
     while poly.len() > 1
-        && common::same(
+        && same2(
             points[poly[0] as usize],
             points[poly[poly.len() - 1] as usize],
         )

@@ -1,7 +1,8 @@
 //! Chan's output-sensitive algorithm: hull groups of m points, then gift-wrap over the group
 //! hulls with O(log m) tangent queries, squaring m until the wrap closes within m steps.
 
-use super::common::{self, same};
+use super::common;
+use crate::order::{cmp_xy, same2};
 use crate::predicates::{cmp_dist2, cross_sign};
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
@@ -98,7 +99,7 @@ fn attempt(points: &[Point2], start: u32, m: usize) -> Option<Vec<u32>> {
             });
         }
         match best {
-            Some((next, np)) if !same(np, pt(start)) => {
+            Some((next, np)) if !same2(np, pt(start)) => {
                 hull.push(next);
                 cur = next;
             }
@@ -112,8 +113,8 @@ fn attempt(points: &[Point2], start: u32, m: usize) -> Option<Vec<u32>> {
 /// a scratch buffer, without allocating per group.
 fn group_hull(points: &[Point2], buf: &mut Vec<u32>, out: &mut Vec<u32>) {
     let pt = |i: u32| points[i as usize];
-    buf.sort_unstable_by(|&i, &j| common::cmp_xy(pt(i), pt(j)).then(i.cmp(&j)));
-    buf.dedup_by(|a, b| same(pt(*a), pt(*b)));
+    buf.sort_unstable_by(|&i, &j| cmp_xy(pt(i), pt(j)).then(i.cmp(&j)));
+    buf.dedup_by(|a, b| same2(pt(*a), pt(*b)));
     let base = out.len();
     if buf.len() <= 2 {
         out.extend_from_slice(buf);
@@ -158,12 +159,12 @@ fn tangent(gp: &[Point2], p: Point2) -> Option<usize> {
     let c = |i: usize| gp[wrap(i)];
     match k {
         0 => return None,
-        1 => return if same(c(0), p) { None } else { Some(0) },
+        1 => return if same2(c(0), p) { None } else { Some(0) },
         2 => {
-            if same(c(0), p) {
+            if same2(c(0), p) {
                 return Some(1);
             }
-            if same(c(1), p) {
+            if same2(c(1), p) {
                 return Some(0);
             }
             return Some(match orient2d(p, c(0), c(1)) {
@@ -187,7 +188,7 @@ fn tangent(gp: &[Point2], p: Point2) -> Option<usize> {
         }
     };
     let c0 = c(0);
-    if same(c0, p) {
+    if same2(c0, p) {
         return Some(1);
     }
     let a = orient2d(c0, c(1), p);
@@ -215,12 +216,12 @@ fn tangent(gp: &[Point2], p: Point2) -> Option<usize> {
         _ => {
             if a == Orientation::Collinear {
                 // On the line of e0 beyond c1 (p is never inside an edge).
-                if same(c(1), p) {
+                if same2(c(1), p) {
                     return Some(2 % k);
                 }
                 (1, 0)
             } else if b == Orientation::Collinear {
-                if same(c(k - 1), p) {
+                if same2(c(k - 1), p) {
                     return Some(0);
                 }
                 (k - 2, k - 1)
@@ -236,7 +237,7 @@ fn tangent(gp: &[Point2], p: Point2) -> Option<usize> {
                         lo = mid;
                     }
                 }
-                if same(c(lo), p) {
+                if same2(c(lo), p) {
                     return Some((lo + 1) % k);
                 }
                 (lo, 0)

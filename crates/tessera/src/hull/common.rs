@@ -3,38 +3,10 @@
 //! on filtered survivors, exact point location in a convex polygon, and the shared insertion
 //! of collinear boundary points.
 
+use crate::order::{cmp_xy, cmp_yx, same2, sort_key};
 use crate::predicates::{orient2d, Orientation};
 use crate::{input, Error, Point2};
 use std::cmp::Ordering;
-
-/// Lexicographic order by `(x, y)`; `-0.0 == 0.0` (inputs are finite).
-#[inline]
-pub(crate) fn cmp_xy(p: Point2, q: Point2) -> Ordering {
-    cmp_f(p[0], q[0]).then_with(|| cmp_f(p[1], q[1]))
-}
-
-/// Lexicographic order by `(y, x)`: "lowest" first.
-#[inline]
-pub(crate) fn cmp_yx(p: Point2, q: Point2) -> Ordering {
-    cmp_f(p[1], q[1]).then_with(|| cmp_f(p[0], q[0]))
-}
-
-#[inline]
-fn cmp_f(a: f64, b: f64) -> Ordering {
-    if a < b {
-        Ordering::Less
-    } else if a > b {
-        Ordering::Greater
-    } else {
-        Ordering::Equal
-    }
-}
-
-/// Exactly the same coordinates (`-0.0 == 0.0`).
-#[inline]
-pub(crate) fn same(p: Point2, q: Point2) -> bool {
-    p[0] == q[0] && p[1] == q[1]
-}
 
 /// `q` lies in the closed box spanned by `a` and `b`; for `q` collinear with `a`, `b` this is
 /// "q is on the closed segment".
@@ -69,25 +41,13 @@ pub(crate) fn sort_dedup_xy(points: &[Point2], idx: &mut Vec<u32>) {
         .iter()
         .map(|&i| {
             let p = points[i as usize];
-            (order_key(p[0]), order_key(p[1]), i)
+            (sort_key(p[0]), sort_key(p[1]), i)
         })
         .collect();
     keyed.sort_unstable();
     keyed.dedup_by(|a, b| a.0 == b.0 && a.1 == b.1);
     idx.clear();
     idx.extend(keyed.iter().map(|k| k.2));
-}
-
-/// A `u64` whose unsigned order is the numeric order of the finite `f64` `c`, with
-/// `-0.0` and `0.0` mapped to the same key.
-#[inline]
-fn order_key(c: f64) -> u64 {
-    let b = (c + 0.0).to_bits();
-    if b >> 63 == 1 {
-        !b
-    } else {
-        b | (1 << 63)
-    }
 }
 
 /// Rotates a CCW hull so that it starts at its lowest vertex (smallest y, then smallest x).
@@ -184,7 +144,7 @@ pub(crate) fn locate_by(h: usize, c: impl Fn(usize) -> Option<Point2>, q: Point2
     match h {
         0 => return Some(Loc::Outside),
         1 => {
-            return Some(if same(c(0)?, q) {
+            return Some(if same2(c(0)?, q) {
                 Loc::Vertex(0)
             } else {
                 Loc::Outside
@@ -195,9 +155,9 @@ pub(crate) fn locate_by(h: usize, c: impl Fn(usize) -> Option<Point2>, q: Point2
             return Some(
                 if orient2d(c0, c1, q) != Orientation::Collinear || !in_box(c0, c1, q) {
                     Loc::Outside
-                } else if same(c0, q) {
+                } else if same2(c0, q) {
                     Loc::Vertex(0)
-                } else if same(c1, q) {
+                } else if same2(c1, q) {
                     Loc::Vertex(1)
                 } else {
                     Loc::Edge(0)
@@ -207,7 +167,7 @@ pub(crate) fn locate_by(h: usize, c: impl Fn(usize) -> Option<Point2>, q: Point2
         _ => {}
     }
     let c0 = c(0)?;
-    if same(c0, q) {
+    if same2(c0, q) {
         return Some(Loc::Vertex(0));
     }
     let c1 = c(1)?;
@@ -223,9 +183,9 @@ pub(crate) fn locate_by(h: usize, c: impl Fn(usize) -> Option<Point2>, q: Point2
     let on_edge = |k: usize, ck: Point2, cn: Point2| {
         if !in_box(ck, cn, q) {
             Loc::Outside
-        } else if same(ck, q) {
+        } else if same2(ck, q) {
             Loc::Vertex(k)
-        } else if same(cn, q) {
+        } else if same2(cn, q) {
             Loc::Vertex((k + 1) % h)
         } else {
             Loc::Edge(k)
@@ -253,7 +213,7 @@ pub(crate) fn locate_by(h: usize, c: impl Fn(usize) -> Option<Point2>, q: Point2
         Orientation::Ccw => Loc::Inside,
         Orientation::Cw => Loc::Outside,
         Orientation::Collinear => {
-            if same(cl, q) {
+            if same2(cl, q) {
                 Loc::Vertex(lo)
             } else {
                 Loc::Edge(lo)
@@ -276,7 +236,7 @@ pub(crate) fn with_collinear(points: &[Point2], strict: Vec<u32>) -> Vec<u32> {
         all.sort_unstable_by(|&i, &j| {
             cmp_yx(points[i as usize], points[j as usize]).then(i.cmp(&j))
         });
-        all.dedup_by(|a, b| same(points[*a as usize], points[*b as usize]));
+        all.dedup_by(|a, b| same2(points[*a as usize], points[*b as usize]));
         return all;
     }
     let mut on: Vec<(usize, u32)> = Vec::new();
@@ -299,7 +259,7 @@ pub(crate) fn with_collinear(points: &[Point2], strict: Vec<u32>) -> Vec<u32> {
             })
             .then(i.cmp(&j))
     });
-    on.dedup_by(|a, b| a.0 == b.0 && same(points[a.1 as usize], points[b.1 as usize]));
+    on.dedup_by(|a, b| a.0 == b.0 && same2(points[a.1 as usize], points[b.1 as usize]));
     let mut out = Vec::with_capacity(h + on.len());
     let mut k = 0;
     for (e, &v) in strict.iter().enumerate() {

@@ -1,7 +1,8 @@
 //! Jarvis's gift wrapping: from the lowest point, repeatedly take the point that makes every
 //! other point lie to the left. O(nh).
 
-use super::common::{self, same};
+use super::common;
+use crate::order::same2;
 use crate::predicates::cmp_dist2;
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
@@ -40,7 +41,7 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
         let c = pt(cur);
         let mut best: Option<u32> = None;
         for (i, &p) in points.iter().enumerate() {
-            if same(p, c) {
+            if same2(p, c) {
                 continue;
             }
             let i = i as u32;
@@ -64,7 +65,7 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
             }
         }
         match best {
-            Some(next) if !same(pt(next), pt(start)) => {
+            Some(next) if !same2(pt(next), pt(start)) => {
                 hull.push(next);
                 cur = next;
             }

@@ -1,7 +1,8 @@
 //! Graham scan: sort the points counter-clockwise around the lowest point with exact
 //! orientation tests (no angles are computed), then one stack pass.
 
-use super::common::{self, cmp_yx, same};
+use super::common;
+use crate::order::{cmp_yx, same2};
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
 use std::cmp::Ordering;
@@ -32,7 +33,7 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
     let o = points[p0 as usize];
     let pt = |i: u32| points[i as usize];
     let mut idx: Vec<u32> = (0..points.len() as u32)
-        .filter(|&i| !same(pt(i), o))
+        .filter(|&i| !same2(pt(i), o))
         .collect();
     idx.sort_unstable_by(|&i, &j| {
         let (a, b) = (pt(i), pt(j));
@@ -43,7 +44,7 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
         }
         .then(i.cmp(&j))
     });
-    idx.dedup_by(|a, b| same(pt(*a), pt(*b)));
+    idx.dedup_by(|a, b| same2(pt(*a), pt(*b)));
     let mut stack: Vec<u32> = Vec::with_capacity(64);
     stack.push(p0);
     for &i in &idx {

@@ -6,8 +6,9 @@
 //! Combinatorial choices (which pair, which caliper position) are exact predicates; the
 //! returned lengths, areas and rectangle corners are floating-point constructions.
 
-use super::common::{self, cmp_xy, locate_by, Loc};
+use super::common::{self, locate_by, Loc};
 use super::{convex_hull, Algorithm};
+use crate::order::{cmp_xy, same2};
 use crate::point::dist2;
 use crate::predicates::{cmp_dist2, cmp_line_distance, dot_sign};
 use crate::{Error, Point2};
@@ -265,7 +266,7 @@ pub fn closest_pair(points: &[Point2]) -> Result<(u32, u32, f64), Error> {
     let pt = |i: u32| points[i as usize];
     let mut idx: Vec<u32> = (0..points.len() as u32).collect();
     idx.sort_unstable_by(|&i, &j| cmp_xy(pt(i), pt(j)).then(i.cmp(&j)));
-    if let Some(w) = idx.windows(2).find(|w| common::same(pt(w[0]), pt(w[1]))) {
+    if let Some(w) = idx.windows(2).find(|w| same2(pt(w[0]), pt(w[1]))) {
         return Ok((w[0], w[1], 0.0));
     }
     let mut aux = vec![0u32; idx.len()];

@@ -1,7 +1,8 @@
 //! Melkman's algorithm: the hull of a simple polyline (or simple polygon) in O(n) with a
 //! deque whose two ends are always the last vertex added.
 
-use super::common::{self, cmp_xy, in_box, same};
+use super::common::{self, in_box};
+use crate::order::{cmp_xy, same2};
 use crate::predicates::{orient2d, Orientation};
 use crate::{input, Error, Point2};
 use std::cmp::Ordering;
@@ -101,11 +102,11 @@ fn deque_hull(points: &[Point2], order: &[u32]) -> Vec<u32> {
     let pt = |i: u32| points[i as usize];
     let mut s: Vec<u32> = Vec::with_capacity(order.len());
     for &i in order {
-        if s.last().map_or(true, |&l| !same(pt(l), pt(i))) {
+        if s.last().map_or(true, |&l| !same2(pt(l), pt(i))) {
             s.push(i);
         }
     }
-    if s.len() > 1 && same(pt(s[0]), pt(s[s.len() - 1])) {
+    if s.len() > 1 && same2(pt(s[0]), pt(s[s.len() - 1])) {
         s.pop(); // a closed polygon's repeated first vertex
     }
     if s.len() <= 2 {

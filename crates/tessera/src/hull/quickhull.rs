@@ -1,7 +1,8 @@
 //! Quickhull: split by the chord between the leftmost and rightmost points, then recursively
 //! take the point farthest outside each chord and discard what falls inside the triangle.
 
-use super::common::{self, cmp_xy, same};
+use super::common;
+use crate::order::{cmp_xy, same2};
 use crate::predicates::{cmp_line_distance, dot_sign};
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
@@ -41,7 +42,7 @@ pub fn hull(points: &[Point2], keep_collinear: bool) -> Result<Vec<u32>, Error> 
             b = i as u32;
         }
     }
-    if same(pt(a), pt(b)) {
+    if same2(pt(a), pt(b)) {
         return Ok(vec![a]);
     }
     let (pa, pb) = (pt(a), pt(b));

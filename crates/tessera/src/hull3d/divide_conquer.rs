@@ -27,7 +27,9 @@
 //! which is linear per merge for bounded degrees (O(n log n) total on typical inputs) and
 //! quadratic in the worst case.
 
-use super::{collinear3, flat_error, initial_simplex, same, Hull3, NONE};
+use super::{collinear3, flat_error, initial_simplex, Hull3, NONE};
+use crate::hash::FastMap;
+use crate::order::{cmp_coord, cmp_xyz, same3};
 use crate::predicates::{orient2d, orient3d, Orientation, PlaneSide};
 use crate::{Error, Point3};
 use std::cmp::Ordering;
@@ -35,9 +37,9 @@ use std::cmp::Ordering;
 pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     let p = |i: u32| points[i as usize];
     let mut ids: Vec<u32> = (0..points.len() as u32).collect();
-    ids.sort_unstable_by(|&i, &j| lex(p(i), p(j)).then(i.cmp(&j)));
+    ids.sort_unstable_by(|&i, &j| cmp_xyz(p(i), p(j)).then(i.cmp(&j)));
     // The first of each run of equal points is the smallest index.
-    ids.dedup_by(|cur, prev| same(p(*cur), p(*prev)));
+    ids.dedup_by(|cur, prev| same3(p(*cur), p(*prev)));
     if initial_simplex(points, &ids, &[]).is_none() {
         return Err(flat_error(points, &ids));
     }
@@ -71,13 +73,6 @@ pub(crate) fn hull(points: &[Point3]) -> Result<Hull3, Error> {
     Err(Error::Degenerate {
         what: "internal error: divide-and-conquer kept a non-extreme vertex",
     })
-}
-
-/// Lexicographic order of coordinates in which `-0.0 == 0.0` (as in the predicates), so that
-/// exact duplicates are adjacent after sorting.
-fn lex(a: Point3, b: Point3) -> Ordering {
-    let c = |x: f64, y: f64| x.partial_cmp(&y).unwrap_or(Ordering::Equal);
-    c(a[0], b[0]).then(c(a[1], b[1])).then(c(a[2], b[2]))
 }
 
 fn count_vertices(dc: &Dc, faces: &[u32]) -> usize {
@@ -213,10 +208,10 @@ fn minor_sign(p: &[Point3], rows: &[u32], cols: &[usize]) -> i8 {
     let pt = |i: u32| p[i as usize];
     match cols.len() {
         0 => 1,
-        1 => match pt(rows[0])[cols[0]].partial_cmp(&pt(rows[1])[cols[0]]) {
-            Some(Ordering::Greater) => 1,
-            Some(Ordering::Less) => -1,
-            _ => 0,
+        1 => match cmp_coord(pt(rows[0])[cols[0]], pt(rows[1])[cols[0]]) {
+            Ordering::Greater => 1,
+            Ordering::Less => -1,
+            Ordering::Equal => 0,
         },
         2 => {
             let pr = |i: u32| [pt(i)[cols[0]], pt(i)[cols[1]]];
@@ -549,7 +544,7 @@ impl<'a> Dc<'a> {
         //    Such an edge shows as a kept twin that is itself hidden (checked before the
         //    slots are reused); the map is only built when one occurs.
         let twin_hidden = side.iter().any(|&(_, h)| self.mark[(h / 3) as usize] == st);
-        let side_at: std::collections::HashMap<(u32, u32), (usize, usize)> = if twin_hidden {
+        let side_at: FastMap<(u32, u32), (usize, usize)> = if twin_hidden {
             band.iter()
                 .enumerate()
                 .map(|(i, &[b, a, c])| {
@@ -561,7 +556,7 @@ impl<'a> Dc<'a> {
                 })
                 .collect()
         } else {
-            std::collections::HashMap::new()
+            FastMap::default()
         };
         let ids: Vec<u32> = band.iter().map(|&f| self.alloc(f)).collect();
         let nb = band.len();

@@ -50,6 +50,8 @@
 mod divide_conquer;
 mod incremental;
 
+use crate::hash::FastMap;
+use crate::order::{cmp_xyz, key3, same3};
 use crate::predicates::{orient2d, orient3d, Orientation, PlaneSide};
 use crate::{input, Error, Point3};
 
@@ -219,7 +221,7 @@ impl Hull3 {
         let mut out = Vec::new();
         let mut stack = Vec::new();
         let mut members = Vec::new();
-        let mut next_of = std::collections::HashMap::new();
+        let mut next_of = FastMap::default();
         for start in 0..nf {
             if group[start] != NONE {
                 continue;
@@ -425,7 +427,7 @@ pub(crate) fn flat_error(points: &[Point3], ids: &[u32]) -> Error {
             found: 0,
         };
     };
-    let Some(&b) = ids.iter().find(|&&i| !same(p(i), p(a))) else {
+    let Some(&b) = ids.iter().find(|&&i| !same3(p(i), p(a))) else {
         return Error::Degenerate {
             what: "all points are equal: the 3d hull is a single point",
         };
@@ -440,24 +442,14 @@ pub(crate) fn flat_error(points: &[Point3], ids: &[u32]) -> Error {
     }
 }
 
-/// Exact equality of coordinates (`-0.0 == 0.0`).
-pub(crate) fn same(a: Point3, b: Point3) -> bool {
-    a[0] == b[0] && a[1] == b[1] && a[2] == b[2]
-}
-
 /// Four affinely independent points among `ids` (lexicographic extremes first), ordered so
 /// that `orient3d(t[0], t[1], t[2], t[3])` is `Below`; `None` when the set is flat.
 pub(crate) fn initial_simplex(points: &[Point3], ids: &[u32], hint: &[u32]) -> Option<[u32; 4]> {
     let p = |i: u32| points[i as usize];
-    let lex = |i: &u32, j: &u32| {
-        let (a, b) = (p(*i), p(*j));
-        a[0].total_cmp(&b[0])
-            .then(a[1].total_cmp(&b[1]))
-            .then(a[2].total_cmp(&b[2]))
-    };
+    let lex = |i: &u32, j: &u32| cmp_xyz(p(*i), p(*j));
     let a = *ids.iter().min_by(|i, j| lex(i, j))?;
     let b = *ids.iter().max_by(|i, j| lex(i, j))?;
-    if same(p(a), p(b)) {
+    if same3(p(a), p(b)) {
         return None;
     }
     let c = hint
@@ -547,19 +539,17 @@ pub(crate) fn smallest_duplicates(
     vertices: &mut [u32],
     candidates: impl Iterator<Item = u32>,
 ) {
-    use std::collections::HashMap;
-    let key = |p: Point3| p.map(|c| (c + 0.0).to_bits());
     let candidates: Vec<u32> = candidates.collect();
-    let mut replace: HashMap<u32, u32> = HashMap::new();
+    let mut replace: FastMap<u32, u32> = FastMap::default();
     if candidates.len() < vertices.len() {
-        let mut smallest: HashMap<[u64; 3], u32> = HashMap::new();
+        let mut smallest: FastMap<[u64; 3], u32> = FastMap::default();
         for &q in &candidates {
-            let e = smallest.entry(key(points[q as usize])).or_insert(q);
+            let e = smallest.entry(key3(points[q as usize])).or_insert(q);
             *e = (*e).min(q);
         }
         if !smallest.is_empty() {
             for &v in vertices.iter() {
-                if let Some(&q) = smallest.get(&key(points[v as usize])) {
+                if let Some(&q) = smallest.get(&key3(points[v as usize])) {
                     if q < v {
                         replace.insert(v, q);
                     }
@@ -567,12 +557,12 @@ pub(crate) fn smallest_duplicates(
             }
         }
     } else {
-        let mut best: HashMap<[u64; 3], (u32, u32)> = vertices
+        let mut best: FastMap<[u64; 3], (u32, u32)> = vertices
             .iter()
-            .map(|&v| (key(points[v as usize]), (v, v)))
+            .map(|&v| (key3(points[v as usize]), (v, v)))
             .collect();
         for &q in &candidates {
-            if let Some(b) = best.get_mut(&key(points[q as usize])) {
+            if let Some(b) = best.get_mut(&key3(points[q as usize])) {
                 b.1 = b.1.min(q);
             }
         }

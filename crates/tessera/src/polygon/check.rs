@@ -1,18 +1,10 @@
 //! The exact checks before triangulating: rings, simplicity, nesting.
 
 use super::{on_segment, segments_meet, Ring};
+use crate::hash::FastMap;
+use crate::order::{cmp_yx, key2, same2};
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
-
-/// Exact equality of coordinates (−0 equals +0).
-fn same(p: Point2, q: Point2) -> bool {
-    p[0] == q[0] && p[1] == q[1]
-}
-
-/// The coordinates' bits with −0 as +0: equal keys exactly when [`same`].
-fn key(p: Point2) -> [u64; 2] {
-    [(p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits()]
-}
 
 /// The rings with consecutive repeats skipped, the outer ring counter-clockwise and the holes
 /// clockwise (their orientation decided exactly at their lowest, then leftmost, vertex).
@@ -25,12 +17,12 @@ pub(super) fn rings(input: &[Vec<Point2>], flat: &[Point2]) -> Result<Vec<Ring>,
         for i in 0..ring.len() as u32 {
             let id = base + i;
             if v.last()
-                .map_or(true, |&l| !same(flat[l as usize], flat[id as usize]))
+                .map_or(true, |&l| !same2(flat[l as usize], flat[id as usize]))
             {
                 v.push(id);
             }
         }
-        while v.len() > 1 && same(flat[v[0] as usize], flat[v[v.len() - 1] as usize]) {
+        while v.len() > 1 && same2(flat[v[0] as usize], flat[v[v.len() - 1] as usize]) {
             v.pop();
         }
         remove_spikes(&mut v, flat);
@@ -47,12 +39,7 @@ pub(super) fn rings(input: &[Vec<Point2>], flat: &[Point2]) -> Result<Vec<Ring>,
         }
         let p = |k: usize| flat[v[k] as usize];
         let low = (0..v.len())
-            .min_by(|&i, &j| {
-                let (a, b) = (p(i), p(j));
-                (a[1] + 0.0)
-                    .total_cmp(&(b[1] + 0.0))
-                    .then((a[0] + 0.0).total_cmp(&(b[0] + 0.0)))
-            })
+            .min_by(|&i, &j| cmp_yx(p(i), p(j)))
             .unwrap_or(0);
         let n = v.len();
         let turn = orient2d(p((low + n - 1) % n), p(low), p((low + 1) % n));
@@ -89,10 +76,11 @@ fn remove_spikes(v: &mut Vec<u32>, flat: &[Point2]) {
             return;
         }
         let p = |k: usize| flat[v[k % n] as usize];
-        let Some(i) = (0..n).find(|&i| same(p(i + n - 1), p(i + 1)) || same(p(i), p(i + 1))) else {
+        let Some(i) = (0..n).find(|&i| same2(p(i + n - 1), p(i + 1)) || same2(p(i), p(i + 1)))
+        else {
             return;
         };
-        if same(p(i), p(i + 1)) {
+        if same2(p(i), p(i + 1)) {
             v.remove((i + 1) % n);
         } else {
             // Drop the tip and the copy of its predecessor after it.
@@ -155,15 +143,15 @@ pub(super) fn simple(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
                     flat[c as usize],
                     flat[d as usize],
                 );
-                let bad = if same(pa, pc) || same(pa, pd) || same(pb, pc) || same(pb, pd) {
+                let bad = if same2(pa, pc) || same2(pa, pd) || same2(pb, pc) || same2(pb, pd) {
                     // They share an end point (consecutive edges, or rings touching at a
                     // vertex, which GIS data has): allowed unless they overlap beyond it.
-                    let (x, shared, y) = if same(pb, pc) || same(pb, pd) {
-                        (pa, pb, if same(pb, pc) { pd } else { pc })
+                    let (x, shared, y) = if same2(pb, pc) || same2(pb, pd) {
+                        (pa, pb, if same2(pb, pc) { pd } else { pc })
                     } else {
-                        (pb, pa, if same(pa, pc) { pd } else { pc })
+                        (pb, pa, if same2(pa, pc) { pd } else { pc })
                     };
-                    let crosses_other = same(x, y)
+                    let crosses_other = same2(x, y)
                         || (orient2d(x, shared, y) == Orientation::Collinear
                             && (on_segment(x, shared, y) || on_segment(shared, y, x)));
                     // Two shared ends: the same segment twice.
@@ -201,7 +189,7 @@ pub(super) fn passes(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
         let n = v.len();
         for i in 0..n {
             at.push((
-                key(flat[v[i] as usize]),
+                key2(flat[v[i] as usize]),
                 v[(i + n - 1) % n],
                 v[(i + 1) % n],
                 r,
@@ -275,10 +263,10 @@ fn winding(ring: &Ring, flat: &[Point2], p: Point2) -> i32 {
 /// Every hole inside the outer ring and outside the others. No edges meet (checked before),
 /// so one vertex of a ring decides its position.
 pub(super) fn nesting(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
-    let mut owners: std::collections::HashMap<[u64; 2], usize> = std::collections::HashMap::new();
+    let mut owners: FastMap<[u64; 2], usize> = FastMap::default();
     for (r, ring) in rings.iter().enumerate() {
         for &v in &ring.vertices {
-            let o = owners.entry(key(flat[v as usize])).or_insert(r);
+            let o = owners.entry(key2(flat[v as usize])).or_insert(r);
             if *o != r {
                 *o = usize::MAX;
             }
@@ -290,7 +278,7 @@ pub(super) fn nesting(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
         let Some(&first) = hole
             .vertices
             .iter()
-            .find(|&&v| owners.get(&key(flat[v as usize])) == Some(&h))
+            .find(|&&v| owners.get(&key2(flat[v as usize])) == Some(&h))
         else {
             continue;
         };

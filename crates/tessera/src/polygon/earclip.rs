@@ -2,6 +2,7 @@
 //! two ends of each bridge).
 
 use super::{closer, in_corner, point_on_segment, segments_meet, Ring};
+use crate::order::cmp_xy;
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Point2};
 
@@ -84,12 +85,6 @@ pub(super) fn triangulate(rings: &[Ring], flat: &[Point2]) -> Result<Vec<[u32; 3
         }
     }
     clip(&mut nodes, outer, total)
-}
-
-fn cmp_xy(p: Point2, q: Point2) -> std::cmp::Ordering {
-    (p[0] + 0.0)
-        .total_cmp(&(q[0] + 0.0))
-        .then((p[1] + 0.0).total_cmp(&(q[1] + 0.0)))
 }
 
 /// Joins the hole through node `h` to the ring through `outer` by the shortest valid segment

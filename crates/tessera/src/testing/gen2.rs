@@ -217,6 +217,97 @@ pub fn duplicates(n: usize, seed: u64) -> Vec<[f64; 2]> {
     out
 }
 
+/// `pts` with every zero coordinate given a random sign (`0.0` or `-0.0`): the same points
+/// to every predicate, but different bits, so any order or key that tells the zeros apart
+/// shows up. Apply it to the families that hit zero ([`grid`], [`collinear`],
+/// [`on_hull_edges`], [`axes`], [`centred_grid`]).
+///
+/// ```
+/// use tessera::testing::gen2;
+/// let p = gen2::signed_zeros(&[[0.0, 1.0]; 64], 3);
+/// assert!(p.iter().any(|q| q[0].is_sign_negative()) && p.iter().any(|q| q[0].is_sign_positive()));
+/// assert!(p.iter().all(|q| q[0] == 0.0 && q[1] == 1.0));
+/// ```
+pub fn signed_zeros(pts: &[[f64; 2]], seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed ^ 0x5157_2e50);
+    pts.iter()
+        .map(|p| p.map(|c| if c == 0.0 && r.below(2) == 0 { -c } else { c }))
+        .collect()
+}
+
+/// Small integers on the two axes (a cross through the origin; on one axis only, hence
+/// collinear, for about a third of the seeds), the origin among them, every zero with a
+/// random sign: the case where `-0.0` once put collinear sites out of line order.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// let p = gen2::axes(40, 1);
+/// assert!(p.iter().all(|q| q[0] == 0.0 || q[1] == 0.0));
+/// ```
+pub fn axes(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut r = Rng::new(seed);
+    let k = (n as u64 / 4).clamp(2, 50);
+    let which = r.below(3); // 0: y-axis only, 1: x-axis only, 2: both
+    let pts: Vec<[f64; 2]> = (0..n)
+        .map(|_| {
+            let t = r.below(2 * k + 1) as f64 - k as f64;
+            let on_x = match which {
+                0 => false,
+                1 => true,
+                _ => r.below(2) == 0,
+            };
+            if on_x {
+                [t, 0.0]
+            } else {
+                [0.0, t]
+            }
+        })
+        .collect();
+    signed_zeros(&pts, seed)
+}
+
+/// The first `n` points of an integer grid centred on the origin (coordinates −k…k), in
+/// random order, every zero with a random sign.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// assert_eq!(gen2::centred_grid(25, 1).len(), 25);
+/// ```
+pub fn centred_grid(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let side = ((n as f64).sqrt().ceil() as usize).max(1);
+    let half = (side / 2) as f64;
+    let mut out: Vec<[f64; 2]> = (0..n)
+        .map(|i| [(i % side) as f64 - half, (i / side) as f64 - half])
+        .collect();
+    shuffle(&mut out, &mut Rng::new(seed));
+    signed_zeros(&out, seed)
+}
+
+/// A named generator: `(n, seed)` to points.
+pub type Family = fn(usize, u64) -> Vec<[f64; 2]>;
+
+/// The degenerate families that contain zero coordinates, each with its zeros given random
+/// signs: for the `-0.0 == 0.0` audit of every algorithm.
+///
+/// ```
+/// use tessera::testing::gen2;
+/// for (name, g) in gen2::signed_zero_families() {
+///     assert_eq!(g(20, 1).len(), 20, "{name}");
+/// }
+/// ```
+pub fn signed_zero_families() -> Vec<(&'static str, Family)> {
+    vec![
+        ("axes", axes),
+        ("centred grid", centred_grid),
+        ("grid ±0", |n, s| signed_zeros(&grid(n, s), s)),
+        ("collinear ±0", |n, s| signed_zeros(&collinear(n, s), s)),
+        ("on hull edges ±0", |n, s| {
+            signed_zeros(&on_hull_edges(n, s), s)
+        }),
+        ("duplicates", duplicates),
+    ]
+}
+
 /// `pts` scaled by `scale` and shifted by `offset` (each coordinate rounded): for sweeps over
 /// 1e-300 … 1e300 and large offsets such as 1e15.
 ///
@@ -231,7 +322,8 @@ pub fn scaled(pts: &[[f64; 2]], scale: f64, offset: f64) -> Vec<[f64; 2]> {
 }
 
 /// A small random set mixing every family above (for property tests): uniform, grid,
-/// collinear, duplicates, on-edge, cocircular, scaled by 1e-300 or 1e300 or offset by 1e15.
+/// collinear, duplicates, on-edge, cocircular, signed-zero axes and grids; scaled by 1e-300 or
+/// 1e300 or offset by 1e15.
 ///
 /// ```
 /// use tessera::testing::gen2;
@@ -239,7 +331,7 @@ pub fn scaled(pts: &[[f64; 2]], scale: f64, offset: f64) -> Vec<[f64; 2]> {
 /// ```
 pub fn mixed(n: usize, seed: u64) -> Vec<[f64; 2]> {
     let mut r = Rng::new(seed);
-    let base = match r.below(8) {
+    let base = match r.below(10) {
         0 => uniform(n, seed),
         1 => grid(n, seed),
         2 => collinear(n, seed),
@@ -247,6 +339,8 @@ pub fn mixed(n: usize, seed: u64) -> Vec<[f64; 2]> {
         4 => on_hull_edges(n, seed),
         5 => cocircular(n, seed),
         6 => circle(n, seed),
+        7 => axes(n, seed),
+        8 => centred_grid(n, seed),
         _ => all_equal(n, seed),
     };
     match r.below(6) {

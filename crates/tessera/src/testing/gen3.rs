@@ -226,3 +226,42 @@ pub fn lattice_sphere(r2: i64, seed: u64) -> Vec<Point3> {
 pub fn scaled(points: &[Point3], s: f64) -> Vec<Point3> {
     points.iter().map(|p| p.map(|c| c * s)).collect()
 }
+
+/// `points` with every zero coordinate given a random sign (`0.0` or `-0.0`).
+///
+/// ```
+/// let p = tessera::testing::gen3::signed_zeros(&[[0.0, 0.0, 1.0]; 64], 2);
+/// assert!(p.iter().any(|q| q[0].is_sign_negative()));
+/// assert!(p.iter().all(|q| q[0] == 0.0 && q[2] == 1.0));
+/// ```
+pub fn signed_zeros(points: &[Point3], seed: u64) -> Vec<Point3> {
+    let mut r = Rng::new(seed ^ 0x5157_2e50);
+    points
+        .iter()
+        .map(|p| p.map(|c| if c == 0.0 && r.below(2) == 0 { -c } else { c }))
+        .collect()
+}
+
+/// Small integers on the three coordinate planes through the origin (on one plane only, hence
+/// coplanar, for some seeds), every zero with a random sign: the 3D `-0.0 == 0.0` family.
+///
+/// ```
+/// let p = tessera::testing::gen3::axis_planes(40, 1);
+/// assert!(p.iter().all(|q| q.iter().any(|&c| c == 0.0)));
+/// ```
+pub fn axis_planes(n: usize, seed: u64) -> Vec<Point3> {
+    let mut r = Rng::new(seed);
+    let k = 3u64;
+    let planes = 1 + r.below(3);
+    let pts: Vec<Point3> = (0..n)
+        .map(|_| {
+            let mut p = [0.0; 3];
+            for c in p.iter_mut() {
+                *c = r.below(2 * k + 1) as f64 - k as f64;
+            }
+            p[r.below(planes) as usize] = 0.0;
+            p
+        })
+        .collect();
+    signed_zeros(&pts, seed)
+}

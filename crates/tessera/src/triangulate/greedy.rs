@@ -2,10 +2,9 @@
 //! that crosses no edge already taken.
 
 use std::cmp::Ordering;
-use std::collections::HashSet;
-use std::hash::BuildHasherDefault;
 
-use super::{collinear_case, finish, prepare, Mix};
+use super::{collinear_case, finish, prepare};
+use crate::hash::FastSet;
 use crate::hull::{convex_hull_with, Algorithm, HullOptions};
 use crate::predicates::{cmp_dist2, dot_sign, orient2d, Orientation};
 use crate::{Error, Triangulation};
@@ -77,7 +76,7 @@ pub fn triangulate(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
 }
 
 /// The taken edges, as [`edge_key`]s.
-type EdgeSet = HashSet<u64, BuildHasherDefault<Mix>>;
+type EdgeSet = FastSet<u64>;
 
 /// The key of the undirected edge `a b`.
 fn edge_key(a: u32, b: u32) -> u64 {

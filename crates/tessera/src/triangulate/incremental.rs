@@ -1,6 +1,7 @@
 //! Incremental construction in x order: each new point is joined to every visible hull vertex.
 
-use super::{cmp_xy, collinear_case, finish, prepare};
+use super::{collinear_case, finish, prepare};
+use crate::order::cmp_xy;
 use crate::predicates::{orient2d, Orientation};
 use crate::{Error, Triangulation};
 

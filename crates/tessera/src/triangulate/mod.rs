@@ -31,11 +31,9 @@ pub mod incremental;
 pub mod scan;
 pub mod split;
 
-use std::cmp::Ordering;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
-
+use crate::hash::FastMap;
 use crate::input;
+use crate::order::cmp_yx;
 use crate::predicates::{orient2d, Orientation};
 use crate::triangulation::{Triangulation, NONE};
 use crate::Error;
@@ -156,21 +154,6 @@ pub(crate) fn prepare(points: &[[f64; 2]]) -> Result<Prepared, Error> {
     })
 }
 
-/// Exact lexicographic order by (y, x): "lowest first". Coordinates are finite, so
-/// `partial_cmp` always answers (and treats `-0.0` as `0.0`, as duplicate detection does).
-pub(crate) fn cmp_yx(a: [f64; 2], b: [f64; 2]) -> Ordering {
-    a[1].partial_cmp(&b[1])
-        .unwrap_or(Ordering::Equal)
-        .then(a[0].partial_cmp(&b[0]).unwrap_or(Ordering::Equal))
-}
-
-/// Exact lexicographic order by (x, y).
-pub(crate) fn cmp_xy(a: [f64; 2], b: [f64; 2]) -> Ordering {
-    a[0].partial_cmp(&b[0])
-        .unwrap_or(Ordering::Equal)
-        .then(a[1].partial_cmp(&b[1]).unwrap_or(Ordering::Equal))
-}
-
 /// The output for fewer than three distinct points or all distinct points on one line: no
 /// triangles, the points in order along the line from the lowest. `None` when the distinct
 /// points span the plane.
@@ -203,8 +186,8 @@ pub(crate) fn collinear_case(points: &[[f64; 2]], prep: &Prepared) -> Option<Tri
 /// reversed edge. O(t) expected: one hash map of the directed edges still waiting for their
 /// opposite (vertex degrees do not matter, which the scan's fan vertex needs).
 pub(crate) fn build_halfedges(triangles: &[[u32; 3]]) -> Vec<u32> {
-    let mut map: HashMap<u64, u32, BuildHasherDefault<Mix>> =
-        HashMap::with_capacity_and_hasher(triangles.len() * 2, BuildHasherDefault::default());
+    let mut map: FastMap<u64, u32> =
+        FastMap::with_capacity_and_hasher(triangles.len() * 2, Default::default());
     let key = |a: u32, b: u32| (u64::from(a) << 32) | u64::from(b);
     let mut halfedges = vec![NONE; triangles.len() * 3];
     for (t, tri) in triangles.iter().enumerate() {
@@ -220,31 +203,6 @@ pub(crate) fn build_halfedges(triangles: &[[u32; 3]]) -> Vec<u32> {
         }
     }
     halfedges
-}
-
-/// A fast hasher for the `u64` edge keys: the splitmix64 finaliser, which spreads every key
-/// bit over the low bits the table indexes with (the keys are not adversarial input: their
-/// collisions cost time, never correctness).
-#[derive(Default)]
-pub(crate) struct Mix(u64);
-
-impl Hasher for Mix {
-    fn finish(&self) -> u64 {
-        let mut z = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = (self.0 << 8) | u64::from(b);
-        }
-    }
-
-    fn write_u64(&mut self, x: u64) {
-        self.0 = x;
-    }
 }
 
 /// The boundary cycle of a triangulated convex region: follows the hull half-edges (opposite

@@ -2,7 +2,8 @@
 
 use std::cmp::Ordering;
 
-use super::{cmp_yx, collinear_case, finish, prepare};
+use super::{collinear_case, finish, prepare};
+use crate::order::cmp_yx;
 use crate::predicates::{cmp_dist2, orient2d, Orientation};
 use crate::{Error, Triangulation};
 

@@ -1,8 +1,10 @@
 //! The Voronoi diagram as the dual of the exact Delaunay triangulation: [`Voronoi`].
 
 use super::clip::{self, Cells, Region};
+use crate::order::cmp_xy;
 use crate::predicates::{circumcentre_with_error, incircle, CircleSide};
 use crate::triangulation::NONE;
+use crate::union_find::UnionFind;
 use crate::{Error, Point2, Triangulation};
 
 /// The Voronoi diagram of a set of sites, taken from their exact Delaunay triangulation.
@@ -24,7 +26,8 @@ use crate::{Error, Point2, Triangulation};
 /// // Clipped to a box, the cells are the four quadrants.
 /// let cells = v.cells(&Region::rect([0.0, 0.0], [2.0, 2.0])?);
 /// assert_eq!(cells.cell(0).area(), 1.0);
-/// assert_eq!(cells.cell(2).polygon(), Some(vec![[2.0, 1.0], [2.0, 2.0], [1.0, 2.0], [1.0, 1.0]]));
+/// // Counter-clockwise from the lowest vertex.
+/// assert_eq!(cells.cell(2).polygon(), Some(vec![[1.0, 1.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0]]));
 /// # Ok(())
 /// # }
 /// ```
@@ -80,17 +83,44 @@ pub enum EdgeKind {
 }
 
 impl Voronoi {
-    /// The Voronoi diagram of `sites`: triangulates them (O(n log n)), then O(n).
+    /// The Voronoi diagram of `sites`: triangulates them (O(n log n)), then O(n). On one
+    /// thread; [`new_parallel`](Self::new_parallel) gives the same diagram on a pool.
     ///
     /// # Errors
     /// Fewer than 2 distinct sites; a NaN or infinite coordinate; too many sites.
     pub fn new(sites: &[Point2]) -> Result<Voronoi, Error> {
-        use crate::delaunay::{triangulate_local, Built};
+        Voronoi::new_on(sites, Threads::One)
+    }
+
+    /// [`new`](Self::new) on the threads of the current rayon pool (every core by default;
+    /// `ThreadPool::install` chooses): the circumcentres and their grouping in pieces at once.
+    /// The same diagram, vertex for vertex, for every thread count. (The triangulation itself
+    /// is the sequential one, whose insertion order the vertex numbering follows.)
+    ///
+    /// # Errors
+    /// As [`new`](Self::new).
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// use tessera::voronoi::Voronoi;
+    /// let sites: Vec<[f64; 2]> = (0..5000).map(|i| [f64::from(i % 71), f64::from(i / 71) + 0.5 * f64::from(i % 3)]).collect();
+    /// let (a, b) = (Voronoi::new(&sites)?, Voronoi::new_parallel(&sites)?);
+    /// assert_eq!(a.vertices(), b.vertices());
+    /// # Ok(())
+    /// # }
+    /// ```
+    #[cfg(feature = "parallel")]
+    pub fn new_parallel(sites: &[Point2]) -> Result<Voronoi, Error> {
+        Voronoi::new_on(sites, Threads::Pool)
+    }
+
+    fn new_on(sites: &[Point2], threads: Threads) -> Result<Voronoi, Error> {
+        use crate::delaunay::local::{triangulate_local, Built};
         match triangulate_local(sites)? {
             Built::Local(local) => {
                 // The circumcentres from the coordinates in insertion order, which follow the
                 // triangles through space; the triangle order survives the renaming.
-                let centres = centres(&local.pts, &local.tri, &local.twin);
+                let centres = centres(&local.pts, &local.tri, &local.twin, threads);
                 let tri = local.into_triangulation(sites.len());
                 Voronoi::assemble(sites, tri, centres)
             }
@@ -114,7 +144,7 @@ impl Voronoi {
     /// # }
     /// ```
     pub fn from_triangulation(sites: &[Point2], tri: Triangulation) -> Result<Voronoi, Error> {
-        let centres = centres(sites, tri.triangles(), tri.halfedges());
+        let centres = centres(sites, tri.triangles(), tri.halfedges(), Threads::One);
         Voronoi::assemble(sites, tri, centres)
     }
 
@@ -138,15 +168,7 @@ impl Voronoi {
             close,
         } = centres;
         // Union–find over triangles, built only when some group has two or more.
-        let mut parent: Vec<u32> = Vec::new();
-        fn find(parent: &mut [u32], mut x: u32) -> u32 {
-            while parent[x as usize] != x {
-                let up = parent[parent[x as usize] as usize];
-                parent[x as usize] = up;
-                x = up;
-            }
-            x
-        }
+        let mut groups: Option<UnionFind> = None;
         let mut rounded = false;
         for e in close {
             let twin = he[e as usize];
@@ -157,24 +179,21 @@ impl Voronoi {
             let cocircular = incircle(a, b, c, d) == CircleSide::On;
             if cocircular || p == q {
                 rounded |= !cocircular;
-                if parent.is_empty() {
-                    parent = (0..nt as u32).collect();
-                }
-                let (x, y) = (find(&mut parent, t1 as u32), find(&mut parent, t2 as u32));
-                let (lo, hi) = if x < y { (x, y) } else { (y, x) };
-                parent[hi as usize] = lo;
+                groups
+                    .get_or_insert_with(|| UnionFind::new(nt))
+                    .union(t1 as u32, t2 as u32);
             }
         }
-        let (vertex_of, triangle_of, vertices, vertex_error) = if parent.is_empty() {
-            // One vertex per triangle, numbered alike: no maps needed.
-            (Vec::new(), Vec::new(), centre, error)
-        } else {
+        let (vertex_of, triangle_of, vertices, vertex_error) = if let Some(mut groups) = groups {
             let mut vertex_of = vec![NONE; nt];
             let mut triangle_of = Vec::new();
             let mut vertices = Vec::new();
             let mut vertex_error: Vec<f64> = Vec::new();
+            // Each group is represented by its smallest triangle (vertices numbered in the
+            // order of their smallest triangles, centred on its rounded centre).
+            let smallest = groups.smallest_members();
             for i in 0..nt {
-                let root = find(&mut parent, i as u32) as usize;
+                let root = smallest[i] as usize;
                 if vertex_of[root] == NONE {
                     vertex_of[root] = vertices.len() as u32;
                     triangle_of.push(root as u32);
@@ -191,6 +210,9 @@ impl Voronoi {
                 *e = e.max(error[i] + gap);
             }
             (vertex_of, triangle_of, vertices, vertex_error)
+        } else {
+            // One vertex per triangle, numbered alike: no maps needed.
+            (Vec::new(), Vec::new(), centre, error)
         };
         let line_order = if t.is_empty() {
             tri.hull().to_vec()
@@ -318,8 +340,31 @@ impl Voronoi {
     /// region's size times the number of cells it cuts). For a general polygon, O(n) for the
     /// cells certainly inside or outside it (decided on a grid of about n cells), plus work
     /// proportional to the pieces its triangles cut from the cells its boundary may cross.
+    ///
+    /// On one thread; [`cells_parallel`](Self::cells_parallel) gives the same cells on a pool.
     pub fn cells(&self, region: &Region) -> Cells {
-        clip::cells(self, region).with_vertices(self.vertices.clone())
+        clip::cells(self, region, Threads::One).with_vertices(self.vertices.clone())
+    }
+
+    /// [`cells`](Self::cells) on the threads of the current rayon pool (every core by
+    /// default; `ThreadPool::install` chooses): the cells kept whole are found in pieces of
+    /// the triangle list at once. The same cells, vertex for vertex, for every thread count.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), tessera::Error> {
+    /// use tessera::voronoi::{Region, Voronoi};
+    /// let sites: Vec<[f64; 2]> = (0..5000).map(|i| [f64::from(i % 71), f64::from(i / 71)]).collect();
+    /// let v = Voronoi::new(&sites)?;
+    /// let region = Region::rect([-1.0, -1.0], [71.0, 71.0])?;
+    /// let (one, all) = (v.cells(&region), v.cells_parallel(&region));
+    /// assert_eq!(one.vertices(), all.vertices());
+    /// assert_eq!(one.cell(4999).polygon(), all.cell(4999).polygon());
+    /// # Ok(())
+    /// # }
+    /// ```
+    #[cfg(feature = "parallel")]
+    pub fn cells_parallel(&self, region: &Region) -> Cells {
+        clip::cells(self, region, Threads::Pool).with_vertices(self.vertices.clone())
     }
 
     /// [`cells`](Self::cells), consuming the diagram: its vertex array becomes the cells'
@@ -339,7 +384,15 @@ impl Voronoi {
     /// # }
     /// ```
     pub fn into_cells(self, region: &Region) -> Cells {
-        let cells = clip::cells(&self, region);
+        let cells = clip::cells(&self, region, Threads::One);
+        cells.with_vertices(self.vertices)
+    }
+
+    /// [`into_cells`](Self::into_cells) on the threads of the current rayon pool: see
+    /// [`cells_parallel`](Self::cells_parallel).
+    #[cfg(feature = "parallel")]
+    pub fn into_cells_parallel(self, region: &Region) -> Cells {
+        let cells = clip::cells(&self, region, Threads::Pool);
         cells.with_vertices(self.vertices)
     }
 
@@ -398,7 +451,7 @@ impl Voronoi {
             let key = self.points[s as usize];
             let found = self.line_order.binary_search_by(|&v| {
                 let p = self.points[v as usize];
-                p[0].total_cmp(&key[0]).then(p[1].total_cmp(&key[1]))
+                cmp_xy(p, key)
             });
             if let Some(i) = found.ok().filter(|&i| self.line_order[i] == s) {
                 let alone = |q: u32| Neighbour {
@@ -477,7 +530,7 @@ fn collinear_order(sites: &[Point2], tri: &Triangulation) -> Vec<u32> {
     let mut order: Vec<u32> = hull.to_vec();
     order.sort_unstable_by(|&a, &b| {
         let (p, q) = (sites[a as usize], sites[b as usize]);
-        p[0].total_cmp(&q[0]).then(p[1].total_cmp(&q[1]))
+        cmp_xy(p, q)
     });
     order.dedup();
     order
@@ -492,10 +545,19 @@ struct Centres {
     close: Vec<u32>,
 }
 
+/// Where work runs: on the calling thread, or on the current rayon pool (the `_parallel`
+/// entry points; the results are the same).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Threads {
+    One,
+    #[cfg(feature = "parallel")]
+    Pool,
+}
+
 /// [`Centres`] of the triangles `t` (with twins `he`) over `pts`: on one thread in one pass
 /// (each edge checked from its later triangle, whose neighbour's centre is known by then), on
-/// every core with the `parallel` feature in two (pieces written in place, then the checks).
-fn centres(pts: &[Point2], t: &[[u32; 3]], he: &[u32]) -> Centres {
+/// a pool in two (pieces written in place, then the checks).
+fn centres(pts: &[Point2], t: &[[u32; 3]], he: &[u32], threads: Threads) -> Centres {
     let centre_of = |tr: &[u32; 3]| {
         circumcentre_with_error(
             pts[tr[0] as usize],
@@ -511,7 +573,7 @@ fn centres(pts: &[Point2], t: &[[u32; 3]], he: &[u32]) -> Centres {
     let mut error = vec![0.0; t.len()];
     let mut close = Vec::new();
     #[cfg(feature = "parallel")]
-    if rayon::current_num_threads() > 1 {
+    if threads == Threads::Pool && rayon::current_num_threads() > 1 {
         use rayon::prelude::*;
         const PIECE: usize = 1 << 15;
         t.par_chunks(PIECE)
@@ -545,6 +607,7 @@ fn centres(pts: &[Point2], t: &[[u32; 3]], he: &[u32]) -> Centres {
             close,
         };
     }
+    let _ = threads; // one thread from here on
     for (i, tr) in t.iter().enumerate() {
         (centre[i], error[i]) = centre_of(tr);
         for (e, &f) in (3 * i..).zip(&he[3 * i..3 * i + 3]) {

@@ -9,9 +9,11 @@
 mod clip;
 mod diagram;
 mod grid;
+mod lloyd;
 mod nearest;
 
 pub(crate) use clip::ring_moments;
-pub use clip::{lloyd, Cell, Cells, Region};
+pub use clip::{Cell, Cells, Region};
 pub use diagram::{Edge, EdgeKind, Voronoi};
+pub use lloyd::lloyd;
 pub use nearest::Sites;

@@ -160,7 +160,7 @@ fn tiny_integer_sets() {
 #[test]
 fn degenerate_families() {
     type Gen = fn(usize, u64) -> Vec<[f64; 2]>;
-    let families: [(&str, Gen); 9] = [
+    let families: [(&str, Gen); 12] = [
         ("grid", gen2::grid),
         ("collinear", gen2::collinear),
         ("cocircular", gen2::cocircular),
@@ -170,6 +170,11 @@ fn degenerate_families() {
         ("duplicates", gen2::duplicates),
         ("mixed", gen2::mixed),
         ("gaussian", gen2::gaussian),
+        ("axes", gen2::axes),
+        ("centred_grid", gen2::centred_grid),
+        ("on_hull_edges ±0", |n, s| {
+            gen2::signed_zeros(&gen2::on_hull_edges(n, s), s)
+        }),
     ];
     for (name, g) in families {
         for seed in 0..60u64 {

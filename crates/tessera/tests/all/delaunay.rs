@@ -6,6 +6,7 @@
 //! The timing report is `#[ignore]`d:
 //! `cargo test --release -p tessera --test all delaunay::timing -- --ignored --nocapture`.
 
+use crate::data_text;
 use proptest::prelude::*;
 use std::collections::{HashMap, HashSet};
 use tessera::delaunay::triangulate;
@@ -14,8 +15,6 @@ use tessera::predicates::{incircle, orient2d, CircleSide, Orientation};
 use tessera::testing::{gen2, rng::Rng};
 use tessera::triangulation::{next, NONE};
 use tessera::{Error, Triangulation};
-
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/");
 
 fn lowest(points: &[[f64; 2]], ids: impl Iterator<Item = u32>) -> Option<u32> {
     ids.min_by(|&i, &j| {
@@ -231,6 +230,15 @@ fn families() -> Vec<(&'static str, Family)> {
         ("small_ints", small_ints),
         ("near_line", near_line),
         ("near_circle", near_circle),
+        ("axes", gen2::axes),
+        ("centred_grid", gen2::centred_grid),
+        ("grid ±0", |n, s| gen2::signed_zeros(&gen2::grid(n, s), s)),
+        ("collinear ±0", |n, s| {
+            gen2::signed_zeros(&gen2::collinear(n, s), s)
+        }),
+        ("on_hull_edges ±0", |n, s| {
+            gen2::signed_zeros(&gen2::on_hull_edges(n, s), s)
+        }),
     ]
 }
 
@@ -417,10 +425,7 @@ fn large_sets_locally_delaunay() {
 }
 
 fn read_json_points(path: &str) -> Option<Vec<[f64; 2]>> {
-    let Ok(text) = std::fs::read_to_string(path) else {
-        println!("skipping: {path} missing");
-        return None;
-    };
+    let text = data_text(path)?;
     // Parsed by hand: `str::parse` rounds correctly, serde_json without `float_roundtrip`
     // can be an ulp off and would merge robustness1's near duplicates.
     let nums: Vec<f64> = text
@@ -434,10 +439,8 @@ fn read_json_points(path: &str) -> Option<Vec<[f64; 2]>> {
 
 #[test]
 fn delaunator_fixtures() {
-    let run = format!("{DATA}delaunator/delaunator-5.1.0-run.json");
-    let expected: Option<serde_json::Value> = std::fs::read_to_string(&run)
-        .ok()
-        .and_then(|s| serde_json::from_str(&s).ok());
+    let expected: Option<serde_json::Value> = data_text("delaunator/delaunator-5.1.0-run.json")
+        .map(|s| serde_json::from_str(&s).expect("delaunator run json"));
     for (dir, prefix, files) in [
         (
             "delaunator/fixtures/",
@@ -468,7 +471,7 @@ fn delaunator_fixtures() {
         ),
     ] {
         for f in files {
-            let Some(pts) = read_json_points(&format!("{DATA}{dir}{f}")) else {
+            let Some(pts) = read_json_points(&format!("{dir}{f}")) else {
                 continue;
             };
             let t = check(&pts);
@@ -488,12 +491,12 @@ fn delaunator_fixtures() {
             }
         }
     }
-    if let Some(pts) = read_json_points(&format!("{DATA}delaunator/fixtures/ukraine.json")) {
+    if let Some(pts) = read_json_points("delaunator/fixtures/ukraine.json") {
         let t = triangulate(&pts).expect("ukraine");
         assert_eq!(t.triangles().len(), 1711);
         assert_eq!(t.hull().len(), 21);
     }
-    if let Some(pts) = read_json_points(&format!("{DATA}delaunator/fixtures/issue44.json")) {
+    if let Some(pts) = read_json_points("delaunator/fixtures/issue44.json") {
         let t = triangulate(&pts).expect("issue44");
         assert_eq!(t.triangles().len(), 5599);
         assert_eq!(t.hull().len(), 55);
@@ -502,9 +505,7 @@ fn delaunator_fixtures() {
 
 #[test]
 fn scipy_degenerate_pointset() {
-    let path = format!("{DATA}scipy-spatial/degenerate_pointset.csv");
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        println!("skipping: {path} missing");
+    let Some(text) = data_text("scipy-spatial/degenerate_pointset.csv") else {
         return;
     };
     let pts: Vec<[f64; 2]> = text
@@ -531,11 +532,7 @@ fn scipy_degenerate_pointset() {
 }
 
 fn read_rbox(name: &str) -> Option<Vec<[f64; 2]>> {
-    let path = format!("{DATA}qhull-rbox/{name}");
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        println!("skipping: {path} missing");
-        return None;
-    };
+    let text = data_text(&format!("qhull-rbox/{name}"))?;
     Some(
         text.lines()
             .skip(2)

@@ -129,7 +129,9 @@ fn check(points: &[P]) {
 #[test]
 fn emst_matches_prim() {
     type Gen = fn(usize, u64) -> Vec<P>;
-    let gens: [Gen; 8] = [
+    let gens: [Gen; 10] = [
+        gen2::axes,
+        gen2::centred_grid,
         gen2::uniform,
         gen2::gaussian,
         gen2::grid,
@@ -208,7 +210,9 @@ fn same_as_brute_force(points: &[P]) {
 #[test]
 fn emst_is_the_brute_force_kruskal_tree() {
     type Gen = fn(usize, u64) -> Vec<P>;
-    let gens: [Gen; 12] = [
+    let gens: [Gen; 14] = [
+        gen2::axes,
+        gen2::centred_grid,
         gen2::uniform,
         gen2::gaussian,
         gen2::disk,
@@ -348,6 +352,8 @@ fn emst_parallel_is_emst() {
         ("cocircular", gen2::cocircular),
         ("collinear", gen2::collinear),
         ("mixed", gen2::mixed),
+        ("axes", gen2::axes),
+        ("centred_grid", gen2::centred_grid),
     ] {
         // The parallel build splits from 2¹⁶ points on.
         for &n in &[1usize, 2, 7, 300, 70_000] {

@@ -133,6 +133,16 @@ fn families(n: usize, seed: u64) -> Vec<(&'static str, Vec<[f64; 2]>)> {
         ("all_equal", gen2::all_equal(n, seed)),
         ("on_hull_edges", gen2::on_hull_edges(n, seed)),
         ("duplicates", gen2::duplicates(n, seed)),
+        ("axes", gen2::axes(n, seed)),
+        ("centred_grid", gen2::centred_grid(n, seed)),
+        (
+            "on_hull_edges ±0",
+            gen2::signed_zeros(&gen2::on_hull_edges(n, seed), seed),
+        ),
+        (
+            "collinear ±0",
+            gen2::signed_zeros(&gen2::collinear(n, seed), seed),
+        ),
         ("uniform*1e-300", gen2::scaled(&u, 1e-300, 0.0)),
         ("uniform*1e300", gen2::scaled(&u, 1e300, 0.0)),
         ("uniform+1e15", gen2::scaled(&u, 1.0, 1e15)),

@@ -1,6 +1,7 @@
 //! 3D convex hull: both algorithms against the brute-force oracle and the exact validator on
 //! random and degenerate families, qhull's answers on the rbox sets, the PCL bunny, errors.
 
+use crate::data_text;
 use proptest::prelude::*;
 use tessera::hull3d::{convex_hull, convex_hull_with, Algorithm, Hull3};
 use tessera::testing::gen3;
@@ -68,6 +69,9 @@ fn families(seed: u64) -> Vec<Vec<Point3>> {
         gen3::snapped_sphere(n + 4, 2, seed),
         gen3::scaled(&gen3::small_grid(n, 2, seed ^ 7), 1e-90),
         gen3::scaled(&gen3::small_grid(n, 2, seed ^ 9), 1e90),
+        gen3::axis_planes(n + 4, seed),
+        gen3::signed_zeros(&gen3::small_grid(n + 6, 3, seed), seed),
+        gen3::signed_zeros(&gen3::duplicates(n + 4, seed), seed),
     ]
 }
 
@@ -269,12 +273,8 @@ fn errors() {
 // ---------------------------------------------------------------------------------------
 // Real data: qhull's rbox sets with qhull's own answers, and the PCL bunny.
 
-fn data_path(rel: &str) -> String {
-    concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/").to_string() + rel
-}
-
 fn read_rbox(name: &str) -> Option<Vec<Point3>> {
-    let text = std::fs::read_to_string(data_path(&format!("qhull-rbox/{name}.txt"))).ok()?;
+    let text = data_text(&format!("qhull-rbox/{name}.txt"))?;
     let mut lines = text.lines();
     lines.next()?;
     let n: usize = lines.next()?.trim().parse().ok()?;
@@ -293,8 +293,7 @@ fn read_rbox(name: &str) -> Option<Vec<Point3>> {
 
 #[test]
 fn qhull_rbox_sets() {
-    let Ok(text) = std::fs::read_to_string(data_path("qhull-rbox/qhull_expected.json")) else {
-        println!("note: shared/data/qhull-rbox missing, test skipped");
+    let Some(text) = data_text("qhull-rbox/qhull_expected.json") else {
         return;
     };
     let expected: serde_json::Value = serde_json::from_str(&text).unwrap();
@@ -382,8 +381,7 @@ fn qhull_rbox_sets() {
 
 #[test]
 fn pcl_bunny() {
-    let Ok(text) = std::fs::read_to_string(data_path("pcl/bunny.pcd")) else {
-        println!("note: shared/data/pcl/bunny.pcd missing, test skipped");
+    let Some(text) = data_text("pcl/bunny.pcd") else {
         return;
     };
     let pts: Vec<Point3> = text

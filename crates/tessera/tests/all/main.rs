@@ -18,14 +18,23 @@ mod proximity;
 mod triangulation;
 mod voronoi;
 
-/// A fixture under `../shared/data` (CI has it there too), or `None` with a note when the
-/// data is missing.
+/// A fixture under `../shared/data` (beside the repository), or `None` with a printed note
+/// when it is missing — except under CI (`CI` set), where the data must be there and a
+/// missing file fails the test instead of letting it pass without running.
 fn data_path(rel: &str) -> Option<String> {
     let p = format!("{}/../../../shared/data/{rel}", env!("CARGO_MANIFEST_DIR"));
     if std::path::Path::new(&p).exists() {
         Some(p)
+    } else if std::env::var_os("CI").is_some() {
+        panic!("{p} is missing: CI must provide ../shared/data (see .ci/run)");
     } else {
-        println!("note: {p} is missing, skipping");
+        println!("note: {p} is missing, skipping (under CI this fails)");
         None
     }
+}
+
+/// The text of a fixture under `../shared/data`, with [`data_path`]'s rule for missing files.
+fn data_text(rel: &str) -> Option<String> {
+    let p = data_path(rel)?;
+    Some(std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}")))
 }

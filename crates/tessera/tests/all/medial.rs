@@ -443,12 +443,7 @@ fn square_with_hole_gives_one_loop() {
 /// See: mapbox/earcut test/fixtures/dude.json (a drawn figure with two holes).
 #[test]
 fn earcut_dude_has_one_cycle_per_hole() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/earcut/fixtures/dude.json"
-    );
-    let Ok(text) = std::fs::read_to_string(path) else {
-        println!("{path} not found: skipped");
+    let Some(text) = crate::data_text("earcut/fixtures/dude.json") else {
         return;
     };
     let rings: Vec<Vec<P>> = serde_json::from_str(&text).unwrap();
@@ -658,14 +653,10 @@ fn sharp_corners_are_recovered() {
 /// independent cycles than the polygon has holes.
 #[test]
 fn earcut_fixtures_vertices_inside_and_radii_exact() {
-    let dir = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/earcut/fixtures"
-    );
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        println!("earcut fixtures not found at {dir}: skipped");
+    let Some(dir) = crate::data_path("earcut/fixtures") else {
         return;
     };
+    let entries = std::fs::read_dir(&dir).expect("readable fixture folder");
     let mut names: Vec<_> = entries.flatten().map(|e| e.path()).collect();
     names.sort();
     let (mut ok, mut failed) = (0, 0);
@@ -736,6 +727,11 @@ fn random_star_polygons() {
             pinched_kept += usize::from(pinched(&rings[0]));
             let axis = medial_axis(&rings, &o).unwrap_or_else(|e| panic!("{e}: {o:?} {rings:?}"));
             check_structure(&axis);
+            // Zeros of either sign are one value: the same axis.
+            let flipped = vec![tessera::testing::gen2::signed_zeros(&rings[0], done as u64)];
+            let again = medial_axis(&flipped, &o).unwrap_or_else(|e| panic!("{e}: ±0 {rings:?}"));
+            assert_eq!(again.vertices(), axis.vertices(), "±0: {rings:?}");
+            assert_eq!(again.edges(), axis.edges(), "±0: {rings:?}");
             assert_eq!(cycles(&axis), 0, "{rings:?}");
             for &v in axis.vertices() {
                 let on_boundary = (0..rings[0].len())

@@ -4,7 +4,7 @@
 //! * The predicate against an independent exact oracle (rational circumcentre and radius) on
 //!   random, near-tangent, exactly tangent and badly scaled circles.
 //! * The split build against the sequential one: the same triangles (as index triples), hull
-//!   and duplicates on every generator, with the split forced down to 8 points so the seam
+//!   and duplicates on every generator, with the split forced down to leaves of 4 points so the seam
 //!   code runs on thousands of small and degenerate sets, plus the exact validator.
 
 use num_bigint::BigInt;
@@ -192,7 +192,7 @@ type Gen = fn(usize, u64) -> Vec<P>;
 
 #[test]
 fn split_equals_sequential_on_every_generator() {
-    let gens: [(&str, Gen); 12] = [
+    let gens: [(&str, Gen); 14] = [
         ("uniform", gen2::uniform),
         ("gaussian", gen2::gaussian),
         ("disk", gen2::disk),
@@ -207,6 +207,8 @@ fn split_equals_sequential_on_every_generator() {
         ("tiny", |n, s| {
             gen2::scaled(&gen2::uniform(n, s), 1e-300, 0.0)
         }),
+        ("axes", gen2::axes),
+        ("centred_grid", gen2::centred_grid),
     ];
     let seeds = if cfg!(debug_assertions) { 2 } else { 12 };
     for (name, gen) in gens {
@@ -216,7 +218,7 @@ fn split_equals_sequential_on_every_generator() {
             for seed in 0..seeds {
                 let pts = gen(n, seed);
                 runs += 1;
-                splits += usize::from(same_as_sequential(&pts, 8));
+                splits += usize::from(same_as_sequential(&pts, 4));
                 // The same set with huge coordinates and a large offset.
                 if n <= 150 {
                     for v in [
@@ -225,7 +227,7 @@ fn split_equals_sequential_on_every_generator() {
                     ] {
                         // `mixed` already holds huge values: scaling may overflow them.
                         if v.iter().flatten().all(|c| c.is_finite()) {
-                            same_as_sequential(&v, 8);
+                            same_as_sequential(&v, 4);
                         }
                     }
                 }
@@ -258,7 +260,7 @@ fn split_on_large_sets_is_delaunay() {
         (gen2::grid(150_000, 4), "grid"),
         (gen2::gaussian(120_000, 5), "gaussian"),
     ] {
-        let (par, path) = triangulate_parallel_from(&pts, 1 << 16).expect("valid input");
+        let (par, path) = triangulate_parallel_from(&pts, 1 << 15).expect("valid input");
         assert_eq!(path, Path::Split, "{name}");
         let seq = triangulate(&pts).expect("valid input");
         assert_eq!(canonical(&par), canonical(&seq), "{name}");
@@ -296,7 +298,7 @@ fn split_equals_sequential_on_small_lattice_sets() {
         let pts: Vec<P> = (0..n)
             .map(|_| [r.below(6) as f64, r.below(6) as f64])
             .collect();
-        splits += usize::from(same_as_sequential(&pts, 8));
+        splits += usize::from(same_as_sequential(&pts, 4));
     }
     assert!(splits * 2 > runs, "split used in {splits} of {runs}");
 }
@@ -310,4 +312,77 @@ fn circle_goes_sequential_at_once() {
     let b = triangulate(&pts).expect("valid input");
     assert_eq!(canonical(&a), canonical(&b));
     assert_eq!(a.hull(), b.hull());
+}
+
+/// See: issue 12, defect 3 (`triangulate --threads 1` and the default gave the same triangles
+/// in another order). The whole output — triangles in order, twins, hull, duplicates — is
+/// the same for every thread count: the tree of splits depends on the points only.
+#[test]
+fn output_is_identical_for_every_thread_count() {
+    let pools: Vec<rayon::ThreadPool> = [1, 2, 3, 4, 8]
+        .iter()
+        .map(|&k| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(k)
+                .build()
+                .expect("a thread pool")
+        })
+        .collect();
+    let same = |name: &str, runs: &[Triangulation]| {
+        for (k, r) in runs.iter().enumerate().skip(1) {
+            assert_eq!(r.triangles(), runs[0].triangles(), "{name}: pool {k}");
+            assert_eq!(r.halfedges(), runs[0].halfedges(), "{name}: pool {k}");
+            assert_eq!(r.hull(), runs[0].hull(), "{name}: pool {k}");
+            assert_eq!(r.duplicates(), runs[0].duplicates(), "{name}: pool {k}");
+        }
+    };
+    // Large enough for the real split (2, 4 and 8 leaves).
+    for (name, pts) in [
+        ("uniform", gen2::uniform(600_000, 1)),
+        ("gaussian", gen2::gaussian(300_000, 2)),
+        ("grid", gen2::grid(150_000, 3)),
+        ("duplicates", gen2::duplicates(140_000, 4)),
+        ("centred_grid", gen2::centred_grid(140_000, 5)),
+    ] {
+        let runs: Vec<Triangulation> = pools
+            .iter()
+            .map(|p| {
+                p.install(|| triangulate_parallel(&pts))
+                    .expect("valid input")
+            })
+            .collect();
+        same(name, &runs);
+        assert_eq!(canonical(&runs[0]), canonical(&triangulate(&pts).unwrap()));
+    }
+    // Small sets split down to leaves of 8 points: deep trees, fallbacks in sub-pieces.
+    for seed in 0..40 {
+        let pts = gen2::mixed(300 + 37 * seed as usize, seed);
+        let runs: Vec<Triangulation> = pools
+            .iter()
+            .map(|p| {
+                p.install(|| triangulate_parallel_from(&pts, 8))
+                    .expect("valid input")
+                    .0
+            })
+            .collect();
+        same(&format!("mixed seed {seed}"), &runs);
+    }
+}
+
+/// The number of leaves grows with the input and is capped: 16 leaves of at least 8 points
+/// from 128 points on (forced small leaves), each split stitched and checked.
+#[test]
+fn deep_splits_equal_the_sequential_build() {
+    let mut r = Rng::new(12);
+    for n in [64usize, 128, 1000, 5000] {
+        for seed in 0..6 {
+            let mut pts = gen2::uniform(n, seed);
+            // Some copies and some points on a split line's likely x.
+            for _ in 0..n / 20 {
+                let i = r.below(n as u64) as usize;
+                pts.push(pts[i]);
+            }
+            assert!(same_as_sequential(&pts, 4), "n = {n}, seed {seed}");
+        }
+    }
 }

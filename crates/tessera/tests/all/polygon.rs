@@ -239,6 +239,15 @@ fn transforms_keep_it_valid() {
             }
             assert_eq!(check(&t).len(), base.len());
         }
+        // The same polygon with its zeros' signs flipped at random (−0.0 == 0.0): the same
+        // triangles, index for index.
+        for seed in 0..4 {
+            let t: Vec<Vec<P>> = rings
+                .iter()
+                .map(|ring| tessera::testing::gen2::signed_zeros(ring, seed))
+                .collect();
+            assert_eq!(check(&t), base, "signed zeros, seed {seed}");
+        }
     }
 }
 
@@ -485,14 +494,10 @@ fn passes_through_one_point_touch_or_cross() {
 
 #[test]
 fn earcut_fixtures() {
-    let dir = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/earcut/fixtures"
-    );
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        println!("earcut fixtures not found at {dir}: skipped");
+    let Some(dir) = crate::data_path("earcut/fixtures") else {
         return;
     };
+    let entries = std::fs::read_dir(&dir).expect("readable fixture folder");
     let mut names: Vec<_> = entries.flatten().map(|e| e.path()).collect();
     names.sort();
     let (mut ok, mut refused) = (Vec::new(), Vec::new());

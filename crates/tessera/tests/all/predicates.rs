@@ -681,14 +681,7 @@ fn oracle_full_1m_each() {
 /// Reads `robust-predicates/<name>.txt`: `index coords… sign` per line. `None` (with a note)
 /// when the shared data is missing.
 fn fixture(name: &str) -> Option<Vec<(usize, Vec<f64>, Ordering)>> {
-    let path = format!(
-        "{}/../../../shared/data/robust-predicates/{name}.txt",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        println!("skipping: {path} is missing");
-        return None;
-    };
+    let text = crate::data_text(&format!("robust-predicates/{name}.txt"))?;
     let cases = text
         .lines()
         .filter(|l| !l.trim().is_empty())

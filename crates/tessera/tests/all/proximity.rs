@@ -73,8 +73,10 @@ fn skeleton_blocks(beta: f64, kind: Skeleton) -> impl Fn(P, P, P) -> bool {
     }
 }
 
-fn gens() -> [Gen; 9] {
+fn gens() -> [Gen; 11] {
     [
+        gen2::axes,
+        gen2::centred_grid,
         gen2::uniform,
         gen2::gaussian,
         gen2::grid,

@@ -206,6 +206,12 @@ fn families(max_n: usize, seeds: u64) -> Vec<(String, Vec<Point2>)> {
                 ("on_hull_edges", gen2::on_hull_edges(n, seed)),
                 ("duplicates", gen2::duplicates(n, seed)),
                 ("mixed", gen2::mixed(n, seed)),
+                ("axes", gen2::axes(n, seed)),
+                ("centred_grid", gen2::centred_grid(n, seed)),
+                (
+                    "on_hull_edges ±0",
+                    gen2::signed_zeros(&gen2::on_hull_edges(n, seed), seed),
+                ),
                 ("tiny", gen2::scaled(&gen2::grid(n, seed), 1e-300, 0.0)),
                 ("huge", gen2::scaled(&gen2::uniform(n, seed), 1e300, 0.0)),
                 (
@@ -678,14 +684,10 @@ fn ccw_triangles(pts: &[Point2], tris: &serde_json::Value) -> Vec<[u32; 3]> {
 
 #[test]
 fn mayer_mutzel_triangulations_validate_and_flip_distances_match() {
-    let dir = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/flips/mayer-mutzel-sea2024"
-    );
-    let Ok(csv) = std::fs::read_to_string(format!("{dir}/distances.csv")) else {
-        println!("note: {dir} missing, skipping");
+    let Some(dir) = crate::data_path("flips/mayer-mutzel-sea2024") else {
         return;
     };
+    let csv = std::fs::read_to_string(format!("{dir}/distances.csv")).expect("distances.csv");
     let mut sets: HashMap<String, (Vec<Point2>, HashMap<String, Triangulation>)> = HashMap::new();
     let mut count = 0;
     for entry in std::fs::read_dir(format!("{dir}/packed")).unwrap() {
@@ -1124,12 +1126,7 @@ fn quality_measures() {
 
 #[test]
 fn flip_graph_sizes_match_the_double_circle_fixtures() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/flips/counts/double_circles_constructed.json"
-    );
-    let Ok(text) = std::fs::read_to_string(path) else {
-        println!("note: {path} missing, skipping");
+    let Some(text) = crate::data_text("flips/counts/double_circles_constructed.json") else {
         return;
     };
     let json: serde_json::Value = serde_json::from_str(&text).unwrap();

@@ -201,6 +201,15 @@ fn generators() -> Vec<(&'static str, Gen)> {
         ("on_hull_edges", gen2::on_hull_edges),
         ("duplicates", gen2::duplicates),
         ("mixed", gen2::mixed),
+        ("axes", gen2::axes),
+        ("centred_grid", gen2::centred_grid),
+        ("grid ±0", |n, s| gen2::signed_zeros(&gen2::grid(n, s), s)),
+        ("collinear ±0", |n, s| {
+            gen2::signed_zeros(&gen2::collinear(n, s), s)
+        }),
+        ("on_hull_edges ±0", |n, s| {
+            gen2::signed_zeros(&gen2::on_hull_edges(n, s), s)
+        }),
     ]
 }
 
@@ -278,7 +287,8 @@ fn cells_tile_every_region_on_every_generator() {
 
 /// Large enough that the fast path splits the triangles into several pieces on several
 /// threads (and into one piece on one thread): the assembly of the pieces, the sites two
-/// threads meet at once and the moved vertex array give the same cells as one thread.
+/// threads meet at once and the moved vertex array give the same cells as one thread, ring
+/// for ring, on pools of 1, 2, 3, 4 and 8 threads.
 #[test]
 fn cells_on_every_core_are_the_cells_of_one_thread() {
     let pool = |threads| {
@@ -287,7 +297,7 @@ fn cells_on_every_core_are_the_cells_of_one_thread() {
             .build()
             .expect("a thread pool")
     };
-    let (one, four) = (pool(1), pool(4));
+    let pools = [pool(1), pool(2), pool(3), pool(4), pool(8)];
     let mut r = Rng::new(9);
     for (name, g) in [
         ("uniform", gen2::uniform as Gen),
@@ -306,32 +316,34 @@ fn cells_on_every_core_are_the_cells_of_one_thread() {
         ];
         for (k, region) in regions.iter().enumerate() {
             let what = format!("{name} region {k}");
-            let single = one.install(|| Voronoi::new(&sites).expect("sites").cells(region));
-            let many = four.install(|| {
-                let tri = tessera::delaunay::triangulate(&sites).expect("sites");
-                Voronoi::from_triangulation(&sites, tri)
-                    .expect("sites")
-                    .into_cells(region)
-            });
-            assert_eq!(single.len(), many.len(), "{what}");
-            // A ring starts where its walk started, which depends on the thread that met
-            // the site first: compare from the smallest vertex.
+            let single = Voronoi::new(&sites).expect("sites").cells(region);
+            // Every ring starts at its lowest vertex, wherever the walk that found it
+            // started: the rings are the same point for point on any pool.
             let rings = |c: tessera::voronoi::Cell| -> Vec<Vec<P>> {
                 let mut all = c.parts();
                 all.extend(c.holes());
-                for ring in &mut all {
-                    let low = (0..ring.len())
-                        .min_by(|&i, &j| ring[i].partial_cmp(&ring[j]).expect("finite"))
-                        .unwrap_or(0);
-                    ring.rotate_left(low);
-                }
                 all
             };
-            for s in 0..sites.len() as u32 {
-                let (a, b) = (single.cell(s), many.cell(s));
-                assert_eq!(rings(a), rings(b), "{what}: site {s}");
+            for (k, pool) in pools.iter().enumerate() {
+                let many = pool.install(|| {
+                    Voronoi::new_parallel(&sites)
+                        .expect("sites")
+                        .into_cells_parallel(region)
+                });
+                let from_one_thread = pool.install(|| {
+                    let tri = tessera::delaunay::triangulate(&sites).expect("sites");
+                    Voronoi::from_triangulation(&sites, tri)
+                        .expect("sites")
+                        .cells_parallel(region)
+                });
+                assert_eq!(single.len(), many.len(), "{what}");
+                for s in 0..sites.len() as u32 {
+                    let (a, b, c) = (single.cell(s), many.cell(s), from_one_thread.cell(s));
+                    assert_eq!(rings(a), rings(b), "{what}: pool {k}, site {s}");
+                    assert_eq!(rings(a), rings(c), "{what}: pool {k}, site {s}");
+                }
             }
-            four.install(|| check_cells(&what, &sites, region, &mut r));
+            check_cells(&what, &sites, region, &mut r);
         }
     }
 }
@@ -388,6 +400,36 @@ fn a_cell_cut_in_two_and_a_cell_with_a_hole() {
     assert_eq!(cells.cell(1).polygon().map(|p| p.len()), Some(4));
 }
 
+/// See: issue 12, defect 1. Collinear sites (0, 0), (−0.0, 2), (0, 1) in the box
+/// [−1, 1] × [−1, 3] once gave cells of area 3 + 4 + 5 = 12 in a box of area 8: the line
+/// order of collinear sites told −0.0 from 0.0.
+#[test]
+fn signed_zero_sites_tile_the_box() {
+    let sites = [[0.0, 0.0], [-0.0, 2.0], [0.0, 1.0]];
+    let region = Region::rect([-1.0, -1.0], [1.0, 3.0]).unwrap();
+    let cells = Voronoi::new(&sites).unwrap().cells(&region);
+    let areas: Vec<f64> = cells.iter().map(|c| c.area()).collect();
+    assert_eq!(areas, [3.0, 3.0, 2.0]);
+    // Every sign pattern of the zeros gives the same cells.
+    for mask in 0..8u32 {
+        let flipped: Vec<P> = sites
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                if mask >> i & 1 == 1 {
+                    [-p[0], p[1]]
+                } else {
+                    *p
+                }
+            })
+            .collect();
+        let c = Voronoi::new(&flipped).unwrap().cells(&region);
+        let a: Vec<f64> = c.iter().map(|c| c.area()).collect();
+        assert_eq!(a, areas, "mask {mask}");
+        check_cells(&format!("mask {mask}"), &flipped, &region, &mut Rng::new(1));
+    }
+}
+
 #[test]
 fn cocircular_sites_share_one_vertex() {
     // A lattice: every unit square's corners are cocircular.
@@ -416,7 +458,10 @@ fn unclipped_diagram_is_equidistant() {
             for (t, tr) in tri.triangles().iter().enumerate() {
                 let c = vor.vertices()[vor.vertex_of_triangle(t as u32) as usize];
                 let d: Vec<f64> = tr.iter().map(|&i| len(c, sites[i as usize])).collect();
-                let tol = 1e-9 * d[0].max(1e-300);
+                // The vertex is a rounded construction: within a few ulps of its coordinates
+                // (far from the origin, as after an offset of 1e15, that bounds the error).
+                let ulp = c[0].abs().max(c[1].abs()) * f64::EPSILON;
+                let tol = 1e-9 * d[0].max(1e-300) + 8.0 * ulp;
                 assert!(
                     (d[0] - d[1]).abs() <= tol && (d[0] - d[2]).abs() <= tol,
                     "{name}"
@@ -455,7 +500,11 @@ fn unclipped_diagram_is_equidistant() {
                 if let EdgeKind::Segment([u, w]) = e.kind {
                     for p in [vor.vertices()[u as usize], vor.vertices()[w as usize]] {
                         let (da, db) = (len(p, a), len(p, b));
-                        assert!((da - db).abs() <= 1e-9 * da.max(1e-300), "{name}");
+                        let ulp = p[0].abs().max(p[1].abs()) * f64::EPSILON;
+                        assert!(
+                            (da - db).abs() <= 1e-9 * da.max(1e-300) + 8.0 * ulp,
+                            "{name}"
+                        );
                     }
                 }
             }
