@@ -1,4 +1,4 @@
-//! Fuzz target `delaunay`: the assertions live in `tessera::testing::fuzz::check_delaunay`, shared
+//! Fuzz target `delaunay`: the assertions live in `tessera_testing::fuzz::check_delaunay`, shared
 //! with the `fuzz_replay` test that runs this target's corpus in CI.
 #![no_main]
 
@@ -10,6 +10,6 @@ fuzz_target!(|data: &[u8]| {
     shared::run(
         data,
         shared::Dim::Two,
-        tessera::testing::fuzz::check_delaunay,
+        tessera_testing::fuzz::check_delaunay,
     );
 });

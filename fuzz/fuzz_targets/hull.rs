@@ -1,4 +1,4 @@
-//! Fuzz target `hull`: the assertions live in `tessera::testing::fuzz::check_hull`, shared
+//! Fuzz target `hull`: the assertions live in `tessera_testing::fuzz::check_hull`, shared
 //! with the `fuzz_replay` test that runs this target's corpus in CI.
 #![no_main]
 
@@ -7,5 +7,5 @@ mod shared;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    shared::run(data, shared::Dim::Two, tessera::testing::fuzz::check_hull);
+    shared::run(data, shared::Dim::Two, tessera_testing::fuzz::check_hull);
 });

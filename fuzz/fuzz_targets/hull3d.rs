@@ -1,4 +1,4 @@
-//! Fuzz target `hull3d`: the assertions live in `tessera::testing::fuzz::check_hull3d`, shared
+//! Fuzz target `hull3d`: the assertions live in `tessera_testing::fuzz::check_hull3d`, shared
 //! with the `fuzz_replay` test that runs this target's corpus in CI.
 #![no_main]
 
@@ -10,6 +10,6 @@ fuzz_target!(|data: &[u8]| {
     shared::run(
         data,
         shared::Dim::Three,
-        tessera::testing::fuzz::check_hull3d,
+        tessera_testing::fuzz::check_hull3d,
     );
 });

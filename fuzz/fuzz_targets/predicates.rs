@@ -1,4 +1,4 @@
-//! Fuzz target `predicates`: the assertions live in `tessera::testing::fuzz::check_predicates`, shared
+//! Fuzz target `predicates`: the assertions live in `tessera_testing::fuzz::check_predicates`, shared
 //! with the `fuzz_replay` test that runs this target's corpus in CI.
 #![no_main]
 
@@ -10,6 +10,6 @@ fuzz_target!(|data: &[u8]| {
     shared::run(
         data,
         shared::Dim::Two,
-        tessera::testing::fuzz::check_predicates,
+        tessera_testing::fuzz::check_predicates,
     );
 });

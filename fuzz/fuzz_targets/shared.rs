@@ -1,7 +1,7 @@
 //! Shared by every target: the decoded input printed as paste-ready Rust when a check fails.
 //!
 //! libFuzzer only keeps the raw bytes of a crashing input; the panic hook installed here also
-//! prints the points they decode to (through `tessera::testing::fuzz`, the same decoder the
+//! prints the points they decode to (through `tessera_testing::fuzz`, the same decoder the
 //! checks use), as `FuzzPoint`s whose `Debug` is a Rust array literal, ready to paste into a
 //! regression test.
 
@@ -12,7 +12,7 @@ use std::cell::RefCell;
 use std::fmt;
 use std::sync::Once;
 
-use tessera::testing::fuzz::{bytes_literal, coordinate_literal, points2, points3};
+use tessera_testing::fuzz::{bytes_literal, coordinate_literal, points2, points3};
 
 /// A point whose `Debug` is a paste-ready literal: `[0.1, -0.0]`, `[f64::NAN, 1e300]`.
 #[derive(Clone, Copy, PartialEq)]

@@ -1,4 +1,4 @@
-//! Fuzz target `voronoi`: the assertions live in `tessera::testing::fuzz::check_voronoi`, shared
+//! Fuzz target `voronoi`: the assertions live in `tessera_testing::fuzz::check_voronoi`, shared
 //! with the `fuzz_replay` test that runs this target's corpus in CI.
 #![no_main]
 
@@ -7,5 +7,5 @@ mod shared;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    shared::run(data, shared::Dim::Two, tessera::testing::fuzz::check_voronoi);
+    shared::run(data, shared::Dim::Two, tessera_testing::fuzz::check_voronoi);
 });

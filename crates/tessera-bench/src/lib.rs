@@ -23,8 +23,8 @@
 //! }
 //! ```
 
-use tessera::testing::rng::Rng;
-use tessera::testing::{gen2 as dist2, gen3 as dist3};
+use tessera_testing::rng::Rng;
+use tessera_testing::{gen2 as dist2, gen3 as dist3};
 pub mod alloc;
 pub mod markdown;
 pub mod peers;

@@ -39,9 +39,8 @@ pub mod polygon;
 pub mod predicates;
 pub mod proximity;
 pub mod quality;
-mod splitmix;
-#[cfg(feature = "testing")]
-pub mod testing;
+#[doc(hidden)]
+pub mod splitmix;
 pub mod triangulate;
 pub mod triangulation;
 pub mod validate;

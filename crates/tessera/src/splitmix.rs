@@ -1,10 +1,11 @@
 //! SplitMix64: the one small seeded generator behind every random choice of the library
 //! (insertion orders, fracture sites) and its test generators. Its stream is fixed by this
 //! code, not by a crate's version, so seeded outputs stay the same across releases.
+//! Public but hidden: the dev-only `tessera-testing` crate seeds its generator with it.
 
 /// Advances `state` and returns the next 64 random bits.
 #[inline]
-pub(crate) fn next(state: &mut u64) -> u64 {
+pub fn next(state: &mut u64) -> u64 {
     *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
     let mut x = *state;
     x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);

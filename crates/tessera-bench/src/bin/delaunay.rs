@@ -8,7 +8,7 @@
 //! ```
 
 use spade::Triangulation as _;
-use tessera::testing::gen2;
+use tessera_testing::gen2;
 use tessera_bench::timing::{measure, Policy};
 
 type Gen = fn(usize, u64) -> Vec<[f64; 2]>;

@@ -14,7 +14,7 @@ use spade::Triangulation as _;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 use std::time::Instant;
-use tessera::testing::{gen2, rng::Rng};
+use tessera_testing::{gen2, rng::Rng};
 
 /// The system allocator, counting live and peak bytes.
 struct Counting;

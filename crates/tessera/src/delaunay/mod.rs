@@ -34,7 +34,8 @@
 mod parallel;
 #[cfg(feature = "parallel")]
 pub use parallel::triangulate_parallel;
-#[cfg(all(feature = "parallel", feature = "testing"))]
+#[cfg(feature = "parallel")]
+#[doc(hidden)]
 pub use parallel::{triangulate_parallel_from, Path};
 
 use crate::predicates::{incircle, orient2d, orient2d_det_bound, CircleSide, Orientation};

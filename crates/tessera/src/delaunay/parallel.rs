@@ -112,7 +112,6 @@ pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error>
 /// # Ok(())
 /// # }
 /// ```
-#[cfg(feature = "testing")]
 pub fn triangulate_parallel_from(
     points: &[[f64; 2]],
     min_points: usize,

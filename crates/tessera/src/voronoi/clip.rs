@@ -796,7 +796,6 @@ struct Inside<'a> {
     /// Their vertices by coordinates, built when first needed.
     at_point: Option<Map<(u64, u64), u32>>,
     /// How many cells are inside, outside, and to clip (hull sites included).
-    #[cfg_attr(not(feature = "testing"), allow(dead_code))]
     sides: [usize; 3],
 }
 
@@ -1029,7 +1028,6 @@ pub(super) fn cells(vor: &Voronoi, region: &Region) -> Cells {
 }
 
 /// [`cells`] with every cell of a polygon region clipped (no fast path): the tests' oracle.
-#[cfg(feature = "testing")]
 pub(super) fn cells_all_clipped(vor: &Voronoi, region: &Region) -> Cells {
     cells_with(vor, region, false)
 }
@@ -1044,7 +1042,6 @@ fn cells_with(vor: &Voronoi, region: &Region, fast: bool) -> Cells {
 }
 
 /// How many cells a polygon region's fast path finds inside, outside, and to clip.
-#[cfg(feature = "testing")]
 pub(super) fn polygon_sides(vor: &Voronoi, region: &Region) -> [usize; 3] {
     if region.is_convex() {
         return [0; 3];

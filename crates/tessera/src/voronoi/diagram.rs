@@ -359,7 +359,6 @@ impl Voronoi {
     /// # Ok(())
     /// # }
     /// ```
-    #[cfg(feature = "testing")]
     #[doc(hidden)]
     pub fn cells_all_clipped(&self, region: &Region) -> Cells {
         clip::cells_all_clipped(self, region).with_vertices(self.vertices.clone())
@@ -381,7 +380,6 @@ impl Voronoi {
     /// # Ok(())
     /// # }
     /// ```
-    #[cfg(feature = "testing")]
     #[doc(hidden)]
     pub fn polygon_sides(&self, region: &Region) -> [usize; 3] {
         clip::polygon_sides(self, region)

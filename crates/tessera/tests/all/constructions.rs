@@ -8,11 +8,11 @@ use std::collections::{BTreeSet, HashSet};
 
 use tessera::hull::{convex_hull_with, Algorithm, HullOptions};
 use tessera::predicates::{cmp_dist2, orient2d, Orientation};
-use tessera::testing::gen2;
-use tessera::testing::rng::Rng;
 use tessera::triangulate::{triangulate, Method};
 use tessera::triangulation::NONE;
 use tessera::Triangulation;
+use tessera_testing::gen2;
+use tessera_testing::rng::Rng;
 
 const METHODS: [Method; 4] = [
     Method::Scan,
@@ -614,7 +614,7 @@ fn lawson_from_every_construction_reaches_delaunay() {
     };
     for seed in 0..150u64 {
         let n = 3 + (seed as usize % 60);
-        let pts = tessera::testing::gen2::uniform(n, seed);
+        let pts = tessera_testing::gen2::uniform(n, seed);
         let want = tessera::delaunay::triangulate(&pts).unwrap();
         for from in [
             Method::Scan,

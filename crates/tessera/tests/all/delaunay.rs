@@ -11,9 +11,9 @@ use std::collections::{HashMap, HashSet};
 use tessera::delaunay::triangulate;
 use tessera::hull::{convex_hull_with, Algorithm, HullOptions};
 use tessera::predicates::{incircle, orient2d, CircleSide, Orientation};
-use tessera::testing::{gen2, rng::Rng};
 use tessera::triangulation::{next, NONE};
 use tessera::{Error, Triangulation};
+use tessera_testing::{gen2, rng::Rng};
 
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/");
 

@@ -10,7 +10,7 @@ use proptest::prelude::*;
 use std::cmp::Ordering;
 use std::collections::HashSet;
 use tessera::predicates::cmp_dist2;
-use tessera::testing::gen2;
+use tessera_testing::gen2;
 
 type P = [f64; 2];
 
@@ -300,7 +300,7 @@ fn emst_orders_rounded_ties_exactly() {
     assert_eq!(tree[..2], [[2, 3], [0, 1]]);
     assert_eq!(tree, brute_kruskal(&pts));
     // Many such near ties at once, in random index order.
-    let mut r = tessera::testing::rng::Rng::new(9);
+    let mut r = tessera_testing::rng::Rng::new(9);
     for _ in 0..if cfg!(debug_assertions) { 20 } else { 200 } {
         let pts: Vec<P> = (0..40)
             .map(|_| {

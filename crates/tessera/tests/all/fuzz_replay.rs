@@ -1,12 +1,12 @@
-//! The fuzz checks (`tessera::testing::fuzz`) without cargo-fuzz: every committed corpus file
+//! The fuzz checks (`tessera_testing::fuzz`) without cargo-fuzz: every committed corpus file
 //! of every target, then seeded random byte strings, so CI exercises the same contracts the
 //! fuzzers assert. Crashes found by fuzzing become corpus files and named tests below.
 
 use std::panic::{catch_unwind, resume_unwind};
 use std::path::PathBuf;
 
-use tessera::testing::fuzz::{bytes_literal, points2, points3, CHECKS};
-use tessera::testing::rng::Rng;
+use tessera_testing::fuzz::{bytes_literal, points2, points3, CHECKS};
+use tessera_testing::rng::Rng;
 
 fn corpus_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus")
@@ -126,7 +126,7 @@ fn corpus_seeds_decode_as_generated() {
     let huge = points3(&read("hull3d", "seed_huge_scale"), 64);
     assert_eq!(huge[7], [2f64.powi(960); 3]);
     let family = points2(&read("delaunay", "seed_family_3"), 300);
-    assert_eq!(family, tessera::testing::gen2::mixed(100, 3));
+    assert_eq!(family, tessera_testing::gen2::mixed(100, 3));
     let nan = points2(&read("triangulate", "seed_nan"), 64);
     assert!(nan[2][0].is_nan() && nan[2][1] == 1.0, "{nan:?}");
 }

@@ -16,8 +16,8 @@ use tessera::hull::measures::{
 use tessera::hull::melkman::polyline_hull;
 use tessera::hull::{convex_hull, convex_hull_with, Algorithm, HullOptions};
 use tessera::predicates::{orient2d, Orientation};
-use tessera::testing::{gen2, oracle2};
 use tessera::Error;
+use tessera_testing::{gen2, oracle2};
 
 const ALL: [Algorithm; 9] = [
     Algorithm::GiftWrap,
@@ -265,7 +265,7 @@ proptest! {
     /// Random floats near a line: the hull must still be exact.
     #[test]
     fn prop_near_collinear(seed in any::<u64>(), n in 3usize..20) {
-        let mut r = tessera::testing::rng::Rng::new(seed);
+        let mut r = tessera_testing::rng::Rng::new(seed);
         let pts: Vec<[f64; 2]> = (0..n).map(|_| {
             let t = r.f64();
             let x = 0.1 + t * 0.7;
@@ -565,7 +565,7 @@ fn melkman_on_simple_polygons() {
     // angular sort, many collinear and repeated vertices. The diamond keeps the centre in
     // the kernel (every angular gap below π), so the polygon is simple.
     for seed in 0..300u64 {
-        let mut r = tessera::testing::rng::Rng::new(seed);
+        let mut r = tessera_testing::rng::Rng::new(seed);
         let n = 3 + (seed % 40) as usize;
         let mut pts: Vec<[f64; 2]> = vec![[4.0, 0.0], [8.0, 4.0], [4.0, 8.0], [0.0, 4.0]];
         pts.extend((0..n).map(|_| [r.below(9) as f64, r.below(9) as f64]));
@@ -725,7 +725,7 @@ fn locate_against_brute_force() {
     for seed in 0..400u64 {
         let pts = gen2::mixed(3 + (seed % 30) as usize, seed);
         let hull = convex_hull(&pts, Algorithm::Auto).unwrap();
-        let mut r = tessera::testing::rng::Rng::new(seed);
+        let mut r = tessera_testing::rng::Rng::new(seed);
         // Queries: the points themselves, midpoints (often on edges), random points nearby.
         let mut qs: Vec<[f64; 2]> = pts.clone();
         for _ in 0..40 {
@@ -777,7 +777,7 @@ fn brute_locate(pts: &[[f64; 2]], hull: &[u32], q: [f64; 2]) -> Containment {
 #[test]
 fn sorting_by_hull() {
     // The reduction of the lecture: lift to the parabola, the hull order sorts.
-    let mut r = tessera::testing::rng::Rng::new(9);
+    let mut r = tessera_testing::rng::Rng::new(9);
     let xs: Vec<f64> = (0..500).map(|_| 1.0 + r.below(1_000_000) as f64).collect();
     let lifted: Vec<[f64; 2]> = xs.iter().map(|&x| [x, x * x]).collect();
     let mut want = xs.clone();

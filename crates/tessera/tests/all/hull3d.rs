@@ -3,9 +3,9 @@
 
 use proptest::prelude::*;
 use tessera::hull3d::{convex_hull, convex_hull_with, Algorithm, Hull3};
-use tessera::testing::gen3;
-use tessera::testing::oracle3::{brute_force_hull3, validate_hull3};
 use tessera::{Error, Point3};
+use tessera_testing::gen3;
+use tessera_testing::oracle3::{brute_force_hull3, validate_hull3};
 
 const ALGOS: [Algorithm; 2] = [Algorithm::Incremental, Algorithm::DivideConquer];
 
@@ -112,7 +112,7 @@ fn early_vertex_in_middle_of_later_edge() {
         [0.0, 2.0, 0.0],
         [1.0, 1.0, 0.0],
     ];
-    let mut rng = tessera::testing::rng::Rng::new(1);
+    let mut rng = tessera_testing::rng::Rng::new(1);
     for _ in 0..200 {
         let mut pts = base.clone();
         for i in (1..pts.len()).rev() {
@@ -219,7 +219,7 @@ fn extreme_scales() {
         let h = convex_hull(&pts).unwrap();
         validate_hull3(&pts, &h).unwrap();
         // Mixed magnitudes in one set: every product of coordinates under- or overflows.
-        let mut rng = tessera::testing::rng::Rng::new(seed);
+        let mut rng = tessera_testing::rng::Rng::new(seed);
         let mags = [0.0, 1e-300, -1e-300, 3e-300, 1e300, -1e300, 2e300, 1.0];
         let mixed: Vec<Point3> = (0..14)
             .map(|_| [0, 1, 2].map(|_| mags[rng.below(mags.len() as u64) as usize]))

@@ -1,8 +1,8 @@
 //! Boundary checks: finiteness and exact duplicates against brute force.
 
 use tessera::input::{check_points, duplicates};
-use tessera::testing::rng::Rng;
 use tessera::Error;
+use tessera_testing::rng::Rng;
 
 /// O(n²) reference: every later copy paired with the first one.
 fn brute_duplicates<const D: usize>(points: &[[f64; D]]) -> Vec<[u32; 2]> {

@@ -7,7 +7,7 @@ use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 use std::cmp::Ordering;
 use tessera::predicates::{line_side, point_side, Line};
-use tessera::testing::rng::Rng;
+use tessera_testing::rng::Rng;
 
 type Q = BigRational;
 

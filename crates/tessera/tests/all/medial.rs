@@ -6,8 +6,8 @@
 
 use tessera::medial::{medial_axis, medial_axis_polyline, MedialAxis, Options, Sampling};
 use tessera::predicates::{orient2d, Orientation};
-use tessera::testing::rng::Rng;
 use tessera::Error;
+use tessera_testing::rng::Rng;
 
 type P = [f64; 2];
 

@@ -7,8 +7,8 @@
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use tessera::predicates::cmp_dist2;
-use tessera::testing::{gen2, rng::Rng};
 use tessera::voronoi::Sites;
+use tessera_testing::{gen2, rng::Rng};
 
 type P = [f64; 2];
 

@@ -13,9 +13,9 @@ use num_traits::{Signed, Zero};
 use std::cmp::Ordering;
 use tessera::delaunay::{triangulate, triangulate_parallel, triangulate_parallel_from, Path};
 use tessera::predicates::{cmp_circle_max_x, exact};
-use tessera::testing::{gen2, rng::Rng};
 use tessera::validate::{validate, validate_delaunay};
 use tessera::Triangulation;
+use tessera_testing::{gen2, rng::Rng};
 
 type P = [f64; 2];
 

@@ -9,8 +9,8 @@
 use std::collections::HashMap;
 use tessera::polygon::triangulate;
 use tessera::predicates::{orient2d, Orientation};
-use tessera::testing::rng::Rng;
 use tessera::Error;
+use tessera_testing::rng::Rng;
 
 type P = [f64; 2];
 

@@ -10,7 +10,7 @@ use std::cmp::Ordering;
 use std::collections::HashSet;
 use tessera::predicates::{cmp_apex_angle, cmp_circle_disk, cmp_dist2, cmp_lune_disk, dot_sign};
 use tessera::proximity::{beta_skeleton, gabriel, relative_neighbourhood, Skeleton};
-use tessera::testing::{gen2, rng::Rng};
+use tessera_testing::{gen2, rng::Rng};
 
 type P = [f64; 2];
 type Gen = fn(usize, u64) -> Vec<P>;

@@ -13,12 +13,12 @@ use tessera::predicates::{incircle, orient2d, CircleSide, Orientation};
 use tessera::quality::{
     angles, aspect_ratios, compare_angle_sequences, max_angle, min_angle, stats,
 };
-use tessera::testing::gen2;
-use tessera::testing::oracle_tri::{canonical, delaunay_triangles, is_delaunay, is_triangulation};
-use tessera::testing::rng::Rng;
 use tessera::triangulation::{next, prev, Triangulation, NONE};
 use tessera::validate::{validate, validate_delaunay, Violation};
 use tessera::Point2;
+use tessera_testing::gen2;
+use tessera_testing::oracle_tri::{canonical, delaunay_triangles, is_delaunay, is_triangulation};
+use tessera_testing::rng::Rng;
 
 /// Half-edges from a hash map of directed edges, the hull by walking the boundary from the
 /// lowest boundary vertex; collinear (no triangles): the distinct points in (y, x) order.

@@ -7,8 +7,8 @@
 
 use crate::data_path;
 use std::collections::HashMap;
-use tessera::testing::{gen2, rng::Rng};
 use tessera::voronoi::{lloyd, Cells, EdgeKind, Region, Voronoi};
+use tessera_testing::{gen2, rng::Rng};
 
 type P = [f64; 2];
 

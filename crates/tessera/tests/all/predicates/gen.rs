@@ -3,7 +3,7 @@
 //! power-of-two scales down to the subnormals, scales 1e-300 … 1e300 with 1e15 offsets, mixed
 //! magnitudes within one call, duplicates, and plain random points.
 
-use tessera::testing::rng::Rng;
+use tessera_testing::rng::Rng;
 
 /// How many families each generator draws from (see `Gen::family`).
 pub const FAMILIES: u64 = 6;

@@ -20,14 +20,14 @@
 //! * such an integer moved by up to 3 ulps: points a hair off lines and circles;
 //! * a copy of an earlier coordinate: shared rows and columns, more duplicates;
 //! * a special value (0, −0, the smallest subnormal, the largest finite, …, and rarely NaN or
-//!   an infinity: bad input that must come back as an [`crate::Error`]);
+//!   an infinity: bad input that must come back as an [`tessera::Error`]);
 //! * eight bytes as raw `f64` bits.
 //!
 //! Missing bytes read as zero, so every byte string decodes, and the number of points is
 //! capped per check to keep the brute-force oracles fast.
 //!
 //! ```
-//! use tessera::testing::fuzz;
+//! use tessera_testing::fuzz;
 //! // Scale 1, offset 0, then (tag 0, value) pairs: the points (1, 2) and (3, 4).
 //! let bytes = [0, 0, 0, 5, 0, 6, 0, 7, 0, 8];
 //! assert_eq!(fuzz::points2(&bytes, 8), vec![[1.0, 2.0], [3.0, 4.0]]);
@@ -38,16 +38,16 @@ use std::cmp::Ordering;
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
-use crate::delaunay;
-use crate::hull::{self, measures, Algorithm, HullOptions};
-use crate::hull3d::{self, Hull3};
-use crate::predicates::{self, exact};
-use crate::testing::rng::Rng;
-use crate::testing::{gen2, gen3, oracle2, oracle3, oracle_tri};
-use crate::triangulate::{self, Method};
-use crate::triangulation::Triangulation;
-use crate::validate;
-use crate::{Error, Point2, Point3};
+use crate::rng::Rng;
+use crate::{gen2, gen3, oracle2, oracle3, oracle_tri};
+use tessera::delaunay;
+use tessera::hull::{self, measures, Algorithm, HullOptions};
+use tessera::hull3d::{self, Hull3};
+use tessera::predicates::{self, exact};
+use tessera::triangulate::{self, Method};
+use tessera::triangulation::Triangulation;
+use tessera::validate;
+use tessera::{Error, Point2, Point3};
 
 /// Powers of two: exact scalings of the small integers (2⁻¹⁰⁷⁴ makes them subnormal).
 const SCALES: [i32; 8] = [0, 0, -30, 30, -520, 520, -1074, 960];
@@ -214,7 +214,7 @@ impl<'a> Decoder<'a> {
 /// infinities.
 ///
 /// ```
-/// let pts = tessera::testing::fuzz::points2(&[0, 0, 0, 5, 0, 6], 8);
+/// let pts = tessera_testing::fuzz::points2(&[0, 0, 0, 5, 0, 6], 8);
 /// assert_eq!(pts, vec![[1.0, 2.0]]);
 /// ```
 pub fn points2(data: &[u8], max: usize) -> Vec<Point2> {
@@ -234,7 +234,7 @@ pub fn points2(data: &[u8], max: usize) -> Vec<Point2> {
 /// infinities.
 ///
 /// ```
-/// let pts = tessera::testing::fuzz::points3(&[0, 0, 0, 5, 0, 6, 0, 7], 8);
+/// let pts = tessera_testing::fuzz::points3(&[0, 0, 0, 5, 0, 6, 0, 7], 8);
 /// assert_eq!(pts, vec![[1.0, 2.0, 3.0]]);
 /// ```
 pub fn points3(data: &[u8], max: usize) -> Vec<Point3> {
@@ -263,7 +263,7 @@ pub fn points3(data: &[u8], max: usize) -> Vec<Point3> {
 /// the shortest round-trip literal).
 ///
 /// ```
-/// use tessera::testing::fuzz::coordinate_literal;
+/// use tessera_testing::fuzz::coordinate_literal;
 /// assert_eq!(coordinate_literal(0.1), "0.1");
 /// assert_eq!(coordinate_literal(-0.0), "-0.0");
 /// assert_eq!(coordinate_literal(f64::NAN), "f64::NAN");
@@ -284,7 +284,7 @@ pub fn coordinate_literal(x: f64) -> String {
 /// Points as a paste-ready Rust array literal, `[[x, y], ...]`.
 ///
 /// ```
-/// let s = tessera::testing::fuzz::points_literal(&[[1.0, 2.5], [0.0, -1e-300]]);
+/// let s = tessera_testing::fuzz::points_literal(&[[1.0, 2.5], [0.0, -1e-300]]);
 /// assert_eq!(s, "[[1.0, 2.5], [0.0, -1e-300]]");
 /// ```
 pub fn points_literal<const D: usize>(points: &[[f64; D]]) -> String {
@@ -359,7 +359,7 @@ fn expect_input_error<T, const D: usize>(
 /// On the first disagreement, naming the predicate and its arguments.
 ///
 /// ```
-/// tessera::testing::fuzz::check_predicates(b"\x00\x00 collinear? cocircular?");
+/// tessera_testing::fuzz::check_predicates(b"\x00\x00 collinear? cocircular?");
 /// ```
 pub fn check_predicates(data: &[u8]) {
     let p2 = finite(&points2(data, 24));
@@ -424,7 +424,7 @@ const HULL_ALGORITHMS: [Algorithm; 9] = [
 /// On the first violation, with the points as a paste-ready literal.
 ///
 /// ```
-/// tessera::testing::fuzz::check_hull(b"\x00\x00 a small grid of points");
+/// tessera_testing::fuzz::check_hull(b"\x00\x00 a small grid of points");
 /// ```
 pub fn check_hull(data: &[u8]) {
     let pts = points2(data, 300);
@@ -544,7 +544,7 @@ fn sorted_facets(h: &Hull3, pts: &[Point3]) -> Vec<Vec<u32>> {
 /// On the first violation, with the points as a paste-ready literal.
 ///
 /// ```
-/// tessera::testing::fuzz::check_hull3d(b"\x00\x00 corners of a small cube, and more");
+/// tessera_testing::fuzz::check_hull3d(b"\x00\x00 corners of a small cube, and more");
 /// ```
 pub fn check_hull3d(data: &[u8]) {
     let pts = points3(data, 120);
@@ -677,7 +677,7 @@ fn permutation(data: &[u8], n: usize) -> Vec<usize> {
 /// Delaunay: [`delaunay::triangulate`] passes [`validate::validate_delaunay`] and the
 /// counting identities, contains every triangle of the brute-force oracle (those with no
 /// point inside or on their circle) for up to 16 points, gives the same triangles and hull
-/// (as coordinates) after a shuffle of the input, and (with the `parallel` feature)
+/// (as coordinates) after a shuffle of the input, and
 /// `delaunay::triangulate_parallel_from(points, 8)` gives the same triangles, hull and
 /// duplicates, never by `Path::Inconsistent`. Bad input is the right error from both.
 ///
@@ -685,14 +685,13 @@ fn permutation(data: &[u8], n: usize) -> Vec<usize> {
 /// On the first violation, with the points as a paste-ready literal.
 ///
 /// ```
-/// tessera::testing::fuzz::check_delaunay(b"\x00\x00 cocircular points on a lattice");
+/// tessera_testing::fuzz::check_delaunay(b"\x00\x00 cocircular points on a lattice");
 /// ```
 pub fn check_delaunay(data: &[u8]) {
     let pts = points2(data, 300);
     let lit = || points_literal(&pts);
     let r = delaunay::triangulate(&pts);
     if expect_input_error("triangulate", &pts, &r) {
-        #[cfg(feature = "parallel")]
         expect_input_error(
             "triangulate_parallel_from",
             &pts,
@@ -745,12 +744,10 @@ pub fn check_delaunay(data: &[u8]) {
         points_literal(&shuffled)
     );
 
-    #[cfg(feature = "parallel")]
     check_parallel(&pts, &t, &tris);
 }
 
 /// The parallel build splits from 8 points on, so small fuzz inputs reach its seam.
-#[cfg(feature = "parallel")]
 fn check_parallel(pts: &[Point2], t: &Triangulation, tris: &[[u32; 3]]) {
     let lit = || points_literal(pts);
     let (p, path) = delaunay::triangulate_parallel_from(pts, 8)
@@ -800,7 +797,7 @@ const METHODS: [Method; 6] = [
 /// On the first violation, with the points as a paste-ready literal.
 ///
 /// ```
-/// tessera::testing::fuzz::check_triangulate(b"\x00\x00 points on a few lines");
+/// tessera_testing::fuzz::check_triangulate(b"\x00\x00 points on a few lines");
 /// ```
 pub fn check_triangulate(data: &[u8]) {
     let pts = points2(data, 200);
@@ -856,7 +853,7 @@ pub fn check_triangulate(data: &[u8]) {
 /// A check function: decodes the bytes and panics on a broken contract.
 ///
 /// ```
-/// let c: tessera::testing::fuzz::Check = tessera::testing::fuzz::check_hull;
+/// let c: tessera_testing::fuzz::Check = tessera_testing::fuzz::check_hull;
 /// c(b"\x00\x00\x00\x05");
 /// ```
 pub type Check = fn(&[u8]);
@@ -864,7 +861,7 @@ pub type Check = fn(&[u8]);
 /// Every check, by the name of its fuzz target (the directory under `fuzz/corpus/`).
 ///
 /// ```
-/// let names: Vec<&str> = tessera::testing::fuzz::CHECKS.iter().map(|c| c.0).collect();
+/// let names: Vec<&str> = tessera_testing::fuzz::CHECKS.iter().map(|c| c.0).collect();
 /// assert!(names.contains(&"delaunay"));
 /// ```
 pub const CHECKS: [(&str, Check); 6] = [
@@ -883,25 +880,25 @@ pub const CHECKS: [(&str, Check); 6] = [
 /// reverse, if used, by another cell, and none has length zero (where the sites are far
 /// enough apart for the coordinates to resolve their cells), a kept site strictly inside the
 /// region has a non-empty cell (it lies in it) and no coordinate is NaN, dropped duplicates
-/// have empty ones; [`crate::voronoi::Voronoi::cells`]
-/// and [`crate::voronoi::Voronoi::into_cells`] agree. Bad input (non-finite, fewer than 2
+/// have empty ones; [`tessera::voronoi::Voronoi::cells`]
+/// and [`tessera::voronoi::Voronoi::into_cells`] agree. Bad input (non-finite, fewer than 2
 /// distinct sites) is the right error.
 ///
 /// # Panics
 /// On the first violation, with the sites as a paste-ready literal.
 ///
 /// ```
-/// tessera::testing::fuzz::check_voronoi(b"\x00\x00 sites on a grid, some cocircular");
+/// tessera_testing::fuzz::check_voronoi(b"\x00\x00 sites on a grid, some cocircular");
 /// ```
 pub fn check_voronoi(data: &[u8]) {
-    use crate::voronoi::{Region, Voronoi};
+    use tessera::voronoi::{Region, Voronoi};
     let pts = points2(data, 120);
     let lit = || points_literal(&pts);
     let r = Voronoi::new(&pts);
     if expect_input_error("Voronoi::new", &pts, &r) {
         return;
     }
-    let distinct = pts.len() - crate::input::duplicates(&pts).len();
+    let distinct = pts.len() - tessera::input::duplicates(&pts).len();
     let vor = match r {
         Err(Error::TooFewPoints { .. }) if distinct < 2 => return,
         Err(e) => panic!("Voronoi::new: {e:?} on {}", lit()),
@@ -1042,17 +1039,16 @@ pub fn check_voronoi(data: &[u8]) {
 const ROUNDING: f64 = 1.0 / (1u64 << 52) as f64;
 
 /// Is `p` on the boundary of `region` (exactly: on one of its edges)?
-fn on_region_boundary(region: &crate::voronoi::Region, p: Point2) -> bool {
+fn on_region_boundary(region: &tessera::voronoi::Region, p: Point2) -> bool {
     region.rings().iter().any(|ring| {
-        (0..ring.len())
-            .any(|i| crate::polygon::point_on_segment(ring[i], ring[(i + 1) % ring.len()], p))
+        (0..ring.len()).any(|i| oracle2::on_segment(ring[i], ring[(i + 1) % ring.len()], p))
     })
 }
 
 /// A hex dump of `data` as a Rust byte-string literal, for regression tests.
 ///
 /// ```
-/// assert_eq!(tessera::testing::fuzz::bytes_literal(&[0, 65, 255]), "b\"\\x00\\x41\\xff\"");
+/// assert_eq!(tessera_testing::fuzz::bytes_literal(&[0, 65, 255]), "b\"\\x00\\x41\\xff\"");
 /// ```
 pub fn bytes_literal(data: &[u8]) -> String {
     let mut s = String::from("b\"");

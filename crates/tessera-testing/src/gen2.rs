@@ -2,7 +2,7 @@
 //! families the tests need. Equal `(n, seed)` give equal points.
 //!
 //! ```
-//! use tessera::testing::gen2;
+//! use tessera_testing::gen2;
 //! assert_eq!(gen2::uniform(100, 7), gen2::uniform(100, 7));
 //! assert_eq!(gen2::grid(10, 1).len(), 10);
 //! ```
@@ -12,7 +12,7 @@ use super::rng::Rng;
 /// Uniform in the unit square `[0, 1)²`.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert!(gen2::uniform(50, 1).iter().all(|p| (0.0..1.0).contains(&p[0])));
 /// ```
 pub fn uniform(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -23,7 +23,7 @@ pub fn uniform(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// Standard normal in both coordinates.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert_eq!(gen2::gaussian(50, 1).len(), 50);
 /// ```
 pub fn gaussian(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -34,7 +34,7 @@ pub fn gaussian(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// Uniform in the unit disk (rejection sampling).
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert!(gen2::disk(50, 1).iter().all(|p| p[0] * p[0] + p[1] * p[1] < 1.0));
 /// ```
 pub fn disk(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -53,7 +53,7 @@ pub fn disk(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// some are slightly inside the hull of the others, which exact code must notice).
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert!(gen2::circle(50, 1).iter().all(|p| (p[0].hypot(p[1]) - 1.0).abs() < 1e-15));
 /// ```
 pub fn circle(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -70,7 +70,7 @@ pub fn circle(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// For r = 5·13·17·29·37 = 1185665 there are 972; every one is a hull vertex, exactly.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert_eq!(gen2::lattice_circle(5).len(), 12);
 /// ```
 pub fn lattice_circle(r: i64) -> Vec<[f64; 2]> {
@@ -109,7 +109,7 @@ pub fn lattice_circle(r: i64) -> Vec<[f64; 2]> {
 /// exactly cocircular, in random order.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert!(gen2::cocircular(20, 1).iter().all(|p| p[0] * p[0] + p[1] * p[1] == 1185665f64 * 1185665.0));
 /// ```
 pub fn cocircular(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -123,7 +123,7 @@ pub fn cocircular(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// The first `n` points of the integer grid with side ⌈√n⌉, in random order.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert!(gen2::grid(10, 1).iter().all(|p| p[0].fract() == 0.0 && p[1] < 4.0));
 /// ```
 pub fn grid(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -138,7 +138,7 @@ pub fn grid(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// Exactly collinear points `p + t·d` with small integer `p`, `d` and `t` (some repeated).
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert_eq!(gen2::collinear(30, 2).len(), 30);
 /// ```
 pub fn collinear(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -159,7 +159,7 @@ pub fn collinear(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// `n` copies of one point.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// let p = gen2::all_equal(5, 1);
 /// assert!(p.iter().all(|q| *q == p[0]));
 /// ```
@@ -173,7 +173,7 @@ pub fn all_equal(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// interior points: collinear boundary points on every edge.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert_eq!(gen2::on_hull_edges(40, 1).len(), 40);
 /// ```
 pub fn on_hull_edges(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -198,7 +198,7 @@ pub fn on_hull_edges(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// Uniform points, each repeated 1–4 times, in random order, with some `-0.0` coordinates.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert_eq!(gen2::duplicates(40, 1).len(), 40);
 /// ```
 pub fn duplicates(n: usize, seed: u64) -> Vec<[f64; 2]> {
@@ -221,7 +221,7 @@ pub fn duplicates(n: usize, seed: u64) -> Vec<[f64; 2]> {
 /// 1e-300 … 1e300 and large offsets such as 1e15.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert_eq!(gen2::scaled(&[[1.0, 2.0]], 2.0, 1.0), vec![[3.0, 5.0]]);
 /// ```
 pub fn scaled(pts: &[[f64; 2]], scale: f64, offset: f64) -> Vec<[f64; 2]> {
@@ -234,7 +234,7 @@ pub fn scaled(pts: &[[f64; 2]], scale: f64, offset: f64) -> Vec<[f64; 2]> {
 /// collinear, duplicates, on-edge, cocircular, scaled by 1e-300 or 1e300 or offset by 1e15.
 ///
 /// ```
-/// use tessera::testing::gen2;
+/// use tessera_testing::gen2;
 /// assert_eq!(gen2::mixed(12, 3).len(), 12);
 /// ```
 pub fn mixed(n: usize, seed: u64) -> Vec<[f64; 2]> {

@@ -4,12 +4,12 @@
 //! `fn(usize, u64) -> Vec<[f64; 3]>` used by the benchmark crate.
 
 use super::rng::Rng;
-use crate::Point3;
+use tessera::Point3;
 
 /// `n` points uniform in the cube `[-1, 1)^3`.
 ///
 /// ```
-/// let p = tessera::testing::gen3::cube(100, 1);
+/// let p = tessera_testing::gen3::cube(100, 1);
 /// assert_eq!(p.len(), 100);
 /// assert!(p.iter().flatten().all(|c| (-1.0..1.0).contains(c)));
 /// ```
@@ -24,7 +24,7 @@ pub fn cube(n: usize, seed: u64) -> Vec<Point3> {
 /// an ulp or two of the sphere, and all of them are extreme points in practice).
 ///
 /// ```
-/// let p = tessera::testing::gen3::sphere(100, 1);
+/// let p = tessera_testing::gen3::sphere(100, 1);
 /// assert!(p.iter().all(|q| ((q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt() - 1.0).abs() < 1e-12));
 /// ```
 pub fn sphere(n: usize, seed: u64) -> Vec<Point3> {
@@ -43,7 +43,7 @@ pub fn sphere(n: usize, seed: u64) -> Vec<Point3> {
 /// `n` points uniform in the unit ball (rejection sampling from the cube).
 ///
 /// ```
-/// let p = tessera::testing::gen3::ball(50, 2);
+/// let p = tessera_testing::gen3::ball(50, 2);
 /// assert!(p.iter().all(|q| q[0] * q[0] + q[1] * q[1] + q[2] * q[2] < 1.0));
 /// ```
 pub fn ball(n: usize, seed: u64) -> Vec<Point3> {
@@ -61,7 +61,7 @@ pub fn ball(n: usize, seed: u64) -> Vec<Point3> {
 /// `n` standard normal points.
 ///
 /// ```
-/// assert_eq!(tessera::testing::gen3::gaussian3(10, 3).len(), 10);
+/// assert_eq!(tessera_testing::gen3::gaussian3(10, 3).len(), 10);
 /// ```
 pub fn gaussian3(n: usize, seed: u64) -> Vec<Point3> {
     let mut r = Rng::new(seed);
@@ -73,7 +73,7 @@ pub fn gaussian3(n: usize, seed: u64) -> Vec<Point3> {
 /// The `k × k × k` integer lattice `{0..k}^3` (massively coplanar and collinear).
 ///
 /// ```
-/// let g = tessera::testing::gen3::cubic_grid(3);
+/// let g = tessera_testing::gen3::cubic_grid(3);
 /// assert_eq!(g.len(), 27);
 /// assert_eq!(g[26], [2.0, 2.0, 2.0]);
 /// ```
@@ -93,7 +93,7 @@ pub fn cubic_grid(k: usize) -> Vec<Point3> {
 /// duplicate configuration with high probability.
 ///
 /// ```
-/// let p = tessera::testing::gen3::small_grid(20, 3, 9);
+/// let p = tessera_testing::gen3::small_grid(20, 3, 9);
 /// assert!(p.iter().flatten().all(|&c| c == c.round() && (0.0..=3.0).contains(&c)));
 /// ```
 pub fn small_grid(n: usize, m: u64, seed: u64) -> Vec<Point3> {
@@ -108,7 +108,7 @@ pub fn small_grid(n: usize, m: u64, seed: u64) -> Vec<Point3> {
 /// 1/16 so that coplanarity is exact.
 ///
 /// ```
-/// let p = tessera::testing::gen3::many_on_face(40, 5);
+/// let p = tessera_testing::gen3::many_on_face(40, 5);
 /// assert_eq!(p.len(), 48);
 /// ```
 pub fn many_on_face(n: usize, seed: u64) -> Vec<Point3> {
@@ -139,7 +139,7 @@ pub fn many_on_face(n: usize, seed: u64) -> Vec<Point3> {
 /// `n` points on the plane `x + 2y - z = 3` (flat input: every 3D hull must refuse it).
 ///
 /// ```
-/// let p = tessera::testing::gen3::coplanar(10, 1);
+/// let p = tessera_testing::gen3::coplanar(10, 1);
 /// assert!(p.iter().all(|q| q[0] + 2.0 * q[1] - q[2] == 3.0));
 /// ```
 pub fn coplanar(n: usize, seed: u64) -> Vec<Point3> {
@@ -157,7 +157,7 @@ pub fn coplanar(n: usize, seed: u64) -> Vec<Point3> {
 /// edge: exact duplicates everywhere, and duplicates of non-extreme points.
 ///
 /// ```
-/// let p = tessera::testing::gen3::duplicates(30, 4);
+/// let p = tessera_testing::gen3::duplicates(30, 4);
 /// assert_eq!(p.len(), 30);
 /// ```
 pub fn duplicates(n: usize, seed: u64) -> Vec<Point3> {
@@ -180,7 +180,7 @@ pub fn duplicates(n: usize, seed: u64) -> Vec<Point3> {
 /// cospherical-ish, coplanar and duplicate quadruples.
 ///
 /// ```
-/// assert_eq!(tessera::testing::gen3::snapped_sphere(30, 4, 1).len(), 30);
+/// assert_eq!(tessera_testing::gen3::snapped_sphere(30, 4, 1).len(), 30);
 /// ```
 pub fn snapped_sphere(n: usize, q: u32, seed: u64) -> Vec<Point3> {
     let q = q as f64;
@@ -194,7 +194,7 @@ pub fn snapped_sphere(n: usize, q: u32, seed: u64) -> Vec<Point3> {
 /// extreme) with many exactly coplanar quadruples, in a shuffled order.
 ///
 /// ```
-/// let p = tessera::testing::gen3::lattice_sphere(25, 1);
+/// let p = tessera_testing::gen3::lattice_sphere(25, 1);
 /// assert!(p.iter().all(|q| q[0] * q[0] + q[1] * q[1] + q[2] * q[2] == 25.0));
 /// assert_eq!(p.len(), 30);
 /// ```
@@ -220,7 +220,7 @@ pub fn lattice_sphere(r2: i64, seed: u64) -> Vec<Point3> {
 /// Multiplies every coordinate by `s` (a power of two keeps the combinatorics exactly).
 ///
 /// ```
-/// let p = tessera::testing::gen3::scaled(&[[1.0, 2.0, 3.0]], 0.5);
+/// let p = tessera_testing::gen3::scaled(&[[1.0, 2.0, 3.0]], 0.5);
 /// assert_eq!(p, vec![[0.5, 1.0, 1.5]]);
 /// ```
 pub fn scaled(points: &[Point3], s: f64) -> Vec<Point3> {

@@ -1,15 +1,15 @@
 //! Brute-force triangulation oracles for small inputs (no speed, obviously correct).
 
-use crate::predicates::{incircle, orient2d, CircleSide, Orientation};
-use crate::triangulation::Triangulation;
-use crate::Point2;
+use tessera::predicates::{incircle, orient2d, CircleSide, Orientation};
+use tessera::triangulation::Triangulation;
+use tessera::Point2;
 
 /// Whether every triangle of `tri` has an empty circumcircle: no input point strictly inside
 /// (exact [`incircle`]). Points on the circle are allowed (cocircular sets). O(n·t).
 ///
 /// ```
 /// use tessera::triangulation::{Triangulation, NONE};
-/// use tessera::testing::oracle_tri::is_delaunay;
+/// use tessera_testing::oracle_tri::is_delaunay;
 /// let pts = [[0.0, 0.0], [2.0, -0.5], [4.0, 0.0], [2.0, 0.5]];
 /// let long = Triangulation::from_parts(
 ///     4, vec![[0, 1, 2], [0, 2, 3]], vec![NONE, NONE, 3, 2, NONE, NONE], vec![1, 2, 3, 0], vec![]);
@@ -32,12 +32,12 @@ pub fn is_delaunay(points: &[Point2], tri: &Triangulation) -> bool {
 /// O(n⁴).
 ///
 /// ```
-/// use tessera::testing::oracle_tri::delaunay_triangles;
+/// use tessera_testing::oracle_tri::delaunay_triangles;
 /// let pts = [[0.0, 0.0], [2.0, -0.5], [4.0, 0.0], [2.0, 0.5]];
 /// assert_eq!(delaunay_triangles(&pts), vec![[0, 1, 3], [1, 2, 3]]);
 /// ```
 pub fn delaunay_triangles(points: &[Point2]) -> Vec<[u32; 3]> {
-    let dups = crate::input::duplicates(points);
+    let dups = tessera::input::duplicates(points);
     let mut dropped = vec![false; points.len()];
     for &[d, _] in &dups {
         dropped[d as usize] = true;
@@ -72,7 +72,7 @@ pub fn delaunay_triangles(points: &[Point2]) -> Vec<[u32; 3]> {
 /// first (orientation kept), then sorted.
 ///
 /// ```
-/// use tessera::testing::oracle_tri::canonical;
+/// use tessera_testing::oracle_tri::canonical;
 /// assert_eq!(canonical(&[[5, 1, 2], [3, 0, 4]]), vec![[0, 4, 3], [1, 2, 5]]);
 /// ```
 pub fn canonical(triangles: &[[u32; 3]]) -> Vec<[u32; 3]> {
@@ -93,7 +93,7 @@ pub fn canonical(triangles: &[[u32; 3]]) -> Vec<[u32; 3]> {
 }
 
 /// Whether `triangles` is a triangulation of `points` by brute force, independently of
-/// the half-edge structure and of [`crate::validate`]: every triangle strictly
+/// the half-edge structure and of [`tessera::validate`]: every triangle strictly
 /// counter-clockwise on kept (smallest-index) copies of distinct points, every distinct point
 /// a vertex, no distinct point in a closed triangle it is not a vertex of, interiors
 /// pairwise disjoint (a separating edge line for every pair), and t = 2n − 2 − h with h from
@@ -103,7 +103,7 @@ pub fn canonical(triangles: &[[u32; 3]]) -> Vec<[u32; 3]> {
 /// points are collinear. O(t² + n·t + n³).
 ///
 /// ```
-/// use tessera::testing::oracle_tri::is_triangulation;
+/// use tessera_testing::oracle_tri::is_triangulation;
 /// let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// assert!(is_triangulation(&sq, &[[0, 1, 2], [0, 2, 3]]));
 /// assert!(!is_triangulation(&sq, &[[0, 1, 2], [0, 1, 3]]));
@@ -111,7 +111,7 @@ pub fn canonical(triangles: &[[u32; 3]]) -> Vec<[u32; 3]> {
 /// ```
 pub fn is_triangulation(points: &[Point2], triangles: &[[u32; 3]]) -> bool {
     let n = points.len();
-    let dups = crate::input::duplicates(points);
+    let dups = tessera::input::duplicates(points);
     let mut dropped = vec![false; n];
     for &[d, _] in &dups {
         dropped[d as usize] = true;

@@ -4,7 +4,7 @@
 /// xoshiro256++ seeded through SplitMix64.
 ///
 /// ```
-/// use tessera::testing::rng::Rng;
+/// use tessera_testing::rng::Rng;
 /// let mut a = Rng::new(7);
 /// let mut b = Rng::new(7);
 /// assert_eq!(a.next_u64(), b.next_u64());
@@ -20,12 +20,12 @@ impl Rng {
     /// A generator from a seed; equal seeds give equal streams.
     ///
     /// ```
-    /// let mut r = tessera::testing::rng::Rng::new(1);
+    /// let mut r = tessera_testing::rng::Rng::new(1);
     /// assert_ne!(r.next_u64(), r.next_u64());
     /// ```
     pub fn new(seed: u64) -> Self {
         let mut z = seed;
-        let mut next = || crate::splitmix::next(&mut z);
+        let mut next = || tessera::splitmix::next(&mut z);
         Rng {
             s: [next(), next(), next(), next()],
         }
@@ -34,7 +34,7 @@ impl Rng {
     /// The next 64 random bits.
     ///
     /// ```
-    /// let (mut a, mut b) = (tessera::testing::rng::Rng::new(3), tessera::testing::rng::Rng::new(4));
+    /// let (mut a, mut b) = (tessera_testing::rng::Rng::new(3), tessera_testing::rng::Rng::new(4));
     /// assert_ne!(a.next_u64(), b.next_u64());
     /// ```
     pub fn next_u64(&mut self) -> u64 {
@@ -53,7 +53,7 @@ impl Rng {
     /// Uniform in `[0, 1)` with 53 random bits.
     ///
     /// ```
-    /// let x = tessera::testing::rng::Rng::new(5).f64();
+    /// let x = tessera_testing::rng::Rng::new(5).f64();
     /// assert!((0.0..1.0).contains(&x));
     /// ```
     pub fn f64(&mut self) -> f64 {
@@ -63,7 +63,7 @@ impl Rng {
     /// Uniform in `[lo, hi)`.
     ///
     /// ```
-    /// let x = tessera::testing::rng::Rng::new(5).range(-2.0, 2.0);
+    /// let x = tessera_testing::rng::Rng::new(5).range(-2.0, 2.0);
     /// assert!((-2.0..2.0).contains(&x));
     /// ```
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
@@ -73,7 +73,7 @@ impl Rng {
     /// Uniform integer in `0..n` (n > 0).
     ///
     /// ```
-    /// let mut r = tessera::testing::rng::Rng::new(5);
+    /// let mut r = tessera_testing::rng::Rng::new(5);
     /// assert!((0..1000).all(|_| r.below(7) < 7));
     /// ```
     pub fn below(&mut self, n: u64) -> u64 {
@@ -83,7 +83,7 @@ impl Rng {
     /// A standard normal sample (Box–Muller).
     ///
     /// ```
-    /// let mut r = tessera::testing::rng::Rng::new(5);
+    /// let mut r = tessera_testing::rng::Rng::new(5);
     /// let mean = (0..10_000).map(|_| r.gaussian()).sum::<f64>() / 10_000.0;
     /// assert!(mean.abs() < 0.05);
     /// ```

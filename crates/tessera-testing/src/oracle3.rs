@@ -1,17 +1,17 @@
 //! Brute-force 3D hull oracle and an exact validator of [`Hull3`] outputs.
 //!
-//! Both use only [`crate::predicates`] and coordinate comparisons. The oracle is O(n^4); use it
+//! Both use only [`tessera::predicates`] and coordinate comparisons. The oracle is O(n^4); use it
 //! for n up to a few dozen points.
 
-use crate::hull3d::Hull3;
-use crate::predicates::{orient2d, orient3d, Orientation, PlaneSide};
-use crate::Point3;
 use std::collections::{BTreeSet, HashMap};
+use tessera::hull3d::Hull3;
+use tessera::predicates::{orient2d, orient3d, Orientation, PlaneSide};
+use tessera::Point3;
 
 /// The brute-force answer: extreme points and facets.
 ///
 /// ```
-/// use tessera::testing::oracle3::{brute_force_hull3, OracleHull3};
+/// use tessera_testing::oracle3::{brute_force_hull3, OracleHull3};
 /// let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 /// let h: OracleHull3 = brute_force_hull3(&pts).unwrap();
 /// assert_eq!(h.vertices, vec![0, 1, 2, 3]);
@@ -52,8 +52,8 @@ fn strictly_between(a: Point3, v: Point3, b: Point3) -> bool {
 /// the collinear ones inside the segment). `None` for flat input (no facet plane). O(n^4).
 ///
 /// ```
-/// use tessera::testing::oracle3::brute_force_hull3;
-/// let mut pts = tessera::testing::gen3::cubic_grid(2);
+/// use tessera_testing::oracle3::brute_force_hull3;
+/// let mut pts = tessera_testing::gen3::cubic_grid(2);
 /// pts.push([0.5, 0.5, 0.0]);
 /// let h = brute_force_hull3(&pts).unwrap();
 /// assert_eq!(h.vertices, (0..8).collect::<Vec<u32>>());
@@ -155,9 +155,9 @@ fn first_triangle(points: &[Point3], ids: &[u32]) -> Option<(u32, u32, u32)> {
 /// among its exact duplicates.
 ///
 /// ```
-/// let pts = tessera::testing::gen3::sphere(50, 3);
+/// let pts = tessera_testing::gen3::sphere(50, 3);
 /// let hull = tessera::hull3d::convex_hull(&pts).unwrap();
-/// assert_eq!(tessera::testing::oracle3::validate_hull3(&pts, &hull), Ok(()));
+/// assert_eq!(tessera_testing::oracle3::validate_hull3(&pts, &hull), Ok(()));
 /// ```
 pub fn validate_hull3(points: &[Point3], hull: &Hull3) -> Result<(), String> {
     let n = points.len();

@@ -3,15 +3,15 @@
 //! every algorithm against something independent.
 //!
 //! ```
-//! use tessera::testing::oracle2;
+//! use tessera_testing::oracle2;
 //! let pts = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 0.5]];
 //! assert_eq!(oracle2::hull(&pts, false), vec![0, 1, 3]);
 //! assert_eq!(oracle2::hull(&pts, true), vec![0, 2, 1, 3]);
 //! ```
 
-use crate::predicates::cmp_dist2;
-use crate::predicates::{orient2d, Orientation};
 use std::cmp::Ordering;
+use tessera::predicates::cmp_dist2;
+use tessera::predicates::{orient2d, Orientation};
 
 fn cmp_yx(p: [f64; 2], q: [f64; 2]) -> Ordering {
     p[1].partial_cmp(&q[1])
@@ -49,6 +49,20 @@ fn in_triangle(a: [f64; 2], b: [f64; 2], c: [f64; 2], q: [f64; 2]) -> bool {
     orient2d(a, b, q) != bad && orient2d(b, c, q) != bad && orient2d(c, a, q) != bad
 }
 
+/// Is `p` on the closed segment `ab`? Exactly: collinear by [`orient2d`], then inside the
+/// segment's box by coordinate comparisons.
+///
+/// ```
+/// use tessera_testing::oracle2::on_segment;
+/// assert!(on_segment([0.0, 0.0], [2.0, 2.0], [1.0, 1.0]));
+/// assert!(on_segment([0.0, 0.0], [2.0, 2.0], [2.0, 2.0]));
+/// assert!(!on_segment([0.0, 0.0], [2.0, 2.0], [3.0, 3.0]));
+/// assert!(!on_segment([0.0, 0.0], [2.0, 2.0], [1.0, 1.0000000000000002]));
+/// ```
+pub fn on_segment(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> bool {
+    orient2d(a, b, p) == Orientation::Collinear && in_box(&[a, b], p)
+}
+
 /// The smallest index of each distinct point.
 fn distinct(points: &[[f64; 2]]) -> Vec<u32> {
     let mut out: Vec<u32> = Vec::new();
@@ -60,14 +74,14 @@ fn distinct(points: &[[f64; 2]]) -> Vec<u32> {
     out
 }
 
-/// The convex hull in the library's normal form (see [`crate::hull`]), by definition: a
+/// The convex hull in the library's normal form (see [`tessera::hull`]), by definition: a
 /// distinct point is a strict vertex iff it lies in no closed triangle of the other distinct
 /// points (a fan from one of them covers their hull: O(n²) per point, O(n³) in all); the
 /// vertices are then sorted around the lowest one. With `keep_collinear`, the points on hull
 /// edges are added in order along each edge. Empty input gives an empty vector.
 ///
 /// ```
-/// use tessera::testing::oracle2;
+/// use tessera_testing::oracle2;
 /// assert_eq!(oracle2::hull(&[[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]], false), vec![0, 1]);
 /// ```
 pub fn hull(points: &[[f64; 2]], keep_collinear: bool) -> Vec<u32> {
@@ -131,7 +145,7 @@ pub fn hull(points: &[[f64; 2]], keep_collinear: bool) -> Vec<u32> {
 /// fewer than two points.
 ///
 /// ```
-/// use tessera::testing::oracle2;
+/// use tessera_testing::oracle2;
 /// assert_eq!(oracle2::farthest_pair(&[[0.0, 0.0], [1.0, 0.0], [5.0, 0.0]]), Some((0, 2)));
 /// ```
 pub fn farthest_pair(points: &[[f64; 2]]) -> Option<(u32, u32)> {
@@ -142,7 +156,7 @@ pub fn farthest_pair(points: &[[f64; 2]]) -> Option<(u32, u32)> {
 /// fewer than two points.
 ///
 /// ```
-/// use tessera::testing::oracle2;
+/// use tessera_testing::oracle2;
 /// assert_eq!(oracle2::closest_pair(&[[0.0, 0.0], [4.0, 0.0], [5.0, 0.0]]), Some((1, 2)));
 /// ```
 pub fn closest_pair(points: &[[f64; 2]]) -> Option<(u32, u32)> {
