@@ -142,6 +142,44 @@ def seeds3():
     return s
 
 
+def ring_seeds():
+    """Rings for the polygon, medial and fracture checks (see fuzz::rings): mode byte < 64
+    raw rings (count byte, then a length byte and the vertices of each ring), otherwise a
+    star-shaped outer ring with (mode % 5) holes, a factor byte, vertex bytes; then edits."""
+    s = {}
+    s["empty"] = b""
+    s["no_rings"] = bytes([0, 0, 0])
+    def raw_rings(rings, scale="1", offset="0"):
+        out = bytes([SCALE[scale], OFFSET[offset], 0, len(rings) - 1])
+        for r in rings:
+            out += bytes([len(r)]) + b"".join(small(x) + small(y) for x, y in r)
+        return out
+    s["triangle"] = raw_rings([[(0, 0), (4, 0), (0, 4)]])
+    s["square_hole"] = raw_rings([[(-4, -4), (4, -4), (4, 4), (-4, 4)], [(-1, -1), (-1, 1), (1, 1), (1, -1)]])
+    s["l_shape_collinear"] = raw_rings([[(0, 0), (2, 0), (4, 0), (4, 2), (2, 2), (2, 4), (0, 4), (0, 2)]])
+    s["bow_tie"] = raw_rings([[(0, 0), (2, 2), (2, 0), (0, 2)]])
+    s["hole_outside"] = raw_rings([[(0, 0), (2, 0), (0, 2)], [(3, 3), (4, 3), (3, 4)]])
+    s["hole_touching"] = raw_rings([[(-4, -4), (4, -4), (4, 4), (-4, 4)], [(-4, 0), (0, 1), (0, -1)]])
+    s["two_points"] = raw_rings([[(0, 0), (1, 1)]])
+    s["flat_ring"] = raw_rings([[(0, 0), (1, 1), (2, 2), (3, 3)]])
+    s["tiny_square"] = raw_rings([[(0, 0), (1, 0), (1, 1), (0, 1)]], scale="2^-1074")
+    s["huge_square"] = raw_rings([[(0, 0), (3, 0), (3, 3), (0, 3)]], scale="2^960")
+    s["offset_square"] = raw_rings([[(0, 0), (3, 0), (3, 3), (0, 3)]], offset="2^50")
+    s["nan_vertex"] = bytes([0, 0, 0, 0, 3]) + small(0) + small(0) + special(252) + small(0) + small(0) + small(1)
+    for holes in range(5):
+        # Mode 64 + holes: a star with that many holes; factor 1; 6 extra outer vertices.
+        s["star_%d_holes" % holes] = bytes([0, 0, 64 + holes, 0, 6]) + bytes(range(40, 52)) \
+            + bytes([3, 9, 27, 81, 200, 17, 5]) * 2
+    s["star_reversed"] = bytes([0, 0, 66, 1, 4]) + bytes(range(1, 20)) + bytes([0x00, 0])
+    s["star_spike"] = bytes([0, 0, 65, 0, 3]) + bytes(range(7, 20)) + bytes([0x06, 0]) + small(0) + small(0)
+    s["star_moved_vertex"] = bytes([0, 0, 67, 2, 5]) + bytes(range(60, 90)) + bytes([0x14, 1]) + small(4) + small(4)
+    s["star_closing_vertex"] = bytes([0, 0, 68, 3, 2]) + bytes(range(3, 40)) + bytes([0x02, 0, 0x02, 1])
+    s["star_huge"] = bytes([7, 0, 66, 1, 8]) + bytes(range(100, 140))
+    s["star_tiny"] = bytes([6, 0, 64, 0, 8]) + bytes(range(100, 120))
+    s["star_offset"] = bytes([0, 5, 65, 0, 8]) + bytes(range(100, 120))
+    return s
+
+
 def write(target, seeds):
     d = os.path.join(HERE, "corpus", target)
     os.makedirs(d, exist_ok=True)
@@ -152,8 +190,11 @@ def write(target, seeds):
 
 if __name__ == "__main__":
     two, three = seeds2(), seeds3()
-    for target in ["hull", "delaunay", "triangulate", "voronoi"]:
+    for target in ["hull", "delaunay", "triangulate", "voronoi", "emst", "nearest", "proximity",
+                   "flip", "measures", "validate"]:
         write(target, two)
+    for target in ["polygon", "medial", "fracture"]:
+        write(target, ring_seeds())
     # The predicate check reads the bytes both as 2D and 3D points.
     write("predicates", {**two, **{"3d_" + k: v for k, v in three.items()}})
     write("hull3d", three)

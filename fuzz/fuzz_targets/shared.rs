@@ -12,7 +12,9 @@ use std::cell::RefCell;
 use std::fmt;
 use std::sync::Once;
 
-use tessera_testing::fuzz::{bytes_literal, coordinate_literal, points2, points3};
+use tessera_testing::fuzz::{
+    bytes_literal, coordinate_literal, points2, points3, rings, rings_literal,
+};
 
 /// A point whose `Debug` is a paste-ready literal: `[0.1, -0.0]`, `[f64::NAN, 1e300]`.
 #[derive(Clone, Copy, PartialEq)]
@@ -36,6 +38,8 @@ impl<const D: usize> fmt::Debug for FuzzPoint<D> {
 pub enum Dim {
     Two,
     Three,
+    /// Polygon rings (`tessera_testing::fuzz::rings`).
+    Rings,
 }
 
 thread_local! {
@@ -79,5 +83,6 @@ fn report(bytes: &[u8], dim: Dim) {
             let pts: Vec<FuzzPoint<3>> = points3(bytes, 4096).into_iter().map(FuzzPoint).collect();
             eprintln!("points: {pts:?}");
         }
+        Dim::Rings => eprintln!("rings: {}", rings_literal(&rings(bytes, 4096))),
     }
 }

@@ -94,7 +94,7 @@ fn nudge(mut x: f64, steps: i32) -> f64 {
 }
 
 /// Decodes coordinates as described in the module docs.
-struct Decoder<'a> {
+pub(super) struct Decoder<'a> {
     bytes: Bytes<'a>,
     scale: f64,
     offset: f64,
@@ -104,7 +104,7 @@ struct Decoder<'a> {
 }
 
 impl<'a> Decoder<'a> {
-    fn new(data: &'a [u8]) -> Self {
+    pub(super) fn new(data: &'a [u8]) -> Self {
         let mut bytes = Bytes { data, pos: 0 };
         let first = bytes.u8();
         let scale = pow2(SCALES[usize::from(first % 8)]);
@@ -116,6 +116,16 @@ impl<'a> Decoder<'a> {
             family: first >= 128,
             seen: Vec::new(),
         }
+    }
+
+    /// The next byte (zero once they run out).
+    pub(super) fn byte(&mut self) -> u8 {
+        self.bytes.u8()
+    }
+
+    /// Whether every byte has been read.
+    pub(super) fn done(&self) -> bool {
+        self.bytes.done()
     }
 
     /// The family's size (at most `max`) and seed, when there is one.
@@ -132,13 +142,13 @@ impl<'a> Decoder<'a> {
         self.seen.extend(points.iter().flatten());
     }
 
-    fn int(&self, v: f64) -> f64 {
+    pub(super) fn int(&self, v: f64) -> f64 {
         // v + offset is an integer below 2⁵¹ and the scale a power of two with room to
         // spare at both ends: no rounding, so exact degeneracies survive.
         (v + self.offset) * self.scale
     }
 
-    fn coord(&mut self) -> f64 {
+    pub(super) fn coord(&mut self) -> f64 {
         let tag = self.bytes.u8();
         let x = match tag >> 4 {
             0..=5 => {
@@ -215,4 +225,152 @@ pub fn points3(data: &[u8], max: usize) -> Vec<Point3> {
         out.push([d.coord(), d.coord(), d.coord()]);
     }
     out
+}
+
+/// Integer points `(x, y)` sorted by their exact angle around the origin (from the positive x
+/// axis, counter-clockwise), one per direction (the first given): the vertices of a polygon
+/// that is star-shaped around the origin. Integers below 2⁶² in size: exact in `i64`.
+fn star(points: &[[i64; 2]]) -> Vec<[i64; 2]> {
+    let upper = |p: [i64; 2]| p[1] > 0 || (p[1] == 0 && p[0] > 0);
+    let cross = |a: [i64; 2], b: [i64; 2]| a[0] * b[1] - a[1] * b[0];
+    let mut out: Vec<[i64; 2]> = Vec::new();
+    for &p in points {
+        let same_direction = |q: &[i64; 2]| upper(*q) == upper(p) && cross(*q, p) == 0;
+        if p != [0, 0] && !out.iter().any(same_direction) {
+            out.push(p);
+        }
+    }
+    out.sort_by(|&a, &b| upper(b).cmp(&upper(a)).then_with(|| 0.cmp(&cross(a, b))));
+    out
+}
+
+/// Up to `extra` integer points of the square annulus `inner ≤ max(|x|, |y|) ≤ outer`, two
+/// bytes each, after the four axis points at `outer` (which keep every angular gap at most
+/// 90°).
+fn annulus(d: &mut Decoder<'_>, extra: usize, inner: i64, outer: i64) -> Vec<[i64; 2]> {
+    let mut pts = vec![[outer, 0], [0, outer], [-outer, 0], [0, -outer]];
+    let span = 2 * outer + 1;
+    for _ in 0..extra {
+        let mut p = [0, 0].map(|_| i64::from(d.byte()) % span - outer);
+        if p[0].abs() < inner && p[1].abs() < inner {
+            // Pushed out along its larger coordinate.
+            let k = usize::from(p[1].abs() > p[0].abs());
+            p[k] += if p[k] < 0 { -inner } else { inner };
+        }
+        pts.push(p);
+    }
+    pts
+}
+
+/// Rings (ring 0 the outer boundary, the others holes) decoded from `data`, at most `max`
+/// vertices in all, for the polygon, medial axis and fracture checks. After the two header
+/// bytes (scale, offset), a mode byte:
+///
+/// * below 64: raw rings, 1 to 3 of up to 11 decoded vertices each (often invalid: crossing
+///   edges, holes outside, too few vertices);
+/// * otherwise (64 + k, k = 0..=4 holes, modulo 5) a valid polygon built on integers: an outer ring star-shaped around the
+///   origin with vertices at Chebyshev radius 32 to 64 (so it contains the disk of radius
+///   22), and up to four holes, star-shaped around (±8, ±8) within Chebyshev radius 6,
+///   each in its own quadrant; all times a small integer factor, then scaled and offset
+///   exactly.
+///
+/// Then each remaining byte pair edits the rings: reverse or rotate a ring, repeat its
+/// closing vertex or one vertex, move or insert a vertex (a decoded point), insert a
+/// zero-width spike, swap two rings, drop a ring, insert the rounded midpoint of an edge.
+///
+/// ```
+/// use tessera_testing::fuzz::rings;
+/// // Raw mode, one ring of three vertices (tag 0: small integers).
+/// let r = rings(&[0, 0, 0, 0, 3, 0, 4, 0, 4, 0, 5, 0, 4, 0, 4, 0, 5], 64);
+/// assert_eq!(r, vec![vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]]);
+/// let star = rings(&[0, 0, 66, 7, 1], 64); // mode 64 + 2: two holes
+/// assert_eq!(star.len(), 3);
+/// assert!(tessera_testing::oracle_polygon::strictly_simple(&star).is_ok());
+/// ```
+pub fn rings(data: &[u8], max: usize) -> Vec<Vec<Point2>> {
+    let mut d = Decoder::new(data);
+    let mode = d.byte();
+    let mut rings: Vec<Vec<Point2>> = Vec::new();
+    let mut total = 0;
+    if mode < 64 {
+        let count = 1 + usize::from(d.byte() % 3);
+        for _ in 0..count {
+            let len = usize::from(d.byte() % 12).min(max - total.min(max));
+            total += len;
+            rings.push((0..len).map(|_| [d.coord(), d.coord()]).collect());
+        }
+    } else {
+        let holes = usize::from((mode - 64) % 5);
+        let factor = 1 + i64::from(d.byte() % 4);
+        let extra = usize::from(d.byte() % 20).min(max.saturating_sub(4 + 4 * holes));
+        let mut polygon = vec![star(&annulus(&mut d, extra, 32, 64))];
+        for h in 0..holes {
+            let room = max.saturating_sub(polygon.iter().map(Vec::len).sum::<usize>() + 4);
+            let extra = usize::from(d.byte() % 8).min(room);
+            let centre = [[8, 8], [-8, 8], [-8, -8], [8, -8]][h];
+            let ring: Vec<[i64; 2]> = star(&annulus(&mut d, extra, 2, 6))
+                .into_iter()
+                .map(|p| [p[0] + centre[0], p[1] + centre[1]])
+                .collect();
+            polygon.push(ring);
+        }
+        for ring in polygon {
+            let ring: Vec<Point2> = ring
+                .into_iter()
+                .map(|p| p.map(|c| d.int((c * factor) as f64)))
+                .collect();
+            total += ring.len();
+            rings.push(ring);
+        }
+    }
+    // Edits, while bytes remain (at most 8, and never past `max` vertices).
+    for _ in 0..8 {
+        if d.done() || rings.is_empty() {
+            break;
+        }
+        let op = d.byte();
+        let k = usize::from(d.byte()) % rings.len();
+        let len = rings[k].len();
+        let at = usize::from(op >> 4) % len.max(1);
+        match op % 9 {
+            0 => rings[k].reverse(),
+            1 => rings[k].rotate_left(at),
+            2 if len > 0 && total < max => {
+                let first = rings[k][0];
+                rings[k].push(first);
+                total += 1;
+            }
+            3 if len > 0 && total < max => {
+                let v = rings[k][at];
+                rings[k].insert(at, v);
+                total += 1;
+            }
+            4 if len > 0 => rings[k][at] = [d.coord(), d.coord()],
+            5 if total < max => {
+                rings[k].insert(at.min(len), [d.coord(), d.coord()]);
+                total += 1;
+            }
+            6 if len > 0 && total + 2 <= max => {
+                let v = rings[k][at];
+                let tip = [d.coord(), d.coord()];
+                rings[k].splice(at + 1..at + 1, [tip, v]);
+                total += 2;
+            }
+            7 => {
+                let j = usize::from(op >> 4) % rings.len();
+                rings.swap(k, j);
+            }
+            8 if rings.len() > 1 => {
+                total -= len;
+                rings.remove(k);
+            }
+            _ if len > 1 && total < max => {
+                let (a, b) = (rings[k][at], rings[k][(at + 1) % len]);
+                rings[k].insert(at + 1, [a[0] * 0.5 + b[0] * 0.5, a[1] * 0.5 + b[1] * 0.5]);
+                total += 1;
+            }
+            _ => {}
+        }
+    }
+    rings
 }

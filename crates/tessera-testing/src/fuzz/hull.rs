@@ -1,11 +1,8 @@
-//! 2D hulls: every algorithm against the brute-force hull; farthest and closest pairs.
+//! 2D hulls: every algorithm against the brute-force hull (and the pairs of `measures`).
 
-use super::{expect_input_error, first_non_finite, points2, points_literal};
+use super::{expect_input_error, points2, points_literal};
 use crate::oracle2;
-use std::cmp::Ordering;
-use tessera::hull::{self, measures, Algorithm, HullOptions};
-use tessera::predicates;
-use tessera::{Error, Point2};
+use tessera::hull::{self, Algorithm, HullOptions};
 
 const HULL_ALGORITHMS: [Algorithm; 9] = [
     Algorithm::GiftWrap,
@@ -57,64 +54,5 @@ pub fn check_hull(data: &[u8]) {
             }
         }
     }
-    check_measures(&pts);
-}
-
-fn check_measures(pts: &[Point2]) {
-    let lit = || points_literal(pts);
-    let fp = measures::farthest_pair(pts);
-    let cp = measures::closest_pair(pts);
-    if first_non_finite(pts).is_some() || pts.len() < 2 {
-        expect_input_error("farthest_pair", pts, &fp);
-        expect_input_error("closest_pair", pts, &cp);
-        if pts.len() == 1 && first_non_finite(pts).is_none() {
-            assert!(
-                matches!(fp, Err(Error::TooFewPoints { .. })),
-                "farthest_pair of one point: {fp:?}"
-            );
-            assert!(
-                matches!(cp, Err(Error::TooFewPoints { .. })),
-                "closest_pair of one point: {cp:?}"
-            );
-        }
-        return;
-    }
-    let p = |i: u32| pts[i as usize];
-    let (fa, fb, _) = fp.unwrap_or_else(|e| panic!("farthest_pair: {e:?} on {}", lit()));
-    let (ca, cb, _) = cp.unwrap_or_else(|e| panic!("closest_pair: {e:?} on {}", lit()));
-    assert!(
-        fa < fb && (fb as usize) < pts.len() && ca < cb && (cb as usize) < pts.len(),
-        "pair indices ({fa}, {fb}) / ({ca}, {cb}) out of order on {}",
-        lit()
-    );
-    if pts.len() <= 64 {
-        if let Some((a, b)) = oracle2::farthest_pair(pts) {
-            assert_eq!(
-                predicates::cmp_dist2(p(fa), p(fb), p(a), p(b)),
-                Ordering::Equal,
-                "farthest_pair ({fa}, {fb}) is not as far as ({a}, {b}) on {}",
-                lit()
-            );
-        }
-        if let Some((a, b)) = oracle2::closest_pair(pts) {
-            assert_eq!(
-                predicates::cmp_dist2(p(ca), p(cb), p(a), p(b)),
-                Ordering::Equal,
-                "closest_pair ({ca}, {cb}) is not as close as ({a}, {b}) on {}",
-                lit()
-            );
-        }
-    }
-    if let Ok(h) = hull::convex_hull(pts, Algorithm::Auto) {
-        for (i, &q) in pts.iter().enumerate() {
-            let loc = measures::locate_in_convex(pts, &h, q);
-            let on_hull = h.contains(&(i as u32));
-            assert!(
-                loc != measures::Containment::Outside
-                    && (!on_hull || loc == measures::Containment::Boundary),
-                "point {i} located {loc:?} in its own hull {h:?} of {}",
-                lit()
-            );
-        }
-    }
+    super::measures::check_pairs(&pts);
 }

@@ -62,3 +62,17 @@ pub fn bytes_literal(data: &[u8]) -> String {
     s.push('"');
     s
 }
+
+/// Rings as a paste-ready Rust literal of a `&[Vec<[f64; 2]>]`, `&[vec![[x, y], ...], ...]`.
+///
+/// ```
+/// let s = tessera_testing::fuzz::rings_literal(&[vec![[0.0, 0.0], [1.0, 0.5]]]);
+/// assert_eq!(s, "&[vec![[0.0, 0.0], [1.0, 0.5]]]");
+/// ```
+pub fn rings_literal(rings: &[Vec<[f64; 2]>]) -> String {
+    let parts: Vec<String> = rings
+        .iter()
+        .map(|r| format!("vec!{}", points_literal(r)))
+        .collect();
+    format!("&[{}]", parts.join(", "))
+}

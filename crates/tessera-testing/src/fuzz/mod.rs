@@ -36,20 +36,38 @@
 
 mod decode;
 mod delaunay;
+mod emst;
+mod flip;
+mod fracture;
 mod hull;
 mod hull3d;
 mod literal;
+mod measures;
+mod medial;
+mod nearest;
+mod polygon;
 mod predicates;
+mod proximity;
 mod triangulate;
+mod validate;
 mod voronoi;
 
-pub use decode::{points2, points3};
+pub use decode::{points2, points3, rings};
 pub use delaunay::check_delaunay;
+pub use emst::check_emst;
+pub use flip::check_flip;
+pub use fracture::check_fracture;
 pub use hull::check_hull;
 pub use hull3d::check_hull3d;
-pub use literal::{bytes_literal, coordinate_literal, points_literal};
+pub use literal::{bytes_literal, coordinate_literal, points_literal, rings_literal};
+pub use measures::check_measures;
+pub use medial::check_medial;
+pub use nearest::check_nearest;
+pub use polygon::check_polygon;
 pub use predicates::check_predicates;
+pub use proximity::check_proximity;
 pub use triangulate::check_triangulate;
+pub use validate::check_validate;
 pub use voronoi::check_voronoi;
 
 use tessera::triangulation::Triangulation;
@@ -69,13 +87,22 @@ pub type Check = fn(&[u8]);
 /// let names: Vec<&str> = tessera_testing::fuzz::CHECKS.iter().map(|c| c.0).collect();
 /// assert!(names.contains(&"delaunay"));
 /// ```
-pub const CHECKS: [(&str, Check); 6] = [
+pub const CHECKS: [(&str, Check); 15] = [
     ("predicates", check_predicates),
     ("hull", check_hull),
     ("hull3d", check_hull3d),
     ("delaunay", check_delaunay),
     ("triangulate", check_triangulate),
     ("voronoi", check_voronoi),
+    ("polygon", check_polygon),
+    ("emst", check_emst),
+    ("nearest", check_nearest),
+    ("proximity", check_proximity),
+    ("medial", check_medial),
+    ("fracture", check_fracture),
+    ("flip", check_flip),
+    ("measures", check_measures),
+    ("validate", check_validate),
 ];
 
 fn first_non_finite<const D: usize>(points: &[[f64; D]]) -> Option<usize> {

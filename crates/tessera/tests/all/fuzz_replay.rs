@@ -5,7 +5,8 @@
 use std::panic::{catch_unwind, resume_unwind};
 use std::path::PathBuf;
 
-use tessera_testing::fuzz::{bytes_literal, points2, points3, CHECKS};
+use tessera_testing::fuzz::{bytes_literal, points2, points3, rings, CHECKS};
+use tessera_testing::oracle_polygon::strictly_simple;
 use tessera_testing::rng::Rng;
 
 fn corpus_dir() -> PathBuf {
@@ -129,4 +130,135 @@ fn corpus_seeds_decode_as_generated() {
     assert_eq!(family, tessera_testing::gen2::mixed(100, 3));
     let nan = points2(&read("triangulate", "seed_nan"), 64);
     assert!(nan[2][0].is_nan() && nan[2][1] == 1.0, "{nan:?}");
+}
+
+/// Every target's corpus directory is named in `CHECKS`, and every check has one.
+#[test]
+fn every_check_has_a_corpus() {
+    let mut dirs: Vec<String> = std::fs::read_dir(corpus_dir())
+        .unwrap_or_else(|e| panic!("{}: {e}", corpus_dir().display()))
+        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
+        .collect::<Result<_, _>>()
+        .unwrap_or_else(|e| panic!("{e}"));
+    dirs.sort();
+    let mut names: Vec<String> = CHECKS.iter().map(|c| c.0.to_string()).collect();
+    names.sort();
+    assert_eq!(dirs, names);
+}
+
+/// The ring decoder's star mode (no edits) gives strictly simple polygons with the number of
+/// holes its mode byte says, from every vertex byte.
+#[test]
+fn star_rings_are_simple_with_their_holes() {
+    let mut rng = Rng::new(12);
+    for i in 0..500u64 {
+        let holes = (i % 5) as u8;
+        // Header, mode, factor, 19 outer vertices and 5 per hole (at most 59 vertices, below
+        // the cap of 64): no byte left for edits.
+        let mut data = vec![(i % 8) as u8, (i / 8 % 8) as u8, 64 + holes, i as u8, 19];
+        data.extend((0..38).map(|_| rng.next_u64() as u8));
+        for _ in 0..holes {
+            data.push(5);
+            data.extend((0..10).map(|_| rng.next_u64() as u8));
+        }
+        let r = rings(&data, 64);
+        assert_eq!(r.len(), 1 + usize::from(holes), "{}", bytes_literal(&data));
+        assert!(
+            strictly_simple(&r).is_ok(),
+            "{:?}: {}",
+            strictly_simple(&r),
+            bytes_literal(&data)
+        );
+    }
+}
+
+// See: fuzz check `flip` (quality part), seeded random input 0 of seed 5 of the
+// `replay` example (Scan triangulation of 60 decoded points): a valid counter-clockwise
+// needle whose coordinates mix subnormals and 3.6e101. `quality::angles` normalises the edge
+// vectors by their largest component, the subnormal differences are lost, and the three
+// angles come out 0, 0, 0 instead of summing to pi. quality.rs is not this branch's file:
+// ignored until it is fixed (run with `--ignored`).
+#[test]
+#[ignore = "quality::angles loses mixed-magnitude differences; reported to the lead"]
+fn quality_angles_of_a_mixed_magnitude_needle() {
+    use tessera::triangulation::{Triangulation, NONE};
+    let pts = [
+        [-2.9e-322, -3.5911562291235554e101],
+        [5e-323, -1.93e-322],
+        [-1e-323, -1.53e-322],
+    ];
+    assert_eq!(
+        tessera::predicates::orient2d(pts[0], pts[1], pts[2]),
+        tessera::predicates::Orientation::Ccw
+    );
+    let t = Triangulation::from_parts(3, vec![[0, 1, 2]], vec![NONE; 3], vec![0, 1, 2], vec![]);
+    assert!(t.validate(&pts).is_ok());
+    let sum: f64 = tessera::quality::angles(&pts, &t).iter().sum();
+    assert!(
+        (sum - std::f64::consts::PI).abs() < 1e-9,
+        "the angles of a triangle sum to {sum}"
+    );
+}
+
+// See: fuzz check `medial`, fuzz/corpus/medial/seed_star_tiny (a star polygon at scale
+// 2^-1074), minimised by hand to a square of subnormals: the axis vertex (the square's
+// centre, 2e-323 each way) and its radius come out NaN. medial.rs is not this branch's
+// file: ignored until it is fixed (run with `--ignored`).
+#[test]
+#[ignore = "medial_axis of a subnormal square has a NaN vertex; reported to the lead"]
+fn medial_subnormal_square_radius_is_nan() {
+    use tessera::medial::{medial_axis, Options};
+    let square = vec![[0.0, 0.0], [4e-323, 0.0], [4e-323, 4e-323], [0.0, 4e-323]];
+    let axis = medial_axis(&[square], &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        axis.vertices().iter().flatten().all(|c| c.is_finite())
+            && axis.radii().iter().all(|r| r.is_finite()),
+        "vertices {:?}, radii {:?}",
+        axis.vertices(),
+        axis.radii()
+    );
+}
+
+// See: fuzz check `fracture`, seeded random input 45 of fuzz_replay::seeded_random_bytes
+// (b"\x88\x7d\x45\xb0\x8c\x6a\xef\x65\x1d": a diamond with four holes at offset 2^50, where
+// the ulp is 0.25). The piece of the impact's site has an outer edge along a Voronoi edge
+// that passes within an ulp of a hole's corner; its rounded end points make the edge cross
+// the hole, so `Piece::extrude` (polygon::triangulate) refuses a piece documented as
+// simple. fracture.rs / voronoi clipping are not this branch's files: ignored until fixed.
+#[test]
+#[ignore = "a fracture piece is not simple after rounding at offset 2^50; reported to the lead"]
+fn fracture_piece_rounded_across_a_hole() {
+    use tessera::fracture::{fracture, Impact};
+    use tessera::voronoi::Region;
+    let o = 1125899906842624.0; // 2^50
+    let ring =
+        |pts: &[[f64; 2]]| -> Vec<[f64; 2]> { pts.iter().map(|p| [p[0] + o, p[1] + o]).collect() };
+    let outline = Region::polygon(&[
+        ring(&[[64.0, 0.0], [0.0, 64.0], [-64.0, 0.0], [0.0, -64.0]]),
+        ring(&[
+            [14.0, 8.0],
+            [8.0, 14.0],
+            [7.0, 12.0],
+            [2.0, 8.0],
+            [5.0, 2.0],
+            [8.0, 2.0],
+        ]),
+        ring(&[[-2.0, 8.0], [-8.0, 14.0], [-14.0, 8.0], [-8.0, 2.0]]),
+        ring(&[[-2.0, -8.0], [-8.0, -2.0], [-14.0, -8.0], [-8.0, -14.0]]),
+        ring(&[[14.0, -8.0], [8.0, -2.0], [2.0, -8.0], [8.0, -14.0]]),
+    ])
+    .unwrap_or_else(|e| panic!("{e}"));
+    let impact = Impact {
+        point: [o, o],
+        radius: 0.0,
+        dense: 19,
+        sparse: 8,
+        seed: 120,
+    };
+    let f = fracture(&outline, &impact).unwrap_or_else(|e| panic!("{e}"));
+    for piece in &f.pieces {
+        if let Err(e) = piece.extrude(0.0, 1.0) {
+            panic!("piece of site {}: {e}", piece.site);
+        }
+    }
 }
