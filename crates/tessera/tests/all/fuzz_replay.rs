@@ -262,3 +262,64 @@ fn fracture_piece_rounded_across_a_hole() {
         }
     }
 }
+
+// See: fuzz/crashes/polygon/crash_spike_hole_dropped (cargo-fuzz, target `polygon`, the first
+// seconds of the recorded run in FUZZING.md). The hole folds back on itself along the line
+// y = x - 6 ((8, 2) -> (2, -4) -> (14, 8) passes (8, 2) again) and is self-crossing; its
+// exact area is 151/2. polygon::triangulate neither refuses it nor cuts it out: it returns
+// the 3 triangles of the outer pentagon alone, which cover the hole. polygon/ is not this
+// branch's file: ignored until fixed (run with `--ignored`).
+#[test]
+#[ignore = "polygon::triangulate drops a folded hole and covers it; reported to the lead"]
+fn polygon_folded_hole_is_dropped() {
+    let rings: &[Vec<[f64; 2]>] = &[
+        vec![
+            [64.0, 0.0],
+            [62.0, 62.0],
+            [0.0, 64.0],
+            [-64.0, 0.0],
+            [0.0, -64.0],
+        ],
+        vec![
+            [2.0, -4.0],
+            [14.0, 8.0],
+            [14.0, 8.0],
+            [10.0, 10.0],
+            [-4.0, -2.0],
+            [10.0, 11.0],
+            [8.0, 14.0],
+            [5.0, 10.0],
+            [5.0, 10.0],
+            [3.0, 9.0],
+            [2.0, 8.0],
+            [2.0, 2.0],
+            [8.0, 2.0],
+        ],
+    ];
+    if let Ok(triangles) = tessera::polygon::triangulate(rings) {
+        let tiling = tessera_testing::oracle_polygon::tiles(rings, &triangles);
+        assert!(tiling.is_ok(), "{tiling:?}: {triangles:?}");
+    }
+}
+
+/// The crashes found by fuzzing whose fixes belong to other files: `fuzz/crashes/<target>/`,
+/// replayed on demand; once a fix lands, move the file to `fuzz/corpus/<target>/` (then
+/// `corpus_files` keeps it) and drop the `#[ignore]` of its named test above.
+#[test]
+#[ignore = "known crashes, failing until the reported defects are fixed"]
+fn known_crashes() {
+    let dir = corpus_dir().join("../crashes");
+    let mut failed = Vec::new();
+    for (name, check) in CHECKS {
+        let Ok(entries) = std::fs::read_dir(dir.join(name)) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let data = std::fs::read(entry.path()).unwrap_or_else(|e| panic!("{e}"));
+            if catch_unwind(|| check(&data)).is_err() {
+                failed.push(entry.path().display().to_string());
+            }
+        }
+    }
+    assert!(failed.is_empty(), "still failing: {failed:?}");
+}
