@@ -188,8 +188,8 @@ fn interiors_meet(s: [Point2; 3], t: [Point2; 3]) -> bool {
 /// every triangle strictly counter-clockwise, inside the polygon (no boundary edge meets its
 /// interior, and its centroid is inside by an exact even–odd count), no two overlapping, and
 /// the areas summing to the polygon's area exactly (|area of ring 0| minus the holes').
-/// Edges of rings without area, and edges that occur in both directions (zero-width spikes),
-/// are not boundary. Otherwise the first violation, as a phrase.
+/// Edges of rings without area are not boundary, and an edge and a copy of it in the other
+/// direction (a zero-width spike) cancel. Otherwise the first violation, as a phrase.
 ///
 /// O(t·(t + E)) predicate calls plus O(t·E) big-integer products: for small inputs.
 ///
@@ -233,14 +233,25 @@ pub fn tiles(rings: &[Vec<Point2>], triangles: &[[u32; 3]]) -> Result<(), String
         }
         boundary.extend((0..r.len()).map(|i| (r[i], r[(i + 1) % r.len()])));
     }
-    let both_ways: Vec<bool> = boundary
-        .iter()
-        .map(|&(a, b)| boundary.contains(&(b, a)))
-        .collect();
+    // An edge and a reverse copy cancel, one for one (a spike a → b → a leaves nothing; a
+    // segment run forward, back and forward again leaves one forward edge).
+    let mut cancelled = vec![false; boundary.len()];
+    for i in 0..boundary.len() {
+        if cancelled[i] {
+            continue;
+        }
+        let (a, b) = boundary[i];
+        if let Some(j) =
+            (0..boundary.len()).find(|&j| !cancelled[j] && j != i && boundary[j] == (b, a))
+        {
+            cancelled[i] = true;
+            cancelled[j] = true;
+        }
+    }
     let boundary: Vec<(Point2, Point2)> = boundary
         .into_iter()
-        .zip(both_ways)
-        .filter(|&(_, twice)| !twice)
+        .zip(cancelled)
+        .filter(|&(_, gone)| !gone)
         .map(|(e, _)| e)
         .collect();
     let mut total = BigInt::zero();
