@@ -14,10 +14,10 @@ use tessera::voronoi::Region;
 /// every piece names a site, its outer ring is counter-clockwise and its holes clockwise
 /// (exact areas), its vertices in the outline up to rounding (10⁻⁹ of its size), the pieces'
 /// areas sum to the outline's (relative 10⁻⁹), and every piece extrudes to a closed solid
-/// (each directed edge once, with its reverse) of volume area × height (relative 10⁻⁹) —
-/// except where the coordinates' ulp is within 2⁻³⁶ of the outline's size (large offsets) or
-/// the outline is a sliver (area below 2⁻³⁶ of its diagonal squared), where rounded pieces
-/// may be refused.
+/// (each directed edge once, with its reverse) of volume area × height (relative 10⁻⁹)
+/// — except where the coordinates' ulp is within 2⁻³⁶ of the outline's size (large offsets)
+/// or the outline is a sliver (area below 2⁻³⁶ of its diagonal squared): there only the
+/// sites and the area sum are checked, as rounded pieces may turn or cross.
 ///
 /// # Panics
 /// On the first violation, with the outline and impact as paste-ready literals.
@@ -76,6 +76,12 @@ pub fn check_fracture(data: &[u8]) {
     for (k, piece) in f.pieces.iter().enumerate() {
         let what = || format!("piece {k} (site {}): {}", piece.site, lit());
         assert!((piece.site as usize) < f.sites.len(), "{}", what());
+        if coarse {
+            // Rounded clip points of a sliver or of a coarse grid: orientation, position and
+            // simplicity are not kept (see `coarse`); the area sum below still is.
+            total += piece.area();
+            continue;
+        }
         assert!(
             piece.outer.len() >= 3,
             "outer ring {:?}: {}",

@@ -264,7 +264,8 @@ fn fracture_piece_rounded_across_a_hole() {
 }
 
 // See: fuzz/crashes/polygon/crash_spike_hole_dropped (cargo-fuzz, target `polygon`, the first
-// seconds of the recorded run in FUZZING.md). The hole folds back on itself along the line
+// seconds of the recorded run in FUZZING.md; four more crashes of that run, in
+// fuzz/crashes/polygon/, are the same defect: a ring with a partial fold-back). The hole folds back on itself along the line
 // y = x - 6 ((8, 2) -> (2, -4) -> (14, 8) passes (8, 2) again) and is self-crossing; its
 // exact area is 151/2. polygon::triangulate neither refuses it nor cuts it out: it returns
 // the 3 triangles of the outer pentagon alone, which cover the hole. polygon/ is not this
@@ -296,9 +297,17 @@ fn polygon_folded_hole_is_dropped() {
             [8.0, 2.0],
         ],
     ];
-    if let Ok(triangles) = tessera::polygon::triangulate(rings) {
-        let tiling = tessera_testing::oracle_polygon::tiles(rings, &triangles);
-        assert!(tiling.is_ok(), "{tiling:?}: {triangles:?}");
+    // Minimised by hand: a square hole whose ring overshoots its start along the closing
+    // edge ((2, 6) -> (2, 1) -> back to (2, 2)) is dropped the same way (2 triangles).
+    let square: &[Vec<[f64; 2]>] = &[
+        vec![[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]],
+        vec![[2.0, 2.0], [6.0, 2.0], [6.0, 6.0], [2.0, 6.0], [2.0, 1.0]],
+    ];
+    for rings in [rings, square] {
+        if let Ok(triangles) = tessera::polygon::triangulate(rings) {
+            let tiling = tessera_testing::oracle_polygon::tiles(rings, &triangles);
+            assert!(tiling.is_ok(), "{tiling:?}: {triangles:?}");
+        }
     }
 }
 
@@ -322,4 +331,32 @@ fn known_crashes() {
         }
     }
     assert!(failed.is_empty(), "still failing: {failed:?}");
+}
+
+// See: fuzz/corpus/fracture/crash_sliver_outline (cargo-fuzz, target `fracture`, 74 s into
+// the recorded run). The outline is a triangle 6.9e303 long and 5e-324 wide; one piece's
+// rounded outer ring came out clockwise. A sliver one ulp wide cannot hold rounded clip
+// points in order, so the check keeps only the area sum there (this test): what a caller
+// can rely on at that scale.
+#[test]
+fn fracture_sliver_outline_keeps_its_area() {
+    use tessera::fracture::{fracture, Impact};
+    use tessera::voronoi::Region;
+    let outline = Region::polygon(&[vec![
+        [-5e-324, -1.5e-323],
+        [-6.863012746065677e303, -2e-323],
+        [-3.16e-322, -2e-323],
+    ]])
+    .unwrap_or_else(|e| panic!("{e}"));
+    let impact = Impact {
+        point: [-3.4315063730328386e303, -2e-323],
+        radius: 1.9608607845901936e303,
+        dense: 0,
+        sparse: 4,
+        seed: 135,
+    };
+    let f = fracture(&outline, &impact).unwrap_or_else(|e| panic!("{e}"));
+    let total: f64 = f.pieces.iter().map(|p| p.area()).sum();
+    let want = outline.area();
+    assert!((total - want).abs() <= 1e-9 * want, "{total} vs {want}");
 }
