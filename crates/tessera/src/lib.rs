@@ -42,9 +42,8 @@ pub mod predicates;
 pub mod proximity;
 pub mod quality;
 mod radix;
-mod splitmix;
-#[cfg(feature = "testing")]
-pub mod testing;
+#[doc(hidden)]
+pub mod splitmix;
 pub mod triangulate;
 pub mod triangulation;
 mod union_find;

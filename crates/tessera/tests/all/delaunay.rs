@@ -12,9 +12,9 @@ use std::collections::{HashMap, HashSet};
 use tessera::delaunay::triangulate;
 use tessera::hull::{convex_hull_with, Algorithm, HullOptions};
 use tessera::predicates::{incircle, orient2d, CircleSide, Orientation};
-use tessera::testing::{gen2, rng::Rng};
 use tessera::triangulation::{next, NONE};
 use tessera::{Error, Triangulation};
+use tessera_testing::{gen2, rng::Rng};
 
 fn lowest(points: &[[f64; 2]], ids: impl Iterator<Item = u32>) -> Option<u32> {
     ids.min_by(|&i, &j| {

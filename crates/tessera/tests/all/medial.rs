@@ -6,8 +6,8 @@
 
 use tessera::medial::{medial_axis, medial_axis_polyline, MedialAxis, Options, Sampling};
 use tessera::predicates::{orient2d, Orientation};
-use tessera::testing::rng::Rng;
 use tessera::Error;
+use tessera_testing::rng::Rng;
 
 type P = [f64; 2];
 
@@ -728,7 +728,7 @@ fn random_star_polygons() {
             let axis = medial_axis(&rings, &o).unwrap_or_else(|e| panic!("{e}: {o:?} {rings:?}"));
             check_structure(&axis);
             // Zeros of either sign are one value: the same axis.
-            let flipped = vec![tessera::testing::gen2::signed_zeros(&rings[0], done as u64)];
+            let flipped = vec![tessera_testing::gen2::signed_zeros(&rings[0], done as u64)];
             let again = medial_axis(&flipped, &o).unwrap_or_else(|e| panic!("{e}: ±0 {rings:?}"));
             assert_eq!(again.vertices(), axis.vertices(), "±0: {rings:?}");
             assert_eq!(again.edges(), axis.edges(), "±0: {rings:?}");

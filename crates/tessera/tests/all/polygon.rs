@@ -9,8 +9,8 @@
 use std::collections::HashMap;
 use tessera::polygon::triangulate;
 use tessera::predicates::{orient2d, Orientation};
-use tessera::testing::rng::Rng;
 use tessera::Error;
+use tessera_testing::rng::Rng;
 
 type P = [f64; 2];
 
@@ -244,7 +244,7 @@ fn transforms_keep_it_valid() {
         for seed in 0..4 {
             let t: Vec<Vec<P>> = rings
                 .iter()
-                .map(|ring| tessera::testing::gen2::signed_zeros(ring, seed))
+                .map(|ring| tessera_testing::gen2::signed_zeros(ring, seed))
                 .collect();
             assert_eq!(check(&t), base, "signed zeros, seed {seed}");
         }

@@ -37,7 +37,6 @@ pub(super) struct Inside<'a> {
     /// Their vertices by coordinates, built when first needed.
     pub(super) at_point: Option<Map<[u64; 2], u32>>,
     /// How many cells are inside, outside, and to clip (hull sites included).
-    #[cfg_attr(not(feature = "testing"), allow(dead_code))]
     pub(super) sides: [usize; 3],
 }
 

@@ -49,7 +49,6 @@ pub(super) fn cells(vor: &Voronoi, region: &Region, threads: Threads) -> Cells {
 }
 
 /// [`cells`] with every cell of a polygon region clipped (no fast path): the tests' oracle.
-#[cfg(feature = "testing")]
 pub(super) fn cells_all_clipped(vor: &Voronoi, region: &Region) -> Cells {
     cells_with(vor, region, false, Threads::One)
 }
@@ -64,7 +63,6 @@ pub(super) fn cells_with(vor: &Voronoi, region: &Region, fast: bool, threads: Th
 }
 
 /// How many cells a polygon region's fast path finds inside, outside, and to clip.
-#[cfg(feature = "testing")]
 pub(super) fn polygon_sides(vor: &Voronoi, region: &Region) -> [usize; 3] {
     if region.is_convex() {
         return [0; 3];
