@@ -48,14 +48,28 @@ pub struct OutputSpec {
 }
 
 impl OutputSpec {
-    /// Writes with `write`: atomically for a file, straight through for standard output.
+    /// Writes the result with `write` — atomically for a file, straight through for standard
+    /// output — and says so: after a file is complete, the one line
+    /// `note: wrote <path>: <what>` (unless `quiet`); nothing for standard output, where the
+    /// result speaks for itself. Every command writes through here, so none can forget the
+    /// note or write a file half.
+    ///
+    /// # Errors
+    /// The write failures of [`io::atomic`], naming the destination.
     pub fn write(
         &self,
-        write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+        quiet: bool,
+        what: &str,
+        write: impl FnOnce(&mut io::atomic::Sink<'_>) -> std::io::Result<()>,
     ) -> Result<()> {
         match &self.dest {
-            Dest::Stdout => io::atomic::write_stdout(write),
-            Dest::File(p) => io::atomic::write_file(p, write),
+            Dest::Stdout => io::atomic::write_stdout(quiet, write),
+            Dest::File(p) => {
+                let progress = Progress::writing(&p.display().to_string(), quiet);
+                io::atomic::write_file_with(p, &progress, write)?;
+                crate::commands::wrote(quiet, p, what);
+                Ok(())
+            }
         }
     }
 }

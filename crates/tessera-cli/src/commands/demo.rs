@@ -71,7 +71,7 @@ pub fn run(config: Config) -> Result<()> {
     let (overlays, measures_json, summary) = measures(&points, &hull);
 
     let svg_path = config.dir.join("demo-hull.svg");
-    let picture = svg::render(&svg::Scene {
+    let scene = svg::Scene {
         points: &points,
         hull: &hull,
         overlays,
@@ -79,8 +79,8 @@ pub fn run(config: Config) -> Result<()> {
             "tessera demo: the convex hull of ukraine.json (delaunator test fixture, ISC licence)"
                 .into(),
         ],
-    });
-    atomic::write_file(&svg_path, |w| w.write_all(picture.as_bytes()))?;
+    };
+    atomic::write_file(&svg_path, |w| svg::write(w, &scene))?;
 
     let json_path = config.dir.join("demo-hull.json");
     atomic::write_file(&json_path, |w| {

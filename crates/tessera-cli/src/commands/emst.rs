@@ -1,12 +1,12 @@
 //! `tessera emst`: the Euclidean minimum spanning tree of a point file.
 
-use super::{note, report_duplicates};
+use super::{count, note, report_duplicates};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::Result;
-use crate::io::json;
+use crate::io::{geojson, json};
+use crate::progress;
 use crate::render::svg;
-use serde_json::json;
 
 /// The `--help` epilogue.
 pub const AFTER_HELP: &str = "\
@@ -82,7 +82,12 @@ pub fn run(config: Config) -> Result<()> {
         );
     }
     let points = coords.into_2d();
-    let edges = tessera::emst(&points).map_err(|e| set.lib_error(e))?;
+    let edges = progress::phase(
+        config.quiet,
+        &format!("computing the spanning tree of {} points", points.len()),
+        || tessera::emst(&points),
+    )
+    .map_err(|e| set.lib_error(e))?;
     let dups = tessera::input::duplicates(&points);
     report_duplicates(config.quiet, config.output.format, &set, &dups);
     let length: f64 = edges
@@ -94,44 +99,46 @@ pub fn run(config: Config) -> Result<()> {
         })
         .sum();
     let out = &config.output;
+    let what = format!(
+        "{} of {} points",
+        count(edges.len(), "spanning-tree edge", "spanning-tree edges"),
+        points.len()
+    );
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "emst")?;
             o.field("points", &points.len())?;
-            o.field("edges", &edges)?;
+            o.field_with("edges", |w| json::index_rows(w, &edges))?;
             o.field("length", &length)?;
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
-            let lines: Vec<[[f64; 2]; 2]> = edges
-                .iter()
-                .map(|e| [points[e[0] as usize], points[e[1] as usize]])
-                .collect();
-            let tree = json!({
-                "type": "Feature",
-                "properties": {"type": "emst", "edges": edges, "length": length},
-                "geometry": {"type": "MultiLineString", "coordinates": lines},
-            });
-            let pts = json!({
-                "type": "Feature",
-                "properties": {"count": points.len()},
-                "geometry": {"type": "MultiPoint", "coordinates": points},
-            });
-            serde_json::to_writer(
-                &mut *w,
-                &json!({"type": "FeatureCollection", "features": [tree, pts]}),
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            let mut fc = geojson::Collection::begin(w)?;
+            fc.feature(
+                |p| {
+                    p.field("type", "emst")?;
+                    p.field_with("edges", |w| json::index_rows(w, &edges))?;
+                    p.field("length", &length)
+                },
+                Some("MultiLineString"),
+                |w| {
+                    json::seq(w, &edges, |w, e| {
+                        json::points(w, e.map(|i| points[i as usize]), false)
+                    })
+                },
             )?;
-            w.write_all(b"\n")
+            fc.multipoint(|p| p.field("count", &points.len()), &points)?;
+            fc.end()
         }),
         OutputFormat::Svg => {
-            let picture = svg::render_graph(&svg::GraphScene {
+            let scene = svg::GraphScene {
                 points: &points,
                 edges: &edges,
                 label: format!("minimum spanning tree, length {length:.6}"),
                 caption: vec![config.command_line.clone()],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_graph(w, &scene))
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             Err(config::no_faces("spanning trees"))

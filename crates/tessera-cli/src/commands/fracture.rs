@@ -1,13 +1,13 @@
 //! `tessera fracture`: a pre-fracture pattern of an outline, as 2D pieces or extruded solids.
 
-use super::note;
+use super::{count, note};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
-use crate::io::json;
+use crate::io::{geojson, json};
+use crate::progress;
 use crate::render::svg;
-use serde_json::json;
-use std::fmt::Write as _;
+use std::io::Write;
 use tessera::fracture::{fracture, Fracture, Impact};
 use tessera::voronoi::Region;
 
@@ -193,7 +193,10 @@ pub fn run(config: Config) -> Result<()> {
             (region, set.name.clone())
         }
     };
-    let f = fracture(&region, &config.impact).map_err(|e| {
+    let f = progress::phase(config.quiet, "breaking the object", || {
+        fracture(&region, &config.impact)
+    })
+    .map_err(|e| {
         CliError::input(
             name.clone(),
             format!("cannot break the object: {e}"),
@@ -201,71 +204,68 @@ pub fn run(config: Config) -> Result<()> {
         )
     })?;
     let out = &config.output;
+    let what = count(f.pieces.len(), "piece", "pieces");
     match out.format {
-        OutputFormat::Json => out.write(|w| {
-            let pieces: Vec<serde_json::Value> = f
-                .pieces
-                .iter()
-                .map(|p| {
-                    let mut v = json!({"site": p.site, "polygon": p.outer, "area": p.area()});
-                    if !p.holes.is_empty() {
-                        v["holes"] = json!(p.holes);
-                    }
-                    v
-                })
-                .collect();
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "fracture")?;
             o.field("impact", &config.impact.point)?;
             o.field("radius", &config.impact.radius)?;
             o.field("seed", &config.impact.seed)?;
-            o.field("sites", &f.sites)?;
-            o.field("pieces", &pieces)?;
+            o.field_with("sites", |w| json::points(w, f.sites.iter().copied(), false))?;
+            o.field_with("pieces", |w| {
+                json::seq(w, &f.pieces, |w, p| {
+                    let mut v = json::Object::begin(w)?;
+                    v.field("site", &p.site)?;
+                    v.field_with("polygon", |w| {
+                        json::points(w, p.outer.iter().copied(), false)
+                    })?;
+                    v.field("area", &p.area())?;
+                    if !p.holes.is_empty() {
+                        v.field_with("holes", |w| {
+                            json::seq(w, &p.holes, |w, h| {
+                                json::points(w, h.iter().copied(), false)
+                            })
+                        })?;
+                    }
+                    v.close()
+                })
+            })?;
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
-            let close = |r: &Vec<[f64; 2]>| {
-                let mut r = r.clone();
-                if let Some(&p) = r.first() {
-                    r.push(p);
-                }
-                r
-            };
-            let features: Vec<serde_json::Value> = f
-                .pieces
-                .iter()
-                .enumerate()
-                .map(|(k, p)| {
-                    let rings: Vec<Vec<[f64; 2]>> = std::iter::once(close(&p.outer))
-                        .chain(p.holes.iter().map(close))
-                        .collect();
-                    json!({
-                        "type": "Feature",
-                        "properties": {"piece": k, "site": p.site, "area": p.area()},
-                        "geometry": {"type": "Polygon", "coordinates": rings},
-                    })
-                })
-                .collect();
-            serde_json::to_writer(
-                &mut *w,
-                &json!({"type": "FeatureCollection", "features": features}),
-            )?;
-            w.write_all(b"\n")
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            let mut fc = geojson::Collection::begin(w)?;
+            for (k, p) in f.pieces.iter().enumerate() {
+                fc.feature(
+                    |o| {
+                        o.field("piece", &k)?;
+                        o.field("site", &p.site)?;
+                        o.field("area", &p.area())
+                    },
+                    Some("Polygon"),
+                    |w| {
+                        json::seq(w, std::iter::once(&p.outer).chain(&p.holes), |w, r| {
+                            json::points(w, r.iter().copied(), true)
+                        })
+                    },
+                )?;
+            }
+            fc.end()
         }),
         OutputFormat::Svg => {
-            let cells = f
-                .pieces
-                .iter()
-                .enumerate()
-                .map(|(k, p)| {
-                    let rings = std::iter::once(p.outer.clone()).chain(p.holes.iter().cloned());
-                    (k as u32, rings.collect())
-                })
-                .collect();
+            let each: svg::EachCell<'_> = &|sink| {
+                for (k, p) in f.pieces.iter().enumerate() {
+                    let rings: Vec<Vec<[f64; 2]>> = std::iter::once(p.outer.clone())
+                        .chain(p.holes.iter().cloned())
+                        .collect();
+                    sink(k as u32, &rings);
+                }
+            };
             let i = config.impact;
-            let picture = svg::render_cells(&svg::CellScene {
+            let scene = svg::CellScene {
                 sites: &f.sites,
-                cells,
+                count: f.pieces.len(),
+                cells: each,
                 outline: region.rings(),
                 label: format!(
                     "{} pieces; impact ({}, {}), radius {}",
@@ -275,18 +275,24 @@ pub fn run(config: Config) -> Result<()> {
                     i.radius
                 ),
                 caption: vec![config.command_line.clone()],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_cells(w, &scene))
         }
         OutputFormat::Obj => {
             let [lo, hi] = region.bbox();
             let h = config
                 .height
                 .unwrap_or(0.1 * (hi[0] - lo[0]).max(hi[1] - lo[1]));
-            let text = obj(&f, h).map_err(|e| {
-                CliError::input(name.clone(), format!("cannot extrude a piece: {e}"), "")
-            })?;
-            out.write(|w| w.write_all(text.as_bytes()))
+            let failed = std::cell::Cell::new(None);
+            let written = out.write(config.quiet, &what, |w| obj(w, &f, h, &failed));
+            match failed.take() {
+                Some(e) => Err(CliError::input(
+                    name.clone(),
+                    format!("cannot extrude a piece: {e}"),
+                    "",
+                )),
+                None => written,
+            }
         }
         OutputFormat::Off | OutputFormat::Ply => Err(CliError::usage(
             "fracture pieces are written as separate objects: off and ply hold one mesh",
@@ -295,31 +301,46 @@ pub fn run(config: Config) -> Result<()> {
     }
 }
 
-/// The pieces extruded from 0 to `h`, one OBJ object each (vertices numbered globally).
-fn obj(f: &Fracture, h: f64) -> std::result::Result<String, tessera::Error> {
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
+/// The pieces extruded from 0 to `h`, one OBJ object each (vertices numbered globally),
+/// streamed piece by piece. A piece that cannot be extruded stops the writing (the file is
+/// then not written) with its error left in `failed`.
+fn obj<W: Write + ?Sized>(
+    w: &mut W,
+    f: &Fracture,
+    h: f64,
+    failed: &std::cell::Cell<Option<tessera::Error>>,
+) -> std::io::Result<()> {
+    writeln!(
+        w,
         "# tessera fracture: {} pieces extruded from z = 0 to z = {h}; faces counter-clockwise seen from outside",
         f.pieces.len()
-    );
-    let mut base = 1usize;
+    )?;
+    let mut base = 1u64;
     for (k, p) in f.pieces.iter().enumerate() {
-        let (v, faces) = p.extrude(0.0, h)?;
-        let _ = writeln!(s, "o piece_{k}");
+        let (v, faces) = p.extrude(0.0, h).map_err(|e| {
+            let text = e.to_string();
+            failed.set(Some(e));
+            std::io::Error::other(text)
+        })?;
+        writeln!(w, "o piece_{k}")?;
         for q in &v {
-            let _ = writeln!(s, "v {} {} {}", q[0], q[1], q[2]);
+            w.write_all(b"v ")?;
+            json::float(w, q[0])?;
+            w.write_all(b" ")?;
+            json::float(w, q[1])?;
+            w.write_all(b" ")?;
+            json::float(w, q[2])?;
+            w.write_all(b"\n")?;
         }
         for t in &faces {
-            let _ = writeln!(
-                s,
-                "f {} {} {}",
-                t[0] as usize + base,
-                t[1] as usize + base,
-                t[2] as usize + base
-            );
+            w.write_all(b"f")?;
+            for &i in t {
+                w.write_all(b" ")?;
+                json::uint(w, u64::from(i) + base)?;
+            }
+            w.write_all(b"\n")?;
         }
-        base += v.len();
+        base += v.len() as u64;
     }
-    Ok(s)
+    Ok(())
 }

@@ -5,6 +5,7 @@ use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
 use crate::io::{geojson, json, mesh, Coords, PointSet};
+use crate::progress;
 use crate::render::svg;
 use clap::ValueEnum;
 use serde_json::{json, Value};
@@ -240,12 +241,6 @@ pub fn run(config: Config) -> Result<()> {
     }
 }
 
-fn wrote(config: &Config, what: &str) {
-    if let config::Dest::File(p) = &config.output.dest {
-        note(config.quiet, &format!("wrote {}: {what}", p.display()));
-    }
-}
-
 /// Extras computed from the measures: a json object, GeoJSON features and picture overlays.
 #[derive(Default)]
 struct Extras {
@@ -283,16 +278,21 @@ fn run_2d(
     let located = &set;
     let dups = tessera::input::duplicates(&points);
     report_duplicates(config.quiet, config.output.format, located, &dups);
-    let hull =
-        tessera::hull::convex_hull_with(&points, options).map_err(|e| located.lib_error(e))?;
+    let hull = progress::phase(
+        config.quiet,
+        &format!("computing the hull of {} points", points.len()),
+        || tessera::hull::convex_hull_with(&points, options),
+    )
+    .map_err(|e| located.lib_error(e))?;
     let extras = if with_measures {
         measures_extras(&points, &hull)
     } else {
         Extras::default()
     };
     let out = &config.output;
+    let what = format!("{} hull vertices of {} points", hull.len(), points.len());
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "hull")?;
             o.field("dimension", &2)?;
@@ -309,16 +309,18 @@ fn run_2d(
             if let Some(m) = &extras.json {
                 props["measures"] = m.clone();
             }
-            out.write(|w| geojson::write_hull(w, &points, &hull, props, &extras.features))?
+            out.write(config.quiet, &what, |w| {
+                geojson::write_hull(w, &points, &hull, &props, &extras.features)
+            })?
         }
         OutputFormat::Svg => {
-            let picture = svg::render(&svg::Scene {
+            let scene = svg::Scene {
                 points: &points,
                 hull: &hull,
                 overlays: extras.overlays,
                 caption: vec![config.command_line.clone()],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))?
+            };
+            out.write(config.quiet, &what, |w| svg::write(w, &scene))?
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             let vertices: Vec<[f64; 3]> = hull
@@ -339,13 +341,11 @@ fn run_2d(
                 faces: &faces,
                 comment: "tessera 2D convex hull: one counter-clockwise polygon at z = 0",
             };
-            out.write(|w| mesh::write(w, mesh_format(out.format), &m))?
+            out.write(config.quiet, &what, |w| {
+                mesh::write(w, mesh_format(out.format), &m)
+            })?
         }
     }
-    wrote(
-        config,
-        &format!("{} hull vertices of {} points", hull.len(), points.len()),
-    );
     Ok(())
 }
 
@@ -386,10 +386,21 @@ fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: b
     let located = &set;
     let dups = tessera::input::duplicates(&points);
     report_duplicates(config.quiet, config.output.format, located, &dups);
-    let (hull, merged) = hull_3d(&points, algorithm, facets).map_err(|e| located.lib_error(e))?;
+    let (hull, merged) = progress::phase(
+        config.quiet,
+        &format!("computing the 3D hull of {} points", points.len()),
+        || hull_3d(&points, algorithm, facets),
+    )
+    .map_err(|e| located.lib_error(e))?;
     let out = &config.output;
+    let what = format!(
+        "{} hull vertices, {} faces, of {} points",
+        hull.vertices().len(),
+        merged.as_ref().map_or(hull.faces().len(), Vec::len),
+        points.len()
+    );
     match out.format {
-        OutputFormat::Json | OutputFormat::Geojson => out.write(|w| {
+        OutputFormat::Json | OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "hull")?;
             o.field("dimension", &3)?;
@@ -402,15 +413,15 @@ fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: b
             o.field("duplicates", &dups)?;
             o.end()
         })?,
-        OutputFormat::Svg => {
-            let picture = svg::render3(
+        OutputFormat::Svg => out.write(config.quiet, &what, |w| {
+            svg::write3(
+                w,
                 &points,
                 hull.faces(),
                 hull.vertices(),
                 vec![config.command_line.clone()],
-            );
-            out.write(|w| w.write_all(picture.as_bytes()))?
-        }
+            )
+        })?,
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             let ids = hull.vertices();
             let mut slot = vec![u32::MAX; points.len()];
@@ -429,17 +440,10 @@ fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: b
                 faces: &faces,
                 comment: "tessera 3D convex hull: faces counter-clockwise seen from outside",
             };
-            out.write(|w| mesh::write(w, mesh_format(out.format), &m))?
+            out.write(config.quiet, &what, |w| {
+                mesh::write(w, mesh_format(out.format), &m)
+            })?
         }
     }
-    wrote(
-        config,
-        &format!(
-            "{} hull vertices, {} faces, of {} points",
-            hull.vertices().len(),
-            merged.as_ref().map_or(hull.faces().len(), Vec::len),
-            points.len()
-        ),
-    );
     Ok(())
 }

@@ -1,13 +1,13 @@
 //! `tessera medial-axis`: the approximate medial axis of polygons (GeoJSON) or of one closed
 //! polyline (a point file), from boundary samples, with pruning.
 
-use super::note;
+use super::{count, note};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
-use crate::io::json;
+use crate::io::{geojson, json};
+use crate::progress;
 use crate::render::svg;
-use serde_json::json;
 use tessera::medial::{medial_axis, Options, Sampling};
 
 /// The `--help` epilogue.
@@ -200,7 +200,12 @@ pub fn run(config: Config) -> Result<()> {
     let (mut vertices, mut edges) = (0usize, 0usize);
     let many = polygons.len() > 1;
     for (p, rings) in polygons.iter().enumerate() {
-        let axis = medial_axis(rings, &options).map_err(|e| {
+        let axis = progress::phase(
+            config.quiet,
+            &format!("computing the medial axis of polygon {p}"),
+            || medial_axis(rings, &options),
+        )
+        .map_err(|e| {
             let what = if many || !set.rings.is_empty() {
                 format!("polygon {p}: {e}")
             } else {
@@ -229,8 +234,17 @@ pub fn run(config: Config) -> Result<()> {
         .map(|w| 2.0 * (w[0][0] * 0.5 - w[1][0] * 0.5).hypot(w[0][1] * 0.5 - w[1][1] * 0.5))
         .sum();
     let out = &config.output;
+    let what = format!(
+        "{} of {}",
+        count(lines.len(), "medial-axis polyline", "medial-axis polylines"),
+        if set.rings.is_empty() {
+            "a closed polyline".to_string()
+        } else {
+            count(polygons.len(), "polygon", "polygons")
+        }
+    );
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "medial-axis")?;
             o.field("polygons", &polygons.len())?;
@@ -242,39 +256,39 @@ pub fn run(config: Config) -> Result<()> {
             o.field("vertices", &vertices)?;
             o.field("edges", &edges)?;
             o.field("length", &length)?;
-            o.field("polylines", &lines)?;
-            o.field("radii", &radii)?;
+            o.field_with("polylines", |w| json::seq(w, &lines, |w, l| polyline(w, l)))?;
+            o.field_with("radii", |w| json::seq(w, &radii, |w, r| radius_list(w, r)))?;
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
-            // A LineString needs two positions: a one-point axis is drawn as a zero-length one.
-            let coords: Vec<Vec<[f64; 2]>> = lines
-                .iter()
-                .map(|l| {
-                    if l.len() == 1 {
-                        vec![l[0], l[0]]
-                    } else {
-                        l.clone()
-                    }
-                })
-                .collect();
-            let axis = json!({
-                "type": "Feature",
-                "properties": {"type": "medial-axis", "radii": radii, "length": length,
-                               "spacing": spacing, "lambda": config.lambda,
-                               "angle": config.angle, "min_branch": config.min_branch},
-                "geometry": {"type": "MultiLineString", "coordinates": coords},
-            });
-            let pts = json!({
-                "type": "Feature",
-                "properties": {"type": "boundary-samples", "count": samples.len()},
-                "geometry": {"type": "MultiPoint", "coordinates": samples},
-            });
-            serde_json::to_writer(
-                &mut *w,
-                &json!({"type": "FeatureCollection", "features": [axis, pts]}),
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            let mut fc = geojson::Collection::begin(w)?;
+            fc.feature(
+                |p| {
+                    p.field("type", "medial-axis")?;
+                    p.field_with("radii", |w| json::seq(w, &radii, |w, r| radius_list(w, r)))?;
+                    p.field("length", &length)?;
+                    p.field("spacing", &spacing)?;
+                    p.field("lambda", &config.lambda)?;
+                    p.field("angle", &config.angle)?;
+                    p.field("min_branch", &config.min_branch)
+                },
+                Some("MultiLineString"),
+                // A LineString needs two positions: a one-point axis is a zero-length one.
+                |w| {
+                    json::seq(w, &lines, |w, l| match l.as_slice() {
+                        [p] => json::points(w, [*p, *p], false),
+                        _ => polyline(w, l),
+                    })
+                },
             )?;
-            w.write_all(b"\n")
+            fc.multipoint(
+                |p| {
+                    p.field("type", "boundary-samples")?;
+                    p.field("count", &samples.len())
+                },
+                &samples,
+            )?;
+            fc.end()
         }),
         OutputFormat::Svg => {
             let outline: Vec<Vec<[f64; 2]>> = polygons.into_iter().flatten().collect();
@@ -297,7 +311,7 @@ pub fn run(config: Config) -> Result<()> {
                 Some(s) => format!("spacing {s:.6}"),
                 None => "the vertices as samples".to_string(),
             };
-            let picture = svg::render_medial(&svg::MedialScene {
+            let scene = svg::MedialScene {
                 rings: &outline,
                 samples: &samples,
                 polylines: &lines,
@@ -310,11 +324,19 @@ pub fn run(config: Config) -> Result<()> {
                         lines.len()
                     ),
                 ],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_medial(w, &scene))
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             Err(config::no_faces("medial axes"))
         }
     }
+}
+
+fn polyline<W: std::io::Write + ?Sized>(w: &mut W, l: &[[f64; 2]]) -> std::io::Result<()> {
+    json::points(w, l.iter().copied(), false)
+}
+
+fn radius_list<W: std::io::Write + ?Sized>(w: &mut W, r: &[f64]) -> std::io::Result<()> {
+    json::seq(w, r, |w, &x| json::float(w, x))
 }

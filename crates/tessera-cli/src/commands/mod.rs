@@ -44,6 +44,42 @@ pub fn note(quiet: bool, text: &str) {
     }
 }
 
+/// The one line every command prints after writing a file: `note: wrote <path>: <what>`,
+/// e.g. `note: wrote cells.geojson: 1000 voronoi cells`. [`OutputSpec::write`] calls it;
+/// commands that write several files call it once per file.
+///
+/// [`OutputSpec::write`]: crate::config::OutputSpec::write
+pub fn wrote(quiet: bool, path: &std::path::Path, what: &str) {
+    note(quiet, &format!("wrote {}: {what}", path.display()));
+}
+
+/// One note when the input features have properties named like the keys tessera writes on
+/// each output feature (`site`, `area`, ...): those input properties are left out there.
+pub fn report_shadowed(quiet: bool, format: OutputFormat, name: &str, keys: &[String]) {
+    if keys.is_empty() || format != OutputFormat::Geojson {
+        return;
+    }
+    let list = keys
+        .iter()
+        .map(|k| format!("\"{k}\""))
+        .collect::<Vec<_>>()
+        .join(", ");
+    note(
+        quiet,
+        &format!(
+            "{name}: the feature propert{} {list} {} left out of the output features, which \
+             have tessera's own",
+            if keys.len() == 1 { "y" } else { "ies" },
+            if keys.len() == 1 { "is" } else { "are" },
+        ),
+    );
+}
+
+/// `1 triangle`, `2 triangles`: a count with its noun, for the `wrote` notes.
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 /// One note about the exact duplicates, naming the first pair by file line; json and geojson
 /// outputs also list them all.
 pub fn report_duplicates(quiet: bool, format: OutputFormat, set: &PointSet, dups: &[[u32; 2]]) {

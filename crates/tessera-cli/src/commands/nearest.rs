@@ -1,12 +1,13 @@
 //! `tessera nearest`: the nearest site (or k nearest) of every query point.
 
-use super::note;
+use super::{count, note};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::Result;
 use crate::io::json;
 use crate::render::svg;
 use serde_json::json;
+use std::io::Write;
 use std::path::PathBuf;
 
 /// The `--help` epilogue.
@@ -114,8 +115,13 @@ pub fn run(config: Config) -> Result<()> {
             .map_err(|e| query_set.lib_error(e))?
     };
     let out = &config.output;
+    let what = format!(
+        "the nearest {} of {}",
+        count(config.k, "site", "sites"),
+        count(queries.len(), "query", "queries")
+    );
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "nearest")?;
             o.field("k", &config.k)?;
@@ -129,7 +135,7 @@ pub fn run(config: Config) -> Result<()> {
             }
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
             let lines: Vec<[[f64; 2]; 2]> = queries
                 .iter()
                 .zip(&answers)
@@ -154,7 +160,7 @@ pub fn run(config: Config) -> Result<()> {
                 .enumerate()
                 .filter_map(|(i, a)| a.first().map(|&s| [s, base + i as u32]))
                 .collect();
-            let picture = svg::render_graph(&svg::GraphScene {
+            let scene = svg::GraphScene {
                 points: &points,
                 edges: &edges,
                 label: format!(
@@ -163,8 +169,8 @@ pub fn run(config: Config) -> Result<()> {
                     queries.len()
                 ),
                 caption: vec![config.command_line.clone()],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_graph(w, &scene))
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => Err(config::no_faces("nearest sites")),
     }

@@ -1,12 +1,13 @@
 //! `tessera polygon`: triangulate the polygons (with holes) of a GeoJSON file.
 
-use super::note;
+use super::{count, note, report_shadowed};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
-use crate::io::{json, mesh};
+use crate::io::{geojson, json, mesh};
+use crate::progress;
 use crate::render::svg;
-use serde_json::json;
+use std::io::Write;
 
 /// The `--help` epilogue.
 pub const AFTER_HELP: &str = "\
@@ -21,7 +22,12 @@ fixture format). Rings may touch at vertices; crossing or overlapping edges are 
 names them. Repeated vertices and zero-width spikes are skipped.
 
 Output: triangles are indices (from 0) into the file's positions in reading order,
-counter-clockwise; a polygon with n vertices and k holes gets n + 2k - 2 of them.
+counter-clockwise; a polygon with n vertices and k holes gets n + 2k - 2 of them. When the
+polygons come from GeoJSON features, json gives \"feature\": the index (from 0, in file order)
+of each triangle's feature, parallel to \"triangles\" (null for a polygon outside a Feature);
+geojson gives each triangle its \"triangle\" index, \"vertices\", \"polygon\" and \"feature\"
+indices and a copy of its feature's properties (an input property named like one of these
+four is left out, with a note).
 
 Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.";
 
@@ -81,52 +87,98 @@ pub fn run(config: Config) -> Result<()> {
     let mut starts = set.polygons.clone();
     starts.push(set.rings.len());
     let mut triangles: Vec<[u32; 3]> = Vec::new();
-    for (p, w) in starts.windows(2).enumerate() {
-        let rings = &set.rings[w[0]..w[1]];
-        let coords: Vec<Vec<[f64; 2]>> = rings
-            .iter()
-            .map(|r| r.iter().map(|&i| points[i as usize]).collect())
-            .collect();
-        // The library numbers the rings' vertices in order: map them back to the file's.
-        let ids: Vec<u32> = rings.iter().flatten().copied().collect();
-        let tris = tessera::polygon::triangulate(&coords).map_err(|e| {
-            CliError::input(
-                set.name.clone(),
-                format!("polygon {p}: {e}"),
-                "fix the polygon (a ring must not cross itself or another ring)",
-            )
-        })?;
-        triangles.extend(tris.iter().map(|t| t.map(|i| ids[i as usize])));
-    }
+    // Triangles of polygon p: `triangles[first[p]..first[p + 1]]`.
+    let mut first = vec![0usize];
+    progress::phase(
+        config.quiet,
+        &format!(
+            "triangulating {}",
+            count(set.polygons.len(), "polygon", "polygons")
+        ),
+        || -> Result<()> {
+            for (p, w) in starts.windows(2).enumerate() {
+                let rings = &set.rings[w[0]..w[1]];
+                let coords: Vec<Vec<[f64; 2]>> = rings
+                    .iter()
+                    .map(|r| r.iter().map(|&i| points[i as usize]).collect())
+                    .collect();
+                // The library numbers the rings' vertices in order: map them back to the file's.
+                let ids: Vec<u32> = rings.iter().flatten().copied().collect();
+                let tris = tessera::polygon::triangulate(&coords).map_err(|e| {
+                    CliError::input(
+                        set.name.clone(),
+                        format!("polygon {p}: {e}"),
+                        "fix the polygon (a ring must not cross itself or another ring)",
+                    )
+                })?;
+                triangles.extend(tris.iter().map(|t| t.map(|i| ids[i as usize])));
+                first.push(triangles.len());
+            }
+            Ok(())
+        },
+    )?;
+    let features = &set.features;
+    // The polygon of each triangle, in triangle order, as runs: (polygon, its triangles).
+    let runs = || first.windows(2).enumerate().map(|(p, w)| (p, w[0]..w[1]));
+    let mut copied = geojson::Copied::new(features, TRIANGLE_KEYS);
+    report_shadowed(
+        config.quiet,
+        config.output.format,
+        &set.name,
+        &copied.shadowed(),
+    );
     let out = &config.output;
+    let what = format!(
+        "{} of {}",
+        count(triangles.len(), "triangle", "triangles"),
+        count(set.polygons.len(), "polygon", "polygons")
+    );
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "polygon")?;
             o.field("points", &points.len())?;
             o.field("polygons", &set.polygons.len())?;
             o.field("rings", &set.rings.len())?;
-            o.field("triangles", &triangles)?;
+            o.field_with("triangles", |w| json::index_rows(w, &triangles))?;
+            if !features.is_empty() {
+                // The feature of each triangle (null for a polygon outside any Feature).
+                let each = runs().flat_map(|(p, t)| t.map(move |_| features.of_polygon(p)));
+                o.field_with("feature", |w| {
+                    json::seq(w, each, |w, f| match f {
+                        Some(f) => json::uint(w, u64::from(f)),
+                        None => w.write_all(b"null"),
+                    })
+                })?;
+            }
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
-            let features: Vec<_> = triangles
-                .iter()
-                .enumerate()
-                .map(|(k, t)| {
-                    let [a, b, c] = t.map(|i| points[i as usize]);
-                    json!({
-                        "type": "Feature",
-                        "properties": {"triangle": k, "vertices": t},
-                        "geometry": {"type": "Polygon", "coordinates": [[a, b, c, a]]},
-                    })
-                })
-                .collect();
-            serde_json::to_writer(
-                &mut *w,
-                &json!({"type": "FeatureCollection", "features": features}),
-            )?;
-            w.write_all(b"\n")
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            let mut fc = geojson::Collection::begin(w)?;
+            for (p, range) in runs() {
+                let feature = features.of_polygon(p);
+                for k in range {
+                    let t = &triangles[k];
+                    fc.feature(
+                        |o| {
+                            o.field("triangle", &k)?;
+                            o.field_with("vertices", |w| json::indices(w, t))?;
+                            o.field("polygon", &p)?;
+                            if let Some(f) = feature {
+                                o.field("feature", &f)?;
+                            }
+                            o.raw_fields(copied.text(feature))
+                        },
+                        Some("Polygon"),
+                        |w| {
+                            json::seq(w, [t], |w, t| {
+                                json::points(w, t.map(|i| points[i as usize]), true)
+                            })
+                        },
+                    )?;
+                }
+            }
+            fc.end()
         }),
         OutputFormat::Svg => {
             let outer: &[u32] = if set.polygons.len() == 1 {
@@ -134,7 +186,7 @@ pub fn run(config: Config) -> Result<()> {
             } else {
                 &[]
             };
-            let picture = svg::render_triangulation(&svg::TriangleScene {
+            let scene = svg::TriangleScene {
                 points: &points,
                 triangles: &triangles,
                 hull: outer,
@@ -148,8 +200,8 @@ pub fn run(config: Config) -> Result<()> {
                         set.rings.len()
                     ),
                 ],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_triangulation(w, &scene))
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             // Only the vertices the triangles use, renumbered; their file indices go along.
@@ -183,7 +235,10 @@ pub fn run(config: Config) -> Result<()> {
                 OutputFormat::Ply => mesh::MeshFormat::Ply,
                 _ => mesh::MeshFormat::Off,
             };
-            out.write(|w| mesh::write(w, format, &m))
+            out.write(config.quiet, &what, |w| mesh::write(w, format, &m))
         }
     }
 }
+
+/// The keys each GeoJSON triangle has: input properties of these names are left out.
+const TRIANGLE_KEYS: &[&str] = &["triangle", "vertices", "polygon", "feature"];

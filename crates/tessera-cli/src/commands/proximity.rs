@@ -1,14 +1,14 @@
 //! `tessera proximity`: a proximity graph of a point file (Gabriel, relative neighbourhood,
 //! β-skeletons, Delaunay edges, minimum spanning tree).
 
-use super::{note, report_duplicates};
+use super::{count, note, report_duplicates};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
-use crate::io::json;
+use crate::io::{geojson, json};
+use crate::progress;
 use crate::render::svg;
 use clap::ValueEnum;
-use serde_json::json;
 use tessera::proximity::{self, Skeleton};
 
 /// The `--help` epilogue.
@@ -177,18 +177,23 @@ pub fn run(config: Config) -> Result<()> {
     }
     let points = coords.into_2d();
     let beta = config.beta.unwrap_or(1.0);
-    let edges = match config.graph {
-        GraphArg::Gabriel => proximity::gabriel(&points),
-        GraphArg::Rng => proximity::relative_neighbourhood(&points),
-        GraphArg::Lune => proximity::beta_skeleton(&points, beta, Skeleton::Lune),
-        GraphArg::Circle => proximity::beta_skeleton(&points, beta, Skeleton::Circle),
-        GraphArg::Delaunay => tessera::delaunay::triangulate(&points).map(|t| {
-            let mut e: Vec<[u32; 2]> = t.edges().map(|[a, b]| [a.min(b), a.max(b)]).collect();
-            e.sort_unstable();
-            e
-        }),
-        GraphArg::Emst => tessera::emst(&points),
-    }
+    let title = config.graph.title();
+    let edges = progress::phase(
+        config.quiet,
+        &format!("computing the {title} of {} points", points.len()),
+        || match config.graph {
+            GraphArg::Gabriel => proximity::gabriel(&points),
+            GraphArg::Rng => proximity::relative_neighbourhood(&points),
+            GraphArg::Lune => proximity::beta_skeleton(&points, beta, Skeleton::Lune),
+            GraphArg::Circle => proximity::beta_skeleton(&points, beta, Skeleton::Circle),
+            GraphArg::Delaunay => tessera::delaunay::triangulate(&points).map(|t| {
+                let mut e: Vec<[u32; 2]> = t.edges().map(|[a, b]| [a.min(b), a.max(b)]).collect();
+                e.sort_unstable();
+                e
+            }),
+            GraphArg::Emst => tessera::emst(&points),
+        },
+    )
     .map_err(|e| set.lib_error(e))?;
     let dups = tessera::input::duplicates(&points);
     report_duplicates(config.quiet, config.output.format, &set, &dups);
@@ -202,56 +207,56 @@ pub fn run(config: Config) -> Result<()> {
         .sum();
     let name = config.graph.name();
     let out = &config.output;
+    let what = format!(
+        "{} of {} points ({name})",
+        count(edges.len(), "edge", "edges"),
+        points.len()
+    );
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "proximity")?;
             o.field("graph", &name)?;
             o.field("beta", &config.beta)?;
             o.field("points", &points.len())?;
-            o.field("edges", &edges)?;
+            o.field_with("edges", |w| json::index_rows(w, &edges))?;
             o.field("length", &length)?;
-            o.field("duplicates", &dups)?;
+            o.field_with("duplicates", |w| json::index_rows(w, &dups))?;
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
-            let lines: Vec<[[f64; 2]; 2]> = edges
-                .iter()
-                .map(|e| [points[e[0] as usize], points[e[1] as usize]])
-                .collect();
-            let graph = json!({
-                "type": "Feature",
-                "properties": {"type": "proximity", "graph": name, "beta": config.beta,
-                    "edges": edges, "length": length, "duplicates": dups},
-                "geometry": {"type": "MultiLineString", "coordinates": lines},
-            });
-            let pts = json!({
-                "type": "Feature",
-                "properties": {"count": points.len()},
-                "geometry": {"type": "MultiPoint", "coordinates": points},
-            });
-            serde_json::to_writer(
-                &mut *w,
-                &json!({"type": "FeatureCollection", "features": [graph, pts]}),
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            let mut fc = geojson::Collection::begin(w)?;
+            fc.feature(
+                |p| {
+                    p.field("type", "proximity")?;
+                    p.field("graph", &name)?;
+                    p.field("beta", &config.beta)?;
+                    p.field_with("edges", |w| json::index_rows(w, &edges))?;
+                    p.field("length", &length)?;
+                    p.field_with("duplicates", |w| json::index_rows(w, &dups))
+                },
+                Some("MultiLineString"),
+                |w| {
+                    json::seq(w, &edges, |w, e| {
+                        json::points(w, e.map(|i| points[i as usize]), false)
+                    })
+                },
             )?;
-            w.write_all(b"\n")
+            fc.multipoint(|p| p.field("count", &points.len()), &points)?;
+            fc.end()
         }),
         OutputFormat::Svg => {
             let beta = match config.graph {
                 GraphArg::Lune | GraphArg::Circle => format!(" (beta {beta})"),
                 _ => String::new(),
             };
-            let picture = svg::render_graph(&svg::GraphScene {
+            let scene = svg::GraphScene {
                 points: &points,
                 edges: &edges,
-                label: format!(
-                    "{}{beta}, {} edges, length {length:.6}",
-                    config.graph.title(),
-                    edges.len()
-                ),
+                label: format!("{title}{beta}, {} edges, length {length:.6}", edges.len()),
                 caption: vec![config.command_line.clone()],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_graph(w, &scene))
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             Err(config::no_faces("proximity graphs"))

@@ -8,7 +8,7 @@ use crate::io::{self, detect, InputFormat};
 use crate::progress::Progress;
 use clap::ValueEnum;
 use serde_json::{json, Value};
-use std::io::Read;
+use std::io::{Read, Write};
 use std::path::PathBuf;
 use tessera::quality::Stats;
 use tessera::Triangulation;
@@ -367,20 +367,23 @@ pub fn run(config: Config) -> Result<()> {
     let stats = tessera::quality::stats(&input.points, &tri);
     let mut v = stats_json(&stats, None);
     v["delaunay"] = json!(delaunay);
+    let what = format!("the statistics of {}", input.name);
     match config.format {
         StatsFormat::Json => {
             let mut o = json!({"type": "stats", "input": input.name});
             if let (Some(o), Some(fields)) = (o.as_object_mut(), v.as_object()) {
                 o.extend(fields.clone());
             }
-            config.output.write(|w| {
+            config.output.write(config.quiet, &what, |w| {
                 serde_json::to_writer(&mut *w, &o)?;
                 w.write_all(b"\n")
             })
         }
         StatsFormat::Txt => {
             let table = txt_table(&input.name, &v);
-            config.output.write(|w| w.write_all(table.as_bytes()))
+            config
+                .output
+                .write(config.quiet, &what, |w| w.write_all(table.as_bytes()))
         }
     }
 }

@@ -2,14 +2,15 @@
 //! constructions (Delaunay by default), with quality statistics.
 
 use super::stats::stats_json;
-use super::{note, report_duplicates};
+use super::{count, note, report_duplicates};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
-use crate::io::{json, mesh, Coords, PointSet};
+use crate::io::{geojson, json, mesh, Coords, PointSet};
+use crate::progress;
 use crate::render::svg;
 use clap::ValueEnum;
-use serde_json::{json, Value};
+use serde_json::Value;
 use std::io::Write;
 use tessera::triangulate::Method;
 use tessera::Triangulation;
@@ -245,7 +246,12 @@ pub fn run(config: Config) -> Result<()> {
     };
     let points = coords.into_2d();
     let located = &set;
-    let (tri, flips) = compute(&config, &points).map_err(|e| greedy_error(&config, located, e))?;
+    let (tri, flips) = progress::phase(
+        config.quiet,
+        &format!("triangulating {} points", points.len()),
+        || compute(&config, &points),
+    )
+    .map_err(|e| greedy_error(&config, located, e))?;
     report_duplicates(
         config.quiet,
         config.output.format,
@@ -266,20 +272,7 @@ pub fn run(config: Config) -> Result<()> {
     }
     let stats = tessera::quality::stats(&points, &tri);
     let stats_value = stats_json(&stats, flips);
-    write_output(&config, &points, heights.as_deref(), &tri, &stats_value)?;
-    if let config::Dest::File(p) = &config.output.dest {
-        note(
-            config.quiet,
-            &format!(
-                "wrote {}: {} triangles of {} points ({})",
-                p.display(),
-                tri.triangles().len(),
-                points.len(),
-                config.method_name()
-            ),
-        );
-    }
-    Ok(())
+    write_output(&config, &points, heights.as_deref(), &tri, &stats_value)
 }
 
 fn compute(
@@ -349,8 +342,13 @@ fn write_output(
 ) -> Result<()> {
     let out = &config.output;
     let method = config.method_name();
+    let what = format!(
+        "{} of {} points ({method})",
+        count(tri.triangles().len(), "triangle", "triangles"),
+        points.len()
+    );
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "triangulation")?;
             o.field("method", &method)?;
@@ -358,23 +356,15 @@ fn write_output(
                 o.field("from", &value_name(&config.from))?;
             }
             o.field("points", &points.len())?;
-            o.field("triangles", tri.triangles())?;
-            o.field("hull", tri.hull())?;
-            o.field("duplicates", tri.duplicates())?;
+            o.field_with("triangles", |w| json::index_rows(w, tri.triangles()))?;
+            o.field_with("hull", |w| json::indices(w, tri.hull()))?;
+            o.field_with("duplicates", |w| json::index_rows(w, tri.duplicates()))?;
             o.field("stats", stats)?;
             o.end()
         }),
-        OutputFormat::Geojson => {
-            let props = json!({
-                "type": "triangulation",
-                "method": method,
-                "points": points.len(),
-                "hull": tri.hull(),
-                "duplicates": tri.duplicates(),
-                "stats": stats,
-            });
-            out.write(|w| write_geojson(w, points, tri, &props))
-        }
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            write_geojson(w, points, tri, &method, stats)
+        }),
         OutputFormat::Svg => {
             let min_angles = config
                 .color_by_angle
@@ -383,7 +373,7 @@ fn write_output(
             let min_text = s
                 .as_f64()
                 .map_or("no triangles".to_string(), |a| format!("min angle {a:.2}°"));
-            let picture = svg::render_triangulation(&svg::TriangleScene {
+            let scene = svg::TriangleScene {
                 points,
                 triangles: tri.triangles(),
                 hull: tri.hull(),
@@ -396,8 +386,8 @@ fn write_output(
                         tri.triangles().len()
                     ),
                 ],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_triangulation(w, &scene))
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             let mut dropped = vec![false; points.len()];
@@ -442,7 +432,7 @@ fn write_output(
                 OutputFormat::Ply => mesh::MeshFormat::Ply,
                 _ => mesh::MeshFormat::Off,
             };
-            out.write(|w| mesh::write(w, format, &m))
+            out.write(config.quiet, &what, |w| mesh::write(w, format, &m))
         }
     }
 }
@@ -467,33 +457,39 @@ fn triangle_min_angles(points: &[[f64; 2]], tri: &Triangulation) -> Vec<f64> {
 
 /// A FeatureCollection: one Polygon feature per triangle (its index and vertex indices as
 /// properties), then the points as one MultiPoint feature carrying the summary. Streamed.
-fn write_geojson(
-    w: &mut dyn Write,
+fn write_geojson<W: Write + ?Sized>(
+    w: &mut W,
     points: &[[f64; 2]],
     tri: &Triangulation,
-    summary: &Value,
+    method: &str,
+    stats: &Value,
 ) -> std::io::Result<()> {
-    w.write_all(b"{\"type\": \"FeatureCollection\", \"features\": [\n")?;
+    let mut fc = geojson::Collection::begin(w)?;
     for (k, t) in tri.triangles().iter().enumerate() {
-        let [a, b, c] = t.map(|i| points[i as usize]);
-        let f = json!({
-            "type": "Feature",
-            "properties": {"triangle": k, "vertices": t},
-            "geometry": {"type": "Polygon", "coordinates": [[a, b, c, a]]},
-        });
-        serde_json::to_writer(&mut *w, &f)?;
-        w.write_all(b",\n")?;
+        fc.feature(
+            |p| {
+                p.field("triangle", &k)?;
+                p.field_with("vertices", |w| json::indices(w, t))
+            },
+            Some("Polygon"),
+            |w| {
+                json::seq(w, [t], |w, t| {
+                    json::points(w, t.map(|i| points[i as usize]), true)
+                })
+            },
+        )?;
     }
-    let mut props = summary.clone();
-    props["count"] = json!(points.len());
-    w.write_all(b"{\"type\": \"Feature\", \"properties\": ")?;
-    serde_json::to_writer(&mut *w, &props)?;
-    w.write_all(b", \"geometry\": {\"type\": \"MultiPoint\", \"coordinates\": [")?;
-    for (k, p) in points.iter().enumerate() {
-        if k > 0 {
-            w.write_all(b",")?;
-        }
-        serde_json::to_writer(&mut *w, p)?;
-    }
-    w.write_all(b"]}}\n]}\n")
+    fc.multipoint(
+        |p| {
+            p.field("type", "triangulation")?;
+            p.field("method", method)?;
+            p.field("points", &points.len())?;
+            p.field_with("hull", |w| json::indices(w, tri.hull()))?;
+            p.field_with("duplicates", |w| json::index_rows(w, tri.duplicates()))?;
+            p.field("stats", stats)?;
+            p.field("count", &points.len())
+        },
+        points,
+    )?;
+    fc.end()
 }

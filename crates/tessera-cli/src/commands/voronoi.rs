@@ -1,14 +1,14 @@
 //! `tessera voronoi`: the Voronoi cells of a point file, clipped to a rectangle or a polygon.
 
-use super::{note, report_duplicates};
+use super::{count, note, report_duplicates, report_shadowed};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
+use crate::io::geojson::{self, Features};
 use crate::io::json;
+use crate::progress;
 use crate::render::svg;
-use serde::ser::{SerializeMap, SerializeSeq};
-use serde::{Serialize, Serializer};
-use serde_json::json;
+use std::io::Write;
 use std::path::PathBuf;
 use tessera::voronoi::{lloyd, Cell, Cells, Region, Voronoi};
 
@@ -187,7 +187,7 @@ pub fn run(config: Config) -> Result<()> {
     for n in &set.notes {
         note(config.quiet, n);
     }
-    let mut points = set.take_coords().into_2d();
+    let points = set.take_coords().into_2d();
     tessera::input::check_points(&points).map_err(|e| set.lib_error(e))?;
     let distinct = points.len() - tessera::input::duplicates(&points).len();
     if distinct < 2 {
@@ -209,14 +209,24 @@ pub fn run(config: Config) -> Result<()> {
             )
         })?,
     };
-    if config.lloyd > 0 {
-        points = lloyd(&points, &region, config.lloyd).map_err(|e| set.lib_error(e))?;
-    }
-    let vor = Voronoi::new(&points).map_err(|e| set.lib_error(e))?;
+    let n = points.len();
+    let (points, vor) = progress::phase(
+        config.quiet,
+        &format!("computing the Voronoi cells of {n} sites"),
+        || -> Result<_> {
+            let mut points = points;
+            if config.lloyd > 0 {
+                points = lloyd(&points, &region, config.lloyd).map_err(|e| set.lib_error(e))?;
+            }
+            let vor = Voronoi::new(&points).map_err(|e| set.lib_error(e))?;
+            Ok((points, vor))
+        },
+    )?;
     let dups = tessera::input::duplicates(&points);
     report_duplicates(config.quiet, config.output.format, &set, &dups);
-    let cells = vor.cells(&region);
-    let empty = cells.iter().filter(|c| c.is_empty()).count() - dups.len();
+    let cells = progress::phase(config.quiet, "clipping the cells", || vor.cells(&region));
+    let shown = cells.iter().filter(|c| !c.is_empty()).count();
+    let empty = cells.len() - shown - dups.len();
     if empty > 0 {
         note(
             config.quiet,
@@ -228,59 +238,90 @@ pub fn run(config: Config) -> Result<()> {
             ),
         );
     }
+    let features = &set.features;
+    let mut copied = geojson::Copied::new(features, CELL_KEYS);
+    report_shadowed(
+        config.quiet,
+        config.output.format,
+        &set.name,
+        &copied.shadowed(),
+    );
     let out = &config.output;
+    let what = format!(
+        "{} of {n} sites{}",
+        count(shown, "voronoi cell", "voronoi cells"),
+        if config.lloyd > 0 {
+            format!(" after {} Lloyd steps", config.lloyd)
+        } else {
+            String::new()
+        }
+    );
+    let non_empty = || cells.iter().filter(|c| !c.is_empty());
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "voronoi")?;
-            o.field("sites", &points.len())?;
+            o.field("sites", &n)?;
             o.field("clip", &region.rings())?;
             o.field("area", &region.area())?;
             if config.lloyd > 0 {
                 o.field("lloyd", &config.lloyd)?;
-                o.field("points", &points)?;
+                o.field_with("points", |w| json::points(w, points.iter().copied(), false))?;
             }
             o.field("duplicates", &dups)?;
-            o.field("cells", &CellList(&cells))?;
+            o.field_with("cells", |w| {
+                json::seq(w, non_empty(), |w, c| cell_json(w, &cells, c, features))
+            })?;
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
-            let mut features: Vec<serde_json::Value> = cells
-                .iter()
-                .filter(|c| !c.is_empty())
-                .map(|c| {
-                    json!({
-                        "type": "Feature",
-                        "properties": {"site": c.site(), "area": c.area()},
-                        "geometry": geometry(&c),
-                    })
-                })
-                .collect();
-            features.push(json!({
-                "type": "Feature",
-                "properties": {"sites": points.len()},
-                "geometry": {"type": "MultiPoint", "coordinates": points},
-            }));
-            serde_json::to_writer(
-                &mut *w,
-                &json!({"type": "FeatureCollection", "features": features}),
-            )?;
-            w.write_all(b"\n")
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            let mut fc = geojson::Collection::begin(w)?;
+            for c in non_empty() {
+                let feature = features.of_point(c.site() as usize);
+                let polys = c.polygons();
+                let kind = if polys.len() == 1 {
+                    "Polygon"
+                } else {
+                    "MultiPolygon"
+                };
+                fc.feature(
+                    |p| {
+                        p.field("site", &c.site())?;
+                        if let Some(f) = feature {
+                            p.field("feature", &f)?;
+                        }
+                        p.field("area", &c.area())?;
+                        p.raw_fields(copied.text(feature))
+                    },
+                    Some(kind),
+                    |w| {
+                        let polygon = |w: &mut _, (outer, holes): &(Vec<_>, Vec<Vec<_>>)| {
+                            json::seq(w, std::iter::once(outer).chain(holes), |w, r| {
+                                json::points(w, r.iter().copied(), true)
+                            })
+                        };
+                        match polys.as_slice() {
+                            [one] => polygon(w, one),
+                            many => json::seq(w, many, polygon),
+                        }
+                    },
+                )?;
+            }
+            fc.multipoint(|p| p.field("sites", &n), &points)?;
+            fc.end()
         }),
         OutputFormat::Svg => {
-            let drawn: Vec<(u32, Vec<Vec<[f64; 2]>>)> = if cells.len() <= svg::MAX_CELLS {
-                cells
-                    .iter()
-                    .filter(|c| !c.is_empty())
-                    .map(|c| (c.site(), c.parts().into_iter().chain(c.holes()).collect()))
-                    .collect()
-            } else {
-                Vec::new()
+            let each: svg::EachCell<'_> = &|sink| {
+                for c in non_empty() {
+                    let rings: Vec<Vec<[f64; 2]>> =
+                        c.parts().into_iter().chain(c.holes()).collect();
+                    sink(c.site(), &rings);
+                }
             };
-            let shown = cells.iter().filter(|c| !c.is_empty()).count();
-            let picture = svg::render_cells(&svg::CellScene {
+            let scene = svg::CellScene {
                 sites: &points,
-                cells: drawn,
+                count: shown,
+                cells: each,
                 outline: region.rings(),
                 label: format!(
                     "{shown} Voronoi cells{}",
@@ -291,8 +332,8 @@ pub fn run(config: Config) -> Result<()> {
                     }
                 ),
                 caption: vec![config.command_line.clone()],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_cells(w, &scene))
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
             Err(config::no_faces("Voronoi cells (polygons)"))
@@ -300,65 +341,39 @@ pub fn run(config: Config) -> Result<()> {
     }
 }
 
-/// A GeoJSON geometry: Polygon for one part, MultiPolygon for several, each part with its
-/// holes; rings closed as GeoJSON wants.
-fn geometry(c: &Cell<'_>) -> serde_json::Value {
-    let close = |mut r: Vec<[f64; 2]>| {
-        if let Some(&f) = r.first() {
-            r.push(f);
-        }
-        r
-    };
-    let polys: Vec<Vec<Vec<[f64; 2]>>> = c
-        .polygons()
-        .into_iter()
-        .map(|(outer, holes)| {
-            std::iter::once(close(outer))
-                .chain(holes.into_iter().map(close))
-                .collect()
-        })
-        .collect();
-    if polys.len() == 1 {
-        json!({"type": "Polygon", "coordinates": polys[0]})
-    } else {
-        json!({"type": "MultiPolygon", "coordinates": polys})
+/// The keys each GeoJSON cell has: input properties of these names are left out.
+const CELL_KEYS: &[&str] = &["site", "feature", "area"];
+
+/// One entry of the json `cells`, streamed from the cell's vertex indices: `site`, `feature`
+/// (when the sites came from GeoJSON features), `polygon` or `parts` (and `holes`), `area`,
+/// `centroid`.
+fn cell_json<W: Write + ?Sized>(
+    w: &mut W,
+    cells: &Cells,
+    c: Cell<'_>,
+    features: &Features,
+) -> std::io::Result<()> {
+    let vertices = cells.vertices();
+    let ring =
+        |w: &mut W, r: &[u32]| json::points(w, r.iter().map(|&i| vertices[i as usize]), false);
+    let mut o = json::Object::begin(w)?;
+    o.field("site", &c.site())?;
+    if let Some(f) = features.of_point(c.site() as usize) {
+        o.field("feature", &f)?;
     }
-}
-
-/// The `cells` array, streamed.
-struct CellList<'a>(&'a Cells);
-
-impl Serialize for CellList<'_> {
-    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        let mut seq = s.serialize_seq(None)?;
-        for c in self.0.iter().filter(|c| !c.is_empty()) {
-            seq.serialize_element(&CellJson(c))?;
-        }
-        seq.end()
-    }
-}
-
-struct CellJson<'a>(Cell<'a>);
-
-impl Serialize for CellJson<'_> {
-    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        let c = &self.0;
-        let mut m = s.serialize_map(None)?;
-        m.serialize_entry("site", &c.site())?;
-        match c.polygon() {
-            Some(p) => m.serialize_entry("polygon", &p)?,
-            None => {
-                m.serialize_entry("parts", &c.parts())?;
-                let holes = c.holes();
-                if !holes.is_empty() {
-                    m.serialize_entry("holes", &holes)?;
-                }
+    let mut parts = c.part_indices();
+    match (parts.next(), parts.next(), c.hole_indices().next()) {
+        (Some(only), None, None) => o.field_with("polygon", |w| ring(w, only))?,
+        _ => {
+            o.field_with("parts", |w| json::seq(w, c.part_indices(), ring))?;
+            if c.hole_indices().next().is_some() {
+                o.field_with("holes", |w| json::seq(w, c.hole_indices(), ring))?;
             }
         }
-        m.serialize_entry("area", &c.area())?;
-        if let Some(g) = c.centroid() {
-            m.serialize_entry("centroid", &g)?;
-        }
-        m.end()
     }
+    o.field("area", &c.area())?;
+    if let Some(g) = c.centroid() {
+        o.field_with("centroid", |w| json::point(w, g))?;
+    }
+    o.close()
 }

@@ -7,11 +7,126 @@
 //! Positions with three or more numbers give 3D points when every position has them; extra
 //! numbers (measures) are ignored. GeoJSON is parsed as a whole value (serde_json), so unlike
 //! the text reader it holds the document in memory while reading.
+//!
+//! Each Feature's `properties` and index are kept in a side table, [`Features`] (one entry
+//! per feature and per run of points, not a copy per point), so that results can carry them:
+//! a triangle its polygon's feature, a Voronoi cell its site's.
+//!
+//! GeoJSON output: [`Collection`] writes a FeatureCollection feature by feature, straight to
+//! the output, never as one `serde_json::Value`.
 
+use super::json;
 use super::{Coords, Origin, PointSet};
 use crate::error::{CliError, Result};
-use serde_json::{json, Value};
+use serde_json::{Map, Value};
 use std::io::{self, BufReader, Read, Write};
+
+/// Which GeoJSON Feature each point and polygon of a [`PointSet`] came from, and every
+/// feature's `properties`. Feature `k` is the k-th Feature object of the file in reading
+/// order — for a FeatureCollection its index in `features` (features without geometry
+/// count too, so the indices match the file). Empty for other formats and for GeoJSON
+/// without Feature objects.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Features {
+    /// Each feature's `properties` object (`None` when null, absent or not an object).
+    pub properties: Vec<Option<Map<String, Value>>>,
+    /// Runs `(first point, feature)`: the points from `first` up to the next run's first
+    /// belong to `feature` ([`NONE`] outside any Feature); no runs: no point has a feature.
+    runs: Vec<(u32, u32)>,
+    /// The feature of each polygon ([`NONE`] outside any Feature), parallel to
+    /// [`PointSet::polygons`].
+    polygons: Vec<u32>,
+}
+
+/// The feature of a point or polygon outside any Feature.
+const NONE: u32 = u32::MAX;
+
+impl Features {
+    /// No Feature objects were read.
+    pub fn is_empty(&self) -> bool {
+        self.properties.is_empty()
+    }
+
+    /// The feature point `index` belongs to.
+    pub fn of_point(&self, index: usize) -> Option<u32> {
+        let k = self
+            .runs
+            .partition_point(|&(first, _)| first as usize <= index);
+        let (_, f) = *self.runs.get(k.checked_sub(1)?)?;
+        (f != NONE).then_some(f)
+    }
+
+    /// The feature polygon `index` (an entry of [`PointSet::polygons`]) belongs to.
+    pub fn of_polygon(&self, index: usize) -> Option<u32> {
+        self.polygons.get(index).copied().filter(|&f| f != NONE)
+    }
+
+    /// The properties of `feature`, when it has an object of them.
+    pub fn properties(&self, feature: u32) -> Option<&Map<String, Value>> {
+        self.properties.get(feature as usize)?.as_ref()
+    }
+
+    /// Point `index` is the next point read, inside `feature`.
+    fn push_point(&mut self, index: usize, feature: u32) {
+        let last = self.runs.last().map_or(NONE, |r| r.1);
+        if last != feature {
+            // Past u32::MAX points the reader has already refused the input.
+            self.runs
+                .push((u32::try_from(index).unwrap_or(u32::MAX), feature));
+        }
+    }
+}
+
+/// The input features' properties, formatted once each, for copying into every output
+/// feature that comes from them (a country's name onto each of its triangles). The keys
+/// tessera writes itself (`ours`) win: an input property of the same name is left out.
+pub struct Copied<'a> {
+    features: &'a Features,
+    ours: &'a [&'a str],
+    text: Vec<Option<String>>,
+}
+
+impl<'a> Copied<'a> {
+    /// Copies of `features`' properties, without the keys in `ours`.
+    pub fn new(features: &'a Features, ours: &'a [&'a str]) -> Self {
+        Copied {
+            features,
+            ours,
+            text: vec![None; features.properties.len()],
+        }
+    }
+
+    /// The properties of `feature` as `, "k": v, ...` (empty without any), for
+    /// [`json::Object::raw_fields`].
+    pub fn text(&mut self, feature: Option<u32>) -> &str {
+        let Some(f) = feature else { return "" };
+        let (features, ours) = (self.features, self.ours);
+        match self.text.get_mut(f as usize) {
+            Some(slot) => slot.get_or_insert_with(|| {
+                features
+                    .properties(f)
+                    .map_or_else(String::new, |m| json::fields_text(m, ours))
+            }),
+            None => "",
+        }
+    }
+
+    /// The input property names that tessera's own keys shadow, sorted, each once.
+    pub fn shadowed(&self) -> Vec<String> {
+        let mut out: Vec<String> = self
+            .features
+            .properties
+            .iter()
+            .flatten()
+            .flat_map(|m| m.keys())
+            .filter(|k| self.ours.contains(&k.as_str()))
+            .cloned()
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+}
 
 struct Collector<'a> {
     name: &'a str,
@@ -19,6 +134,9 @@ struct Collector<'a> {
     all_3d: bool,
     rings: Vec<Vec<u32>>,
     polygons: Vec<usize>,
+    features: Features,
+    /// The Feature being read ([`NONE`] outside one).
+    feature: u32,
 }
 
 impl Collector<'_> {
@@ -50,8 +168,10 @@ impl Collector<'_> {
         if !c.iter().all(|x| x.is_finite()) {
             return Err(self.err(path, &format!("point {index} has a non-finite coordinate")));
         }
+        let id = u32::try_from(index).map_err(|_| self.err(path, "more than 2^32 points"))?;
         self.points.push(c);
-        u32::try_from(index).map_err(|_| self.err(path, "more than 2^32 points"))
+        self.features.push_point(index, self.feature);
+        Ok(id)
     }
 
     fn positions(&mut self, v: &Value, path: &str) -> Result<Vec<u32>> {
@@ -83,6 +203,7 @@ impl Collector<'_> {
             .as_array()
             .ok_or_else(|| self.err(path, "Polygon coordinates must be an array of rings"))?;
         self.polygons.push(self.rings.len());
+        self.features.polygons.push(self.feature);
         for (k, r) in arr.iter().enumerate() {
             self.ring(r, &format!("{path}[{k}]"))?;
         }
@@ -94,59 +215,84 @@ impl Collector<'_> {
             .ok_or_else(|| self.err(path, "expected an array"))
     }
 
-    fn geometry(&mut self, g: &Value, path: &str) -> Result<()> {
+    /// The members of `g[key]`, an array, to walk (and take properties from).
+    fn members<'v>(&self, g: &'v mut Value, key: &str, path: &str) -> Result<&'v mut [Value]> {
+        let v = g
+            .get_mut(key)
+            .ok_or_else(|| self.err(path, &format!("missing \"{key}\"")))?;
+        v.as_array_mut()
+            .map(Vec::as_mut_slice)
+            .ok_or_else(|| self.err(path, "expected an array"))
+    }
+
+    /// Walks a GeoJSON object; mutable only to move each Feature's properties out of the
+    /// document instead of copying them.
+    fn geometry(&mut self, g: &mut Value, path: &str) -> Result<()> {
         if g.is_null() {
             return Ok(());
         }
         let kind = g
             .get("type")
             .and_then(Value::as_str)
-            .ok_or_else(|| self.err(path, "missing \"type\""))?;
-        let cpath = format!("{path}.coordinates");
-        let coords = || {
-            g.get("coordinates")
-                .ok_or_else(|| self.err(path, "missing \"coordinates\""))
-        };
-        match kind {
+            .ok_or_else(|| self.err(path, "missing \"type\""))?
+            .to_string();
+        match kind.as_str() {
             "FeatureCollection" => {
-                let features = g
-                    .get("features")
-                    .ok_or_else(|| self.err(path, "missing \"features\""))?;
-                for (k, f) in self.list(features, path)?.iter().enumerate() {
+                for (k, f) in self.members(g, "features", path)?.iter_mut().enumerate() {
                     self.geometry(f, &format!("{path}.features[{k}]"))?;
                 }
+                return Ok(());
             }
             "Feature" => {
-                if let Some(geom) = g.get("geometry") {
+                let index = u32::try_from(self.features.properties.len())
+                    .ok()
+                    .filter(|&k| k != NONE)
+                    .ok_or_else(|| self.err(path, "more than 2^32 - 1 features"))?;
+                let properties = match g.get_mut("properties").map(Value::take) {
+                    Some(Value::Object(m)) => Some(m),
+                    _ => None,
+                };
+                self.features.properties.push(properties);
+                let outer = std::mem::replace(&mut self.feature, index);
+                if let Some(geom) = g.get_mut("geometry") {
                     self.geometry(geom, &format!("{path}.geometry"))?;
                 }
+                self.feature = outer;
+                return Ok(());
             }
             "GeometryCollection" => {
-                let gs = g
-                    .get("geometries")
-                    .ok_or_else(|| self.err(path, "missing \"geometries\""))?;
-                for (k, f) in self.list(gs, path)?.iter().enumerate() {
+                for (k, f) in self.members(g, "geometries", path)?.iter_mut().enumerate() {
                     self.geometry(f, &format!("{path}.geometries[{k}]"))?;
                 }
+                return Ok(());
             }
+            "Point" | "MultiPoint" | "LineString" | "MultiLineString" | "Polygon"
+            | "MultiPolygon" => {}
+            other => return Err(self.err(path, &format!("unknown GeoJSON type \"{other}\""))),
+        }
+        let cpath = format!("{path}.coordinates");
+        let coords = g
+            .get("coordinates")
+            .ok_or_else(|| self.err(path, "missing \"coordinates\""))?;
+        match kind.as_str() {
             "Point" => {
-                self.position(coords()?, &cpath)?;
+                self.position(coords, &cpath)?;
             }
             "MultiPoint" | "LineString" => {
-                self.positions(coords()?, &cpath)?;
+                self.positions(coords, &cpath)?;
             }
             "MultiLineString" => {
-                for (k, l) in self.list(coords()?, &cpath)?.iter().enumerate() {
+                for (k, l) in self.list(coords, &cpath)?.iter().enumerate() {
                     self.positions(l, &format!("{cpath}[{k}]"))?;
                 }
             }
-            "Polygon" => self.polygon(coords()?, &cpath)?,
+            "Polygon" => self.polygon(coords, &cpath)?,
             "MultiPolygon" => {
-                for (k, p) in self.list(coords()?, &cpath)?.iter().enumerate() {
+                for (k, p) in self.list(coords, &cpath)?.iter().enumerate() {
                     self.polygon(p, &format!("{cpath}[{k}]"))?;
                 }
             }
-            other => return Err(self.err(path, &format!("unknown GeoJSON type \"{other}\""))),
+            _ => {}
         }
         Ok(())
     }
@@ -194,10 +340,13 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
         all_3d: true,
         rings: Vec::new(),
         polygons: Vec::new(),
+        features: Features::default(),
+        feature: NONE,
     };
-    match &value {
+    let mut value = value;
+    match &mut value {
         Value::Array(arr) => c.bare_array(arr)?,
-        Value::Object(_) => c.geometry(&value, "$")?,
+        Value::Object(_) => c.geometry(&mut value, "$")?,
         _ => {
             return Err(c.err(
                 "$",
@@ -222,52 +371,132 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
         },
         rings: c.rings,
         notes: Vec::new(),
+        features: c.features,
     })
+}
+
+/// A GeoJSON FeatureCollection being written feature by feature, one per line:
+///
+/// ```text
+/// {"type": "FeatureCollection", "features": [
+/// {"type": "Feature", "properties": {...}, "geometry": {"type": "Polygon", "coordinates": ...}},
+/// ...
+/// ]}
+/// ```
+pub struct Collection<'w, W: Write + ?Sized> {
+    w: &'w mut W,
+    first: bool,
+}
+
+impl<'w, W: Write + ?Sized> Collection<'w, W> {
+    /// Starts the collection.
+    ///
+    /// # Errors
+    /// I/O errors of `w` (so do the other methods).
+    pub fn begin(w: &'w mut W) -> io::Result<Self> {
+        w.write_all(b"{\"type\": \"FeatureCollection\", \"features\": [\n")?;
+        Ok(Collection { w, first: true })
+    }
+
+    /// Writes one Feature: its properties by `properties`, then a geometry of type `kind`
+    /// (`None`: a null geometry) whose coordinates `coordinates` streams.
+    pub fn feature(
+        &mut self,
+        properties: impl FnOnce(&mut json::Object<'_, W>) -> io::Result<()>,
+        kind: Option<&str>,
+        coordinates: impl FnOnce(&mut W) -> io::Result<()>,
+    ) -> io::Result<()> {
+        if !self.first {
+            self.w.write_all(b",\n")?;
+        }
+        self.first = false;
+        self.w
+            .write_all(b"{\"type\": \"Feature\", \"properties\": ")?;
+        let mut p = json::Object::begin(&mut *self.w)?;
+        properties(&mut p)?;
+        p.close()?;
+        match kind {
+            Some(kind) => {
+                self.w.write_all(b", \"geometry\": {\"type\": ")?;
+                serde_json::to_writer(&mut *self.w, kind)?;
+                self.w.write_all(b", \"coordinates\": ")?;
+                coordinates(self.w)?;
+                self.w.write_all(b"}}")
+            }
+            None => self.w.write_all(b", \"geometry\": null}"),
+        }
+    }
+
+    /// Writes a Feature that is already a value (a small one: a measure's segment).
+    pub fn value(&mut self, feature: &Value) -> io::Result<()> {
+        if !self.first {
+            self.w.write_all(b",\n")?;
+        }
+        self.first = false;
+        serde_json::to_writer(&mut *self.w, feature)?;
+        Ok(())
+    }
+
+    /// Writes the points as one MultiPoint feature with `properties`.
+    pub fn multipoint(
+        &mut self,
+        properties: impl FnOnce(&mut json::Object<'_, W>) -> io::Result<()>,
+        points: &[[f64; 2]],
+    ) -> io::Result<()> {
+        self.feature(properties, Some("MultiPoint"), |w| {
+            json::points(w, points.iter().copied(), false)
+        })
+    }
+
+    /// Closes the collection and ends the line.
+    pub fn end(self) -> io::Result<()> {
+        self.w.write_all(b"\n]}\n")
+    }
 }
 
 /// Writes a FeatureCollection: the polygon `hull` (a Polygon with its closing vertex; a
 /// LineString for two points, a Point for one) with `properties`, then `extra` features, then
-/// all `points` as one MultiPoint feature. The points are streamed, not built as a tree.
+/// all `points` as one MultiPoint feature. Streamed.
 ///
 /// # Errors
 /// I/O errors of `w`.
-pub fn write_hull(
-    w: &mut dyn Write,
+pub fn write_hull<W: Write + ?Sized>(
+    w: &mut W,
     points: &[[f64; 2]],
     hull: &[u32],
-    properties: Value,
+    properties: &Value,
     extra: &[Value],
 ) -> io::Result<()> {
-    let ring: Vec<[f64; 2]> = hull.iter().map(|&i| points[i as usize]).collect();
-    let geometry = match ring.len() {
-        0 => Value::Null,
-        1 => json!({"type": "Point", "coordinates": ring[0]}),
-        2 => json!({"type": "LineString", "coordinates": ring}),
-        _ => {
-            let mut closed = ring.clone();
-            closed.push(ring[0]);
-            json!({"type": "Polygon", "coordinates": [closed]})
-        }
+    let no_properties = Map::new();
+    let properties = properties.as_object().unwrap_or(&no_properties);
+    let ring = || hull.iter().map(|&i| points[i as usize]);
+    let kind = match hull.len() {
+        0 => None,
+        1 => Some("Point"),
+        2 => Some("LineString"),
+        _ => Some("Polygon"),
     };
-    let hull_feature = json!({"type": "Feature", "properties": properties, "geometry": geometry});
-    w.write_all(b"{\"type\": \"FeatureCollection\", \"features\": [\n")?;
-    serde_json::to_writer(&mut *w, &hull_feature)?;
-    for f in extra {
-        w.write_all(b",\n")?;
-        serde_json::to_writer(&mut *w, f)?;
-    }
-    write!(
-        w,
-        ",\n{{\"type\": \"Feature\", \"properties\": {{\"type\": \"points\", \"count\": {}}}, \"geometry\": {{\"type\": \"MultiPoint\", \"coordinates\": [",
-        points.len()
+    let mut fc = Collection::begin(w)?;
+    fc.feature(
+        |p| p.fields_from(properties, &[]),
+        kind,
+        |w| match hull.len() {
+            1 => json::point(w, points[hull[0] as usize]),
+            2 => json::points(w, ring(), false),
+            _ => json::seq(w, [()], |w, ()| json::points(w, ring(), true)),
+        },
     )?;
-    for (k, p) in points.iter().enumerate() {
-        if k > 0 {
-            w.write_all(b",")?;
-        }
-        serde_json::to_writer(&mut *w, p)?;
+    for f in extra {
+        fc.value(f)?;
     }
-    w.write_all(b"]}}\n]}\n")
+    fc.multipoint(
+        |p| {
+            p.field("type", "points")?;
+            p.field("count", &points.len())
+        },
+        points,
+    )?;
+    fc.end()
 }
 
 #[cfg(test)]
@@ -372,7 +601,8 @@ mod tests {
     fn written_hull_reads_back() {
         let pts = [[0.0, 0.0], [2.0, 0.0], [1.0, 1.0], [1.0, 0.5]];
         let mut out = Vec::new();
-        write_hull(&mut out, &pts, &[0, 1, 2], json!({"type": "hull"}), &[]).unwrap();
+        let props = serde_json::json!({"type": "hull"});
+        write_hull(&mut out, &pts, &[0, 1, 2], &props, &[]).unwrap();
         let v: Value = serde_json::from_slice(&out).unwrap();
         assert_eq!(
             v["features"][0]["geometry"]["coordinates"][0]
@@ -385,5 +615,62 @@ mod tests {
         // The ring's 3 corners (closing vertex dropped from the ring) plus the 4 points.
         assert_eq!(back.coords.len(), 4 + 4);
         assert_eq!(back.rings, vec![vec![0, 1, 2]]);
+    }
+
+    #[test]
+    fn features_keep_their_index_and_properties() {
+        let s = read_str(
+            r#"{"type":"FeatureCollection","features":[
+            {"type":"Feature","properties":{"name":"a","n":1},"geometry":{"type":"MultiPoint","coordinates":[[0,0],[1,0]]}},
+            {"type":"Feature","properties":null,"geometry":null},
+            {"type":"Feature","properties":{"name":"c"},"geometry":{"type":"MultiPolygon","coordinates":
+               [[[[0,0],[1,0],[1,1],[0,0]]],[[[5,5],[6,5],[6,6],[5,5]]]]}},
+            {"type":"Feature","properties":{"name":"d"},"geometry":{"type":"GeometryCollection","geometries":[
+               {"type":"Point","coordinates":[9,9]},{"type":"Polygon","coordinates":[[[7,7],[8,7],[8,8]]]}]}}]}"#,
+        )
+        .unwrap();
+        let f = &s.features;
+        assert_eq!(f.properties.len(), 4);
+        let of: Vec<Option<u32>> = (0..s.coords.len()).map(|i| f.of_point(i)).collect();
+        let mut want = vec![Some(0); 2];
+        want.extend([Some(2); 8]);
+        want.extend([Some(3); 4]);
+        assert_eq!(of, want);
+        assert_eq!(f.of_point(99), Some(3), "past the end: the last run");
+        assert_eq!(s.polygons.len(), 3);
+        let polys: Vec<Option<u32>> = (0..3).map(|p| f.of_polygon(p)).collect();
+        assert_eq!(polys, [Some(2), Some(2), Some(3)]);
+        assert_eq!(f.properties(2).unwrap()["name"], "c");
+        assert!(f.properties(1).is_none());
+        // Copies skip the keys tessera writes itself, and say which.
+        let mut c = Copied::new(f, &["n"]);
+        assert_eq!(c.text(Some(0)), ", \"name\": \"a\"");
+        assert_eq!(c.text(Some(1)), "");
+        assert_eq!(c.text(None), "");
+        assert_eq!(c.shadowed(), ["n"]);
+    }
+
+    #[test]
+    fn no_features_outside_feature_objects() {
+        for text in [
+            r#"{"type":"MultiPoint","coordinates":[[1,2],[3,4]]}"#,
+            "[[1,2],[3,4]]",
+            "[[[0,0],[1,0],[0,1]]]",
+        ] {
+            let s = read_str(text).unwrap();
+            assert!(s.features.is_empty());
+            assert_eq!(s.features.of_point(0), None);
+            assert_eq!(s.features.of_polygon(0), None);
+        }
+        // Points before, inside and after a feature.
+        let s = read_str(
+            r#"{"type":"GeometryCollection","geometries":[{"type":"Point","coordinates":[0,0]},
+            {"type":"Feature","properties":{},"geometry":{"type":"Point","coordinates":[1,1]}},
+            {"type":"Point","coordinates":[2,2]}]}"#,
+        );
+        // A Feature inside a GeometryCollection is not GeoJSON, but the reader walks it.
+        let s = s.unwrap();
+        let of: Vec<_> = (0..3).map(|i| s.features.of_point(i)).collect();
+        assert_eq!(of, [None, Some(0), None]);
     }
 }

@@ -2,6 +2,7 @@
 //! input point indices go into a comment (OFF, OBJ) and a `uint index` vertex property (PLY), so
 //! the mesh can be matched back to the input.
 
+use super::json;
 use std::io::{self, Write};
 
 /// Which mesh format to write.
@@ -27,53 +28,34 @@ pub struct Mesh<'a, F> {
     pub comment: &'a str,
 }
 
-/// Writes `mesh` in `format`. Coordinates are written in the shortest form that reads back to
-/// the same f64.
+/// Writes `mesh` in `format`, streamed: numbers go straight into `w` (coordinates in the
+/// shortest form that reads back to the same f64, as the json writer does).
 ///
 /// # Errors
 /// I/O errors of `w`.
-pub fn write<F: AsRef<[u32]>>(
-    w: &mut dyn Write,
+pub fn write<W: Write + ?Sized, F: AsRef<[u32]>>(
+    w: &mut W,
     format: MeshFormat,
     mesh: &Mesh<'_, F>,
 ) -> io::Result<()> {
-    let ids = mesh
-        .ids
-        .iter()
-        .map(u32::to_string)
-        .collect::<Vec<_>>()
-        .join(" ");
     match format {
         MeshFormat::Off => {
             writeln!(w, "OFF")?;
             writeln!(w, "# {}", mesh.comment)?;
-            writeln!(w, "# input indices of the vertices: {ids}")?;
+            write_ids(w, "# ", mesh.ids)?;
             writeln!(w, "{} {} 0", mesh.vertices.len(), mesh.faces.len())?;
-            for [x, y, z] in mesh.vertices {
-                writeln!(w, "{x:?} {y:?} {z:?}")?;
+            for &p in mesh.vertices {
+                coords(w, b"", p)?;
             }
-            for f in mesh.faces {
-                let f = f.as_ref();
-                write!(w, "{}", f.len())?;
-                for i in f {
-                    write!(w, " {i}")?;
-                }
-                writeln!(w)?;
-            }
+            faces(w, b"", mesh.faces, 0)?;
         }
         MeshFormat::Obj => {
             writeln!(w, "# {}", mesh.comment)?;
-            writeln!(w, "# input indices of the vertices: {ids}")?;
-            for [x, y, z] in mesh.vertices {
-                writeln!(w, "v {x:?} {y:?} {z:?}")?;
+            write_ids(w, "# ", mesh.ids)?;
+            for &p in mesh.vertices {
+                coords(w, b"v ", p)?;
             }
-            for f in mesh.faces {
-                write!(w, "f")?;
-                for i in f.as_ref() {
-                    write!(w, " {}", u64::from(*i) + 1)?;
-                }
-                writeln!(w)?;
-            }
+            faces(w, b"f", mesh.faces, 1)?;
         }
         MeshFormat::Ply => {
             let max_corners = mesh
@@ -94,18 +76,63 @@ pub fn write<F: AsRef<[u32]>>(
             writeln!(w, "element face {}", mesh.faces.len())?;
             writeln!(w, "property list {count_type} uint vertex_indices")?;
             writeln!(w, "end_header")?;
-            for ([x, y, z], id) in mesh.vertices.iter().zip(mesh.ids) {
-                writeln!(w, "{x:?} {y:?} {z:?} {id}")?;
+            for (&[x, y, z], &id) in mesh.vertices.iter().zip(mesh.ids) {
+                json::float(w, x)?;
+                w.write_all(b" ")?;
+                json::float(w, y)?;
+                w.write_all(b" ")?;
+                json::float(w, z)?;
+                w.write_all(b" ")?;
+                json::uint(w, u64::from(id))?;
+                w.write_all(b"\n")?;
             }
-            for f in mesh.faces {
-                let f = f.as_ref();
-                write!(w, "{}", f.len())?;
-                for i in f {
-                    write!(w, " {i}")?;
-                }
-                writeln!(w)?;
-            }
+            faces(w, b"", mesh.faces, 0)?;
         }
+    }
+    Ok(())
+}
+
+/// `prefix` then the input indices of the vertices, streamed (10^6 of them for a mesh of
+/// 10^6 points).
+fn write_ids<W: Write + ?Sized>(w: &mut W, prefix: &str, ids: &[u32]) -> io::Result<()> {
+    w.write_all(prefix.as_bytes())?;
+    w.write_all(b"input indices of the vertices:")?;
+    for &i in ids {
+        w.write_all(b" ")?;
+        json::uint(w, u64::from(i))?;
+    }
+    w.write_all(b"\n")
+}
+
+fn coords<W: Write + ?Sized>(w: &mut W, prefix: &[u8], [x, y, z]: [f64; 3]) -> io::Result<()> {
+    w.write_all(prefix)?;
+    json::float(w, x)?;
+    w.write_all(b" ")?;
+    json::float(w, y)?;
+    w.write_all(b" ")?;
+    json::float(w, z)?;
+    w.write_all(b"\n")
+}
+
+/// One face per line: OFF and PLY `n i j k` (`prefix` empty, `base` 0), OBJ `f i j k` (1-based).
+fn faces<W: Write + ?Sized, F: AsRef<[u32]>>(
+    w: &mut W,
+    prefix: &[u8],
+    faces: &[F],
+    base: u64,
+) -> io::Result<()> {
+    for f in faces {
+        let f = f.as_ref();
+        if prefix.is_empty() {
+            json::uint(w, f.len() as u64)?;
+        } else {
+            w.write_all(prefix)?;
+        }
+        for &i in f {
+            w.write_all(b" ")?;
+            json::uint(w, u64::from(i) + base)?;
+        }
+        w.write_all(b"\n")?;
     }
     Ok(())
 }

@@ -123,6 +123,9 @@ pub struct PointSet {
     pub polygons: Vec<usize>,
     /// Notes about the reading worth telling the user (count line mismatch, ...).
     pub notes: Vec<String>,
+    /// The GeoJSON Feature of each point and polygon, and the features' properties (empty
+    /// for the other formats).
+    pub features: geojson::Features,
 }
 
 impl PointSet {

@@ -183,6 +183,7 @@ pub fn read_obj(reader: impl Read, name: &str) -> Result<PointSet> {
         rings: Vec::new(),
         polygons: Vec::new(),
         notes: Vec::new(),
+        features: Default::default(),
     })
 }
 
@@ -315,6 +316,7 @@ pub fn read_off(reader: impl Read, name: &str) -> Result<PointSet> {
         rings: Vec::new(),
         polygons: Vec::new(),
         notes: Vec::new(),
+        features: Default::default(),
     })
 }
 

@@ -513,6 +513,7 @@ fn read_body(
         rings: Vec::new(),
         polygons: Vec::new(),
         notes,
+        features: Default::default(),
     })
 }
 

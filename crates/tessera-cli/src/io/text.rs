@@ -218,6 +218,7 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
         rings: Vec::new(),
         polygons: Vec::new(),
         notes,
+        features: Default::default(),
     })
 }
 

@@ -6,7 +6,8 @@
 //! input points are drawn (a seeded sample, said in the caption); hull vertices are always
 //! drawn. The mapping works on half-coordinates so that spans up to 2·f64::MAX stay finite.
 
-use std::fmt::Write as _;
+use std::fmt::{self, Write as _};
+use std::io;
 use tessera::predicates::{orient2d, Orientation};
 
 /// At most this many input points are drawn as dots.
@@ -41,6 +42,7 @@ pub struct Scene<'a> {
 }
 
 /// Maps data coordinates to canvas pixels.
+#[derive(Clone, Copy)]
 struct Frame {
     x0: f64,
     y1: f64,
@@ -134,7 +136,7 @@ pub fn sample(n: usize, k: usize, seed: u64) -> Vec<usize> {
 
 const SAMPLE_SEED: u64 = 0x7e55_e7a0;
 
-fn header(out: &mut String, f: &Frame) {
+fn header(out: &mut impl fmt::Write, f: &Frame) {
     let _ = writeln!(
         out,
         r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {w:.0} {h:.0}" width="{w:.0}" height="{h:.0}" font-family="Helvetica, Arial, sans-serif">"##,
@@ -147,7 +149,13 @@ fn header(out: &mut String, f: &Frame) {
     );
 }
 
-fn dots(out: &mut String, f: &Frame, points: impl Iterator<Item = [f64; 2]>, r: f64, style: &str) {
+fn dots(
+    out: &mut impl fmt::Write,
+    f: &Frame,
+    points: impl Iterator<Item = [f64; 2]>,
+    r: f64,
+    style: &str,
+) {
     let _ = writeln!(out, "<g {style}>");
     for p in points {
         let (x, y) = f.map(p);
@@ -168,7 +176,135 @@ fn path_d(f: &Frame, pts: &[[f64; 2]], closed: bool) -> String {
     d
 }
 
-fn caption(out: &mut String, f: &Frame, lines: &[String]) {
+/// Appends the path data of `pts` (`M x y L x y ... Z `) to `out`, as [`path_d`] formats
+/// it, without a string per path: big pictures stream their paths.
+fn path_into(out: &mut impl fmt::Write, f: &Frame, pts: &[[f64; 2]], closed: bool) {
+    for (k, p) in pts.iter().enumerate() {
+        let (x, y) = f.map(*p);
+        let _ = write!(out, "{}{x:.1} {y:.1} ", if k == 0 { "M" } else { "L" });
+    }
+    let _ = out.write_str(if closed { "Z " } else { " " });
+}
+
+/// Formatted text streamed into an `io::Write`, keeping the first I/O error (`fmt::Write` can
+/// only say that something failed). The drawing code writes through `fmt::Write`, so the same
+/// code fills a `String` (the `render*` functions) or streams to the output (the `write*`
+/// functions); after an error the remaining writes do nothing.
+struct Stream<'w, W: io::Write + ?Sized> {
+    w: &'w mut W,
+    err: Option<io::Error>,
+}
+
+impl<W: io::Write + ?Sized> fmt::Write for Stream<'_, W> {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        if self.err.is_some() {
+            return Err(fmt::Error);
+        }
+        self.w.write_all(s.as_bytes()).map_err(|e| {
+            self.err = Some(e);
+            fmt::Error
+        })
+    }
+}
+
+/// Runs `draw` into `w`; the first I/O error, if any.
+fn stream<W: io::Write + ?Sized>(
+    w: &mut W,
+    draw: impl FnOnce(&mut Stream<'_, W>),
+) -> io::Result<()> {
+    let mut s = Stream { w, err: None };
+    draw(&mut s);
+    s.err.map_or(Ok(()), Err)
+}
+
+/// Runs `draw` into a new string.
+#[cfg(test)]
+fn to_string(draw: impl FnOnce(&mut String)) -> String {
+    let mut s = String::new();
+    draw(&mut s);
+    s
+}
+
+/// A 2D scene (points, hull, overlays) as an SVG string; [`write`] streams it.
+#[cfg(test)]
+pub fn render(scene: &Scene<'_>) -> String {
+    to_string(|out| draw(out, scene))
+}
+
+/// Streams the SVG of a 2D scene into `w`.
+///
+/// # Errors
+/// I/O errors of `w` (so do the other `write*` functions).
+pub fn write<W: io::Write + ?Sized>(w: &mut W, scene: &Scene<'_>) -> io::Result<()> {
+    stream(w, |out| draw(out, scene))
+}
+
+/// A 3D hull seen from +z as an SVG string; [`write3`] streams it.
+#[cfg(test)]
+pub fn render3(
+    points: &[[f64; 3]],
+    faces: &[[u32; 3]],
+    hull_vertices: &[u32],
+    caption_lines: Vec<String>,
+) -> String {
+    to_string(|out| draw3(out, points, faces, hull_vertices, caption_lines))
+}
+
+/// Streams the SVG of a 3D hull seen from +z into `w`.
+pub fn write3<W: io::Write + ?Sized>(
+    w: &mut W,
+    points: &[[f64; 3]],
+    faces: &[[u32; 3]],
+    hull_vertices: &[u32],
+    caption_lines: Vec<String>,
+) -> io::Result<()> {
+    stream(w, |out| {
+        draw3(out, points, faces, hull_vertices, caption_lines)
+    })
+}
+
+/// A triangulation as an SVG string; [`write_triangulation`] streams it.
+#[cfg(test)]
+pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
+    to_string(|out| draw_triangulation(out, scene))
+}
+
+/// Streams the SVG of a triangulation into `w`.
+pub fn write_triangulation<W: io::Write + ?Sized>(
+    w: &mut W,
+    scene: &TriangleScene<'_>,
+) -> io::Result<()> {
+    stream(w, |out| draw_triangulation(out, scene))
+}
+
+/// A graph as an SVG string; [`write_graph`] streams it.
+#[cfg(test)]
+pub fn render_graph(scene: &GraphScene<'_>) -> String {
+    to_string(|out| draw_graph(out, scene))
+}
+
+/// Streams the SVG of a graph into `w`.
+pub fn write_graph<W: io::Write + ?Sized>(w: &mut W, scene: &GraphScene<'_>) -> io::Result<()> {
+    stream(w, |out| draw_graph(out, scene))
+}
+
+/// Cells as an SVG string; [`write_cells`] streams them.
+#[cfg(test)]
+pub fn render_cells(scene: &CellScene<'_>) -> String {
+    to_string(|out| draw_cells(out, scene))
+}
+
+/// Streams the SVG of cells into `w`.
+pub fn write_cells<W: io::Write + ?Sized>(w: &mut W, scene: &CellScene<'_>) -> io::Result<()> {
+    stream(w, |out| draw_cells(out, scene))
+}
+
+/// Streams the SVG of a medial axis into `w`.
+pub fn write_medial<W: io::Write + ?Sized>(w: &mut W, scene: &MedialScene<'_>) -> io::Result<()> {
+    stream(w, |out| draw_medial(out, scene))
+}
+
+fn caption(out: &mut impl fmt::Write, f: &Frame, lines: &[String]) {
     let base = f.height - CAPTION_LINE * lines.len() as f64 - 6.0;
     for (k, line) in lines.iter().enumerate() {
         let (size, fill) = if k == 0 {
@@ -190,7 +326,7 @@ fn point_radius(drawn: usize) -> f64 {
 }
 
 /// Renders a 2D scene.
-pub fn render(scene: &Scene<'_>) -> String {
+fn draw(out: &mut impl fmt::Write, scene: &Scene<'_>) {
     let pts = scene.points;
     let all = pts
         .iter()
@@ -209,10 +345,9 @@ pub fn render(scene: &Scene<'_>) -> String {
     }
     lines.push(info);
     let f = Frame::new(b, lines.len());
-    let mut out = String::with_capacity(64 * chosen.len() + 4096);
-    header(&mut out, &f);
+    header(out, &f);
     dots(
-        &mut out,
+        out,
         &f,
         chosen.iter().map(|&i| pts[i]),
         point_radius(chosen.len()),
@@ -241,11 +376,11 @@ pub fn render(scene: &Scene<'_>) -> String {
         );
         if !o.closed {
             let style = format!(r#"fill="{}""#, o.color);
-            dots(&mut out, &f, o.path.iter().copied(), 4.5, &style);
+            dots(out, &f, o.path.iter().copied(), 4.5, &style);
         }
     }
     dots(
-        &mut out,
+        out,
         &f,
         ring.iter().copied(),
         3.5,
@@ -264,20 +399,21 @@ pub fn render(scene: &Scene<'_>) -> String {
         );
         y += 16.0;
     }
-    caption(&mut out, &f, &lines);
-    out.push_str("</svg>\n");
-    out
+    caption(out, &f, &lines);
+    let _ = out.write_str("</svg>\n");
 }
 
 /// Renders a 3D hull as an orthographic view from above (+z, x right, y up): faces facing the
 /// viewer drawn bold and lightly filled, the back faces thin and light underneath. Facing is
-/// decided exactly, by the orientation of the projected triangle.
-pub fn render3(
+/// decided exactly, by the orientation of the projected triangle. Past [`MAX_TRIANGLES`]
+/// faces only the vertices are drawn (and the caption says so).
+fn draw3(
+    out: &mut impl fmt::Write,
     points: &[[f64; 3]],
     faces: &[[u32; 3]],
     hull_vertices: &[u32],
     caption_lines: Vec<String>,
-) -> String {
+) {
     let xy = |i: u32| {
         let p = points[i as usize];
         [p[0], p[1]]
@@ -295,59 +431,67 @@ pub fn render3(
         hull_vertices.len(),
         faces.len()
     );
+    let drawn = faces.len() <= MAX_TRIANGLES;
+    if !drawn {
+        let _ = write!(info, " (faces not drawn: more than {MAX_TRIANGLES})");
+    }
     lines.push(info);
     let f = Frame::new(b, lines.len());
-    let mut out = String::new();
-    header(&mut out, &f);
+    header(out, &f);
     dots(
-        &mut out,
+        out,
         &f,
         chosen.iter().map(|&i| [points[i][0], points[i][1]]),
         point_radius(chosen.len()),
         r##"fill="#5b6f95" fill-opacity="0.35""##,
     );
-    let (mut front, mut back) = (String::new(), String::new());
-    let mut on_front = vec![false; points.len()];
-    for t in faces {
+    let faces = if drawn { faces } else { &[] };
+    let facing = |t: &[u32; 3]| {
         let [a, b2, c] = t.map(xy);
-        let d = path_d(&f, &[a, b2, c], true);
-        let target = if orient2d(a, b2, c) == Orientation::Ccw {
-            for &i in t {
-                on_front[i as usize] = true;
-            }
-            &mut front
-        } else {
-            &mut back
-        };
-        let _ = write!(target, "{d} ");
+        orient2d(a, b2, c) == Orientation::Ccw
+    };
+    let mut on_front = vec![false; points.len()];
+    for t in faces.iter().filter(|t| facing(t)) {
+        for &i in t {
+            on_front[i as usize] = true;
+        }
+    }
+    // Each set of faces is one path, streamed: back faces first, then the front on top.
+    let _ = out.write_str(r#"<path class="back-faces" d=""#);
+    for t in faces.iter().filter(|t| !facing(t)) {
+        path_into(out, &f, &t.map(xy), true);
     }
     let _ = writeln!(
         out,
-        r##"<path class="back-faces" d="{back}" fill="none" stroke="#9aa5b1" stroke-width="0.8" stroke-opacity="0.7" stroke-dasharray="3 3"/>"##
+        r##"" fill="none" stroke="#9aa5b1" stroke-width="0.8" stroke-opacity="0.7" stroke-dasharray="3 3"/>"##
     );
-    let (seen, hidden): (Vec<u32>, Vec<u32>) =
-        hull_vertices.iter().partition(|&&i| on_front[i as usize]);
+    let (seen, hidden): (Vec<u32>, Vec<u32>) = hull_vertices
+        .iter()
+        .partition(|&&i| on_front[i as usize] || !drawn);
     dots(
-        &mut out,
+        out,
         &f,
         hidden.iter().map(|&i| xy(i)),
         2.0,
         r##"class="hidden-vertices" fill="#9aa5b1""##,
     );
+    let _ = out.write_str(r#"<path class="front-faces" d=""#);
+    for t in faces.iter().filter(|t| facing(t)) {
+        path_into(out, &f, &t.map(xy), true);
+    }
     let _ = writeln!(
         out,
-        r##"<path class="front-faces" d="{front}" fill="#f4a261" fill-opacity="0.12" stroke="#d1495b" stroke-width="1.3" stroke-linejoin="round"/>"##
+        r##"" fill="#f4a261" fill-opacity="0.12" stroke="#d1495b" stroke-width="1.3" stroke-linejoin="round"/>"##
     );
     dots(
-        &mut out,
+        out,
         &f,
         seen.iter().map(|&i| xy(i)),
         2.5,
         r##"class="hull-vertices" fill="#d1495b""##,
     );
-    caption(&mut out, &f, &lines);
-    out.push_str("</svg>\n");
-    out
+    caption(out, &f, &lines);
+    let _ = out.write_str("</svg>\n");
 }
 
 /// At most this many triangles are drawn (about 40 bytes each); past it the picture shows the
@@ -391,7 +535,7 @@ pub fn angle_color(deg: f64) -> String {
 
 /// Renders a triangulation: thin triangle edges (or angle-coloured fills with a legend), the
 /// hull bold, the points on top.
-pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
+fn draw_triangulation(out: &mut impl fmt::Write, scene: &TriangleScene<'_>) {
     let pts = scene.points;
     let b = bbox(pts.iter().copied()).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
     let mut lines = scene.caption.clone();
@@ -415,10 +559,7 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
     }
     lines.push(info);
     let f = Frame::new(b, lines.len());
-    let mut out = String::with_capacity(
-        if drawn { 48 * scene.triangles.len() } else { 0 } + 64 * chosen.len() + 4096,
-    );
-    header(&mut out, &f);
+    header(out, &f);
     let corners = |t: &[u32; 3]| t.map(|i| pts[i as usize]);
     let stroke_w = (1.2 * (2000.0 / scene.triangles.len().max(1) as f64).sqrt()).clamp(0.25, 1.0);
     match scene.min_angles.filter(|_| drawn) {
@@ -439,14 +580,13 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
             let _ = writeln!(out, "</g>");
         }
         None => {
-            let mut d = String::with_capacity(48 * scene.triangles.len());
+            let _ = out.write_str(r#"<path class="triangles" d=""#);
             for t in scene.triangles {
-                d.push_str(&path_d(&f, &corners(t), true));
-                d.push(' ');
+                path_into(out, &f, &corners(t), true);
             }
             let _ = writeln!(
                 out,
-                r##"<path class="triangles" d="{d}" fill="#f4a261" fill-opacity="0.10" stroke="#2b4162" stroke-width="{stroke_w:.2}" stroke-linejoin="round"/>"##
+                r##"" fill="#f4a261" fill-opacity="0.10" stroke="#2b4162" stroke-width="{stroke_w:.2}" stroke-linejoin="round"/>"##
             );
         }
     }
@@ -459,7 +599,7 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
         );
     }
     dots(
-        &mut out,
+        out,
         &f,
         chosen.iter().map(|&i| pts[i]),
         point_radius(chosen.len()).min(2.5),
@@ -493,9 +633,8 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
             y + 4.0
         );
     }
-    caption(&mut out, &f, &lines);
-    out.push_str("</svg>\n");
-    out
+    caption(out, &f, &lines);
+    let _ = out.write_str("</svg>\n");
 }
 
 /// A graph picture: straight edges between points (a spanning tree, a proximity graph).
@@ -514,7 +653,7 @@ pub struct GraphScene<'a> {
 pub const MAX_EDGES: usize = 300_000;
 
 /// Renders a graph: the edges, then the points on top, a legend and the caption.
-pub fn render_graph(scene: &GraphScene<'_>) -> String {
+fn draw_graph(out: &mut impl fmt::Write, scene: &GraphScene<'_>) {
     let pts = scene.points;
     let b = bbox(pts.iter().copied()).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
     let mut lines = scene.caption.clone();
@@ -530,28 +669,20 @@ pub fn render_graph(scene: &GraphScene<'_>) -> String {
     }
     lines.push(info);
     let f = Frame::new(b, lines.len());
-    let mut out = String::with_capacity(
-        if drawn { 40 * scene.edges.len() } else { 0 } + 64 * chosen.len() + 4096,
-    );
-    header(&mut out, &f);
+    header(out, &f);
     if drawn {
         let stroke_w = (1.5 * (2000.0 / scene.edges.len().max(1) as f64).sqrt()).clamp(0.4, 2.0);
-        let mut d = String::with_capacity(40 * scene.edges.len());
+        let _ = out.write_str(r#"<path class="edges" d=""#);
         for e in scene.edges {
-            d.push_str(&path_d(
-                &f,
-                &[pts[e[0] as usize], pts[e[1] as usize]],
-                false,
-            ));
-            d.push(' ');
+            path_into(out, &f, &[pts[e[0] as usize], pts[e[1] as usize]], false);
         }
         let _ = writeln!(
             out,
-            r##"<path class="edges" d="{d}" fill="none" stroke="#2a9d8f" stroke-width="{stroke_w:.2}" stroke-linecap="round"/>"##
+            r##"" fill="none" stroke="#2a9d8f" stroke-width="{stroke_w:.2}" stroke-linecap="round"/>"##
         );
     }
     dots(
-        &mut out,
+        out,
         &f,
         chosen.iter().map(|&i| pts[i]),
         point_radius(chosen.len()).min(2.5),
@@ -564,19 +695,32 @@ pub fn render_graph(scene: &GraphScene<'_>) -> String {
         y + 4.0,
         escape(&scene.label)
     );
-    caption(&mut out, &f, &lines);
-    out.push_str("</svg>\n");
-    out
+    caption(out, &f, &lines);
+    let _ = out.write_str("</svg>\n");
 }
 
+/// Yields every cell of a [`CellScene`]: called once with a sink, it calls the sink once per
+/// cell with the cell's number (which picks its colour: the site, the piece) and its rings
+/// (parts counter-clockwise, holes clockwise). Cells are produced while the picture is
+/// written, so no copy of all of them is ever held.
+pub type EachCell<'a> = &'a dyn Fn(&mut CellSink<'_>);
+
+/// What an [`EachCell`] calls per cell: the cell's number and its rings.
+pub type CellSink<'s> = dyn FnMut(u32, &[Vec<[f64; 2]>]) + 's;
+
 /// A picture of polygonal cells (Voronoi cells, fracture pieces): each cell filled in its own
-/// light colour, the region's outline, the sites on top.
+/// light colour, the region's outline, the sites on top. Past [`MAX_CELLS`] cells (a blot at
+/// 1000 px) the whole region shows the outline and the sites, and the cells are drawn in a
+/// window of about [`DETAIL_CELLS`] of them, marked on the region and magnified beside it.
 pub struct CellScene<'a> {
     /// The sites (drawn as dots; a seeded sample when many).
     pub sites: &'a [[f64; 2]],
-    /// Each cell: its site and its rings (parts counter-clockwise, holes clockwise).
-    pub cells: Vec<(u32, Vec<Vec<[f64; 2]>>)>,
-    /// The region's rings, drawn as a bold outline.
+    /// How many cells `cells` yields (the caption's count).
+    pub count: usize,
+    /// The cells.
+    pub cells: EachCell<'a>,
+    /// The region's rings, drawn as a bold outline; with the sites they set the frame (the
+    /// cells lie inside the region).
     pub outline: &'a [Vec<[f64; 2]>],
     /// Legend text ("1000 cells clipped to the box").
     pub label: String,
@@ -584,8 +728,15 @@ pub struct CellScene<'a> {
     pub caption: Vec<String>,
 }
 
-/// At most this many cells are filled.
+/// At most this many cells are filled over the whole region.
 pub const MAX_CELLS: usize = 100_000;
+
+/// About this many cells are drawn in the magnified window of a picture with more than
+/// [`MAX_CELLS`].
+pub const DETAIL_CELLS: usize = 2_000;
+
+/// The side of the magnified window, in pixels.
+const DETAIL_PX: f64 = 560.0;
 
 /// A light colour for cell `k`: hues spread by the golden angle, so neighbours differ.
 pub fn cell_color(k: u32) -> String {
@@ -593,19 +744,86 @@ pub fn cell_color(k: u32) -> String {
     format!("hsl({hue:.0},62%,82%)")
 }
 
-/// Renders cells: the fills (even-odd, so holes show), the outline, the sites, a legend.
-pub fn render_cells(scene: &CellScene<'_>) -> String {
+/// The detail view of a big cell picture: a square window of the data, magnified into a
+/// panel right of the whole region.
+struct Detail {
+    /// The window, in data coordinates.
+    window: [[f64; 2]; 2],
+    /// Maps the window onto the panel.
+    frame: Frame,
+    /// Pixels per data unit, relative to the whole region's frame.
+    magnification: f64,
+}
+
+impl Detail {
+    /// A square window at the centre of `b` holding about [`DETAIL_CELLS`] of `count` cells
+    /// (as if they were spread evenly), placed right of `main`.
+    fn new(b: [[f64; 2]; 2], count: usize, main: &Frame) -> Detail {
+        let [[x0, y0], [x1, y1]] = b;
+        // Half-coordinates, as in `Frame`, so that spans up to 2·f64::MAX stay finite.
+        let half = (x1 * 0.5 - x0 * 0.5).max(y1 * 0.5 - y0 * 0.5);
+        let fraction = (DETAIL_CELLS as f64 / count.max(1) as f64).sqrt().min(1.0);
+        let h = half * fraction;
+        let (cx, cy) = (x0 * 0.5 + x1 * 0.5, y0 * 0.5 + y1 * 0.5);
+        let window = [[cx - h, cy - h], [cx + h, cy + h]];
+        let scale = if h > 0.0 { DETAIL_PX / h } else { 1.0 };
+        Detail {
+            window,
+            frame: Frame {
+                x0: window[0][0],
+                y1: window[1][1],
+                scale,
+                off_x: main.width,
+                off_y: MARGIN,
+                width: DETAIL_PX,
+                height: DETAIL_PX,
+            },
+            magnification: scale / main.scale,
+        }
+    }
+
+    /// Does any ring's bounding box meet the window?
+    fn meets(&self, rings: &[Vec<[f64; 2]>]) -> bool {
+        let [lo, hi] = self.window;
+        bbox(rings.iter().flatten().copied())
+            .is_some_and(|[a, b]| a[0] <= hi[0] && b[0] >= lo[0] && a[1] <= hi[1] && b[1] >= lo[1])
+    }
+
+    fn contains(&self, p: [f64; 2]) -> bool {
+        let [lo, hi] = self.window;
+        (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1])
+    }
+}
+
+/// Opens the group of cell paths.
+fn cells_group(out: &mut impl fmt::Write, extra: &str, w: f64) {
+    let _ = writeln!(
+        out,
+        r##"<g class="cells"{extra} stroke="#3d405b" stroke-width="{w:.2}" stroke-linejoin="round" fill-rule="evenodd">"##
+    );
+}
+
+/// One `<path>` per cell, filled in its colour (even-odd, so holes show).
+fn cell_path(out: &mut impl fmt::Write, f: &Frame, k: u32, rings: &[Vec<[f64; 2]>]) {
+    let _ = out.write_str(r#"<path d=""#);
+    for r in rings {
+        path_into(out, f, r, true);
+    }
+    let _ = writeln!(
+        out,
+        r#"" fill="{}"><title>site {k}</title></path>"#,
+        cell_color(k)
+    );
+}
+
+/// Renders cells: the fills, the outline, the sites, a legend; past [`MAX_CELLS`] the
+/// magnified window instead of the fills.
+fn draw_cells(out: &mut impl fmt::Write, scene: &CellScene<'_>) {
     let all = scene
         .outline
         .iter()
         .flatten()
         .copied()
-        .chain(
-            scene
-                .cells
-                .iter()
-                .flat_map(|c| c.1.iter().flatten().copied()),
-        )
         .chain(scene.sites.iter().copied());
     let b = bbox(all).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
     let mut lines = scene.caption.clone();
@@ -614,31 +832,75 @@ pub fn render_cells(scene: &CellScene<'_>) -> String {
     if chosen.len() < scene.sites.len() {
         let _ = write!(info, " ({} drawn: a seeded sample)", chosen.len());
     }
-    let _ = write!(info, ", {} cells", scene.cells.len());
-    let drawn = scene.cells.len() <= MAX_CELLS;
-    if !drawn {
-        let _ = write!(info, " (not filled: more than {MAX_CELLS})");
+    let _ = write!(info, ", {} cells", scene.count);
+    let filled = scene.count <= MAX_CELLS;
+    if !filled {
+        let _ = write!(
+            info,
+            " (more than {MAX_CELLS}: drawn in the marked window only, magnified on the right)"
+        );
     }
     lines.push(info);
     let f = Frame::new(b, lines.len());
-    let mut out = String::with_capacity(if drawn { 200 * scene.cells.len() } else { 0 } + 4096);
-    header(&mut out, &f);
-    if drawn {
-        let stroke_w = (1.2 * (2000.0 / scene.cells.len().max(1) as f64).sqrt()).clamp(0.3, 1.5);
-        let _ = writeln!(
-            out,
-            r##"<g class="cells" stroke="#3d405b" stroke-width="{stroke_w:.2}" stroke-linejoin="round" fill-rule="evenodd">"##
-        );
-        for (site, rings) in &scene.cells {
-            let d: Vec<String> = rings.iter().map(|r| path_d(&f, r, true)).collect();
+    let detail = (!filled).then(|| Detail::new(b, scene.count, &f));
+    // The page: the region's frame, widened for the detail panel.
+    let mut page = f;
+    if detail.is_some() {
+        page.width += DETAIL_PX + MARGIN;
+        page.height = page
+            .height
+            .max(DETAIL_PX + 2.0 * MARGIN + CAPTION_LINE * lines.len() as f64);
+    }
+    header(out, &page);
+    let stroke_w = (1.2 * (2000.0 / scene.count.clamp(1, MAX_CELLS) as f64).sqrt()).clamp(0.3, 1.5);
+    match &detail {
+        None => {
+            cells_group(out, "", stroke_w);
+            (scene.cells)(&mut |k, rings| cell_path(out, &f, k, rings));
+            let _ = writeln!(out, "</g>");
+        }
+        Some(d) => {
+            let p = &d.frame;
             let _ = writeln!(
                 out,
-                r#"<path d="{}" fill="{}"><title>site {site}</title></path>"#,
-                d.join(" "),
-                cell_color(*site)
+                r##"<defs><clipPath id="detail-window"><rect x="{:.1}" y="{:.1}" width="{DETAIL_PX}" height="{DETAIL_PX}"/></clipPath></defs>"##,
+                p.off_x, p.off_y
+            );
+            let _ = writeln!(out, r#"<g clip-path="url(#detail-window)">"#);
+            cells_group(out, r#" id="detail""#, 0.8);
+            (scene.cells)(&mut |k, rings| {
+                if d.meets(rings) {
+                    cell_path(out, p, k, rings);
+                }
+            });
+            let _ = writeln!(out, "</g>");
+            let outline: Vec<String> = scene.outline.iter().map(|r| path_d(p, r, true)).collect();
+            let _ = writeln!(
+                out,
+                r##"<path d="{}" fill="none" stroke="#1d2d44" stroke-width="2.2"/>"##,
+                outline.join(" ")
+            );
+            dots(
+                out,
+                p,
+                scene.sites.iter().copied().filter(|&q| d.contains(q)),
+                2.0,
+                r##"class="detail-sites" fill="#1d2d44""##,
+            );
+            let _ = writeln!(out, "</g>");
+            let _ = writeln!(
+                out,
+                r##"<rect class="detail-panel" x="{:.1}" y="{:.1}" width="{DETAIL_PX}" height="{DETAIL_PX}" fill="none" stroke="#1d2d44" stroke-width="1.2"/>"##,
+                p.off_x, p.off_y
+            );
+            let _ = writeln!(
+                out,
+                r##"<text x="{:.1}" y="{:.1}" font-size="12" fill="#333333">the marked window, magnified {:.0}×</text>"##,
+                p.off_x,
+                p.off_y - 6.0,
+                d.magnification
             );
         }
-        let _ = writeln!(out, "</g>");
     }
     let outline: Vec<String> = scene.outline.iter().map(|r| path_d(&f, r, true)).collect();
     let _ = writeln!(
@@ -647,12 +909,23 @@ pub fn render_cells(scene: &CellScene<'_>) -> String {
         outline.join(" ")
     );
     dots(
-        &mut out,
+        out,
         &f,
         chosen.iter().map(|&i| scene.sites[i]),
         point_radius(chosen.len()).min(2.5),
         r##"class="sites" fill="#1d2d44""##,
     );
+    if let Some(d) = &detail {
+        let [lo, hi] = d.window;
+        let (x0, y0) = f.map([lo[0], hi[1]]);
+        let (x1, y1) = f.map([hi[0], lo[1]]);
+        let _ = writeln!(
+            out,
+            r##"<rect class="window" x="{x0:.1}" y="{y0:.1}" width="{:.1}" height="{:.1}" fill="none" stroke="#d1495b" stroke-width="2"/>"##,
+            (x1 - x0).max(1.0),
+            (y1 - y0).max(1.0)
+        );
+    }
     let y = MARGIN * 0.5 + 4.0;
     let _ = writeln!(
         out,
@@ -662,9 +935,8 @@ pub fn render_cells(scene: &CellScene<'_>) -> String {
         y + 4.0,
         escape(&scene.label)
     );
-    caption(&mut out, &f, &lines);
-    out.push_str("</svg>\n");
-    out
+    caption(out, &page, &lines);
+    let _ = out.write_str("</svg>\n");
 }
 
 /// A medial-axis picture: the shape (filled, holes even-odd), its boundary samples, the axis
@@ -684,7 +956,7 @@ pub struct MedialScene<'a> {
 
 /// Renders a medial axis: the shape lightly filled with its outline, the samples as small
 /// dots, the axis bold on top, and the largest inscribed circle dashed around its centre.
-pub fn render_medial(scene: &MedialScene<'_>) -> String {
+fn draw_medial(out: &mut impl fmt::Write, scene: &MedialScene<'_>) {
     let outline = scene.rings.iter().flatten().copied();
     let b = bbox(outline.chain(scene.samples.iter().copied())).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
     let mut lines = scene.caption.clone();
@@ -713,8 +985,7 @@ pub fn render_medial(scene: &MedialScene<'_>) -> String {
         ));
     }
     let f = Frame::new(b, lines.len());
-    let mut out = String::with_capacity(64 * chosen.len() + 4096);
-    header(&mut out, &f);
+    header(out, &f);
     let mut d = String::new();
     for r in scene.rings {
         d.push_str(&path_d(&f, r, true));
@@ -725,7 +996,7 @@ pub fn render_medial(scene: &MedialScene<'_>) -> String {
         r##"<path class="shape" d="{d}" fill="#8ab6d6" fill-opacity="0.25" fill-rule="evenodd" stroke="#2b4162" stroke-width="1.6" stroke-linejoin="round"/>"##
     );
     dots(
-        &mut out,
+        out,
         &f,
         chosen.iter().map(|&i| scene.samples[i]),
         point_radius(chosen.len()).min(1.8),
@@ -759,15 +1030,14 @@ pub fn render_medial(scene: &MedialScene<'_>) -> String {
         .filter(|l| l.len() == 1)
         .map(|l| l[0]);
     dots(
-        &mut out,
+        out,
         &f,
         single,
         4.0,
         r##"class="axis-points" fill="#d1495b""##,
     );
-    caption(&mut out, &f, &lines);
-    out.push_str("</svg>\n");
-    out
+    caption(out, &f, &lines);
+    let _ = out.write_str("</svg>\n");
 }
 
 #[cfg(test)]
@@ -929,5 +1199,111 @@ mod tests {
         assert!(svg.contains("triangles not drawn: more than 200000"));
         assert!(!svg.contains("class=\"triangles\"") && svg.contains("class=\"hull\""));
         assert!(svg.len() < 100_000);
+    }
+
+    /// A grid of `k` × `k` unit squares with a site at each centre.
+    fn squares(k: u32) -> (Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>) {
+        let (mut sites, mut outline) = (Vec::new(), Vec::new());
+        for i in 0..k {
+            for j in 0..k {
+                sites.push([f64::from(i) + 0.5, f64::from(j) + 0.5]);
+            }
+        }
+        let n = f64::from(k);
+        outline.push(vec![[0.0, 0.0], [n, 0.0], [n, n], [0.0, n]]);
+        (sites, outline)
+    }
+
+    fn square_cells(k: u32) -> impl Fn(&mut CellSink<'_>) {
+        move |sink| {
+            for i in 0..k {
+                for j in 0..k {
+                    let (x, y) = (f64::from(i), f64::from(j));
+                    let ring = vec![[x, y], [x + 1.0, y], [x + 1.0, y + 1.0], [x, y + 1.0]];
+                    sink(i * k + j, &[ring]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn cells_are_filled_and_counted() {
+        let (sites, outline) = squares(10);
+        let each = square_cells(10);
+        let svg = render_cells(&CellScene {
+            sites: &sites,
+            count: 100,
+            cells: &each,
+            outline: &outline,
+            label: "100 squares".into(),
+            caption: vec!["t".into()],
+        });
+        assert!(svg.contains("100 sites, 100 cells"), "{svg}");
+        assert_eq!(svg.matches("<title>site ").count(), 100);
+        assert!(!svg.contains("detail-window") && svg.ends_with("</svg>\n"));
+    }
+
+    /// See: issue 12, defect 4 — the Voronoi SVG of 10^6 sites said "0 cells" (the cells
+    /// were not drawn past MAX_CELLS, and the caption counted the drawn ones).
+    #[test]
+    fn too_many_cells_are_counted_and_magnified_in_a_window() {
+        let k = 400; // 160 000 cells, more than MAX_CELLS
+        let (sites, outline) = squares(k);
+        let each = square_cells(k);
+        let scene = CellScene {
+            sites: &sites,
+            count: (k * k) as usize,
+            cells: &each,
+            outline: &outline,
+            label: "squares".into(),
+            caption: vec![],
+        };
+        let svg = render_cells(&scene);
+        assert!(svg.contains(
+            "160000 sites (20000 drawn: a seeded sample), 160000 cells (more than 100000"
+        ));
+        assert!(
+            svg.contains("clip-path=\"url(#detail-window)\"") && svg.contains("class=\"window\"")
+        );
+        // About DETAIL_CELLS cells fall in the window (the squares' boxes touching it count).
+        let drawn = svg.matches("<title>site ").count();
+        assert!((DETAIL_CELLS..2 * DETAIL_CELLS).contains(&drawn), "{drawn}");
+        assert!(svg.len() < 3_000_000, "{}", svg.len());
+        // Streamed into a writer, the same bytes.
+        let mut out = Vec::new();
+        write_cells(&mut out, &scene).unwrap();
+        assert_eq!(out, svg.as_bytes());
+    }
+
+    #[test]
+    fn streaming_stops_at_the_first_write_error() {
+        struct Full(usize);
+        impl io::Write for Full {
+            fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+                if self.0 < buf.len() {
+                    return Err(io::Error::other("disk full"));
+                }
+                self.0 -= buf.len();
+                Ok(buf.len())
+            }
+            fn flush(&mut self) -> io::Result<()> {
+                Ok(())
+            }
+        }
+        let pts: Vec<[f64; 2]> = (0..100).map(|i| [f64::from(i), f64::from(i % 7)]).collect();
+        let edges: Vec<[u32; 2]> = (0..99).map(|i| [i, i + 1]).collect();
+        let scene = GraphScene {
+            points: &pts,
+            edges: &edges,
+            label: "path".into(),
+            caption: vec![],
+        };
+        let whole = render_graph(&scene);
+        assert!(whole.contains("100 points, 99 edges") && whole.contains("class=\"edges\""));
+        let err = write_graph(&mut Full(1000), &scene).unwrap_err();
+        assert_eq!(err.to_string(), "disk full");
+        let mut out = Vec::new();
+        write_graph(&mut out, &scene).unwrap();
+        assert_eq!(out, whole.as_bytes());
     }
 }
