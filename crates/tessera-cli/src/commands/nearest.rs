@@ -116,8 +116,12 @@ pub fn run(config: Config) -> Result<()> {
     };
     let out = &config.output;
     let what = format!(
-        "the nearest {} of {}",
-        count(config.k, "site", "sites"),
+        "the {} of {}",
+        if config.k == 1 {
+            "nearest site".to_string()
+        } else {
+            format!("{} nearest sites", config.k)
+        },
         count(queries.len(), "query", "queries")
     );
     match out.format {

@@ -11,6 +11,7 @@ mod hull;
 mod hull3d;
 mod medial_axis;
 mod nearest;
+mod output;
 mod polygon;
 mod proximity;
 mod stats;
