@@ -464,6 +464,8 @@ fn write_geojson<W: Write + ?Sized>(
     method: &str,
     stats: &Value,
 ) -> std::io::Result<()> {
+    // Each point is a corner of about six triangles: format its coordinates once.
+    let text = json::Formatted::new(points);
     let mut fc = geojson::Collection::begin(w)?;
     for (k, t) in tri.triangles().iter().enumerate() {
         fc.feature(
@@ -472,11 +474,7 @@ fn write_geojson<W: Write + ?Sized>(
                 p.field_with("vertices", |w| json::indices(w, t))
             },
             Some("Polygon"),
-            |w| {
-                json::seq(w, [t], |w, t| {
-                    json::points(w, t.map(|i| points[i as usize]), true)
-                })
-            },
+            |w| json::seq(w, [t], |w, t| text.ring(w, t, true)),
         )?;
     }
     fc.multipoint(

@@ -10,7 +10,7 @@ use crate::progress;
 use crate::render::svg;
 use std::io::Write;
 use std::path::PathBuf;
-use tessera::voronoi::{lloyd, Cell, Cells, Region, Voronoi};
+use tessera::voronoi::{lloyd, Cell, Region, Voronoi};
 
 /// The `--help` epilogue.
 pub const AFTER_HELP: &str = "\
@@ -32,6 +32,12 @@ several pieces, plus \"holes\" (clockwise) when a hole of the region lies inside
 \"centroid\". Sites outside the region keep their cells' parts inside it; sites whose cell misses
 the region, and repeated copies of a site, have no entry. With --lloyd N the sites are first
 moved N times to their cells' centroids, and \"points\" lists where they end up.
+
+Sites read from GeoJSON features (Point features, or the vertices of any geometry): each cell
+also gives \"feature\", its site's feature (the index, from 0, of the Feature in the file),
+and in geojson output each cell copies that feature's properties after \"site\", \"feature\"
+and \"area\" (an input property of one of those names is left out, with a note). Large
+pictures (over 100000 cells) draw the cells in a magnified window only.
 
 Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.";
 
@@ -269,17 +275,33 @@ pub fn run(config: Config) -> Result<()> {
                 o.field_with("points", |w| json::points(w, points.iter().copied(), false))?;
             }
             o.field("duplicates", &dups)?;
+            // A Voronoi vertex is a corner of three cells: format its coordinates once.
+            let text = json::Formatted::new(cells.vertices());
             o.field_with("cells", |w| {
-                json::seq(w, non_empty(), |w, c| cell_json(w, &cells, c, features))
+                json::seq(w, non_empty(), |w, c| cell_json(w, &text, c, features))
             })?;
             o.end()
         }),
         OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            // A Voronoi vertex is a corner of three cells: format its coordinates once.
+            let text = json::Formatted::new(cells.vertices());
             let mut fc = geojson::Collection::begin(w)?;
             for c in non_empty() {
                 let feature = features.of_point(c.site() as usize);
-                let polys = c.polygons();
-                let kind = if polys.len() == 1 {
+                let mut parts = c.part_indices();
+                // Nearly every cell is one ring: written from its vertex indices. Cells cut
+                // into parts, or with holes, go through `polygons` (which holes lie in which
+                // part, decided exactly).
+                let single = match (parts.next(), parts.next(), c.hole_indices().next()) {
+                    (Some(only), None, None) => Some(only),
+                    _ => None,
+                };
+                let polys = if single.is_some() {
+                    Vec::new()
+                } else {
+                    c.polygons()
+                };
+                let kind = if single.is_some() || polys.len() == 1 {
                     "Polygon"
                 } else {
                     "MultiPolygon"
@@ -294,16 +316,10 @@ pub fn run(config: Config) -> Result<()> {
                         p.raw_fields(copied.text(feature))
                     },
                     Some(kind),
-                    |w| {
-                        let polygon = |w: &mut _, (outer, holes): &(Vec<_>, Vec<Vec<_>>)| {
-                            json::seq(w, std::iter::once(outer).chain(holes), |w, r| {
-                                json::points(w, r.iter().copied(), true)
-                            })
-                        };
-                        match polys.as_slice() {
-                            [one] => polygon(w, one),
-                            many => json::seq(w, many, polygon),
-                        }
+                    |w| match (single, polys.as_slice()) {
+                        (Some(ring), _) => json::seq(w, [ring], |w, r| text.ring(w, r, true)),
+                        (None, [one]) => geojson_polygon(w, one),
+                        (None, many) => json::seq(w, many, geojson_polygon),
                     },
                 )?;
             }
@@ -341,6 +357,16 @@ pub fn run(config: Config) -> Result<()> {
     }
 }
 
+/// A GeoJSON Polygon's coordinates: the outer ring, then the holes, each closed.
+fn geojson_polygon<W: Write + ?Sized>(
+    w: &mut W,
+    (outer, holes): &(Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>),
+) -> std::io::Result<()> {
+    json::seq(w, std::iter::once(outer).chain(holes), |w, r| {
+        json::points(w, r.iter().copied(), true)
+    })
+}
+
 /// The keys each GeoJSON cell has: input properties of these names are left out.
 const CELL_KEYS: &[&str] = &["site", "feature", "area"];
 
@@ -349,13 +375,11 @@ const CELL_KEYS: &[&str] = &["site", "feature", "area"];
 /// `centroid`.
 fn cell_json<W: Write + ?Sized>(
     w: &mut W,
-    cells: &Cells,
+    text: &json::Formatted,
     c: Cell<'_>,
     features: &Features,
 ) -> std::io::Result<()> {
-    let vertices = cells.vertices();
-    let ring =
-        |w: &mut W, r: &[u32]| json::points(w, r.iter().map(|&i| vertices[i as usize]), false);
+    let ring = |w: &mut W, r: &[u32]| text.ring(w, r, false);
     let mut o = json::Object::begin(w)?;
     o.field("site", &c.site())?;
     if let Some(f) = features.of_point(c.site() as usize) {

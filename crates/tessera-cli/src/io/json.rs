@@ -133,6 +133,52 @@ pub fn point<W: Write + ?Sized>(w: &mut W, p: [f64; 2]) -> io::Result<()> {
     w.write_all(b"]")
 }
 
+/// Every point's `[x,y]` formatted once, for outputs that write each point many times (a
+/// vertex in six triangles, a Voronoi vertex in three cells): formatting a float costs far
+/// more than copying its text. About 40 bytes per point.
+pub struct Formatted {
+    text: Vec<u8>,
+    /// Point `i` is `text[end[i - 1]..end[i]]` (`end[-1]` = 0).
+    end: Vec<usize>,
+}
+
+impl Formatted {
+    /// Formats `points`.
+    pub fn new(points: &[[f64; 2]]) -> Self {
+        let mut text = Vec::with_capacity(points.len() * 40);
+        let mut end = Vec::with_capacity(points.len());
+        for &p in points {
+            // Writing into a Vec cannot fail.
+            let _ = point(&mut text, p);
+            end.push(text.len());
+        }
+        Formatted { text, end }
+    }
+
+    /// The text of point `i`, `[x,y]`.
+    #[inline]
+    pub fn get(&self, i: usize) -> &[u8] {
+        let start = if i == 0 { 0 } else { self.end[i - 1] };
+        &self.text[start..self.end[i]]
+    }
+
+    /// Writes `[p,q,...]` of the points `ids`; with `close`, the first again at the end.
+    pub fn ring<W: Write + ?Sized>(&self, w: &mut W, ids: &[u32], close: bool) -> io::Result<()> {
+        w.write_all(b"[")?;
+        for (k, &i) in ids.iter().enumerate() {
+            if k > 0 {
+                w.write_all(b",")?;
+            }
+            w.write_all(self.get(i as usize))?;
+        }
+        if let (true, Some(&i)) = (close, ids.first()) {
+            w.write_all(b",")?;
+            w.write_all(self.get(i as usize))?;
+        }
+        w.write_all(b"]")
+    }
+}
+
 /// Writes `[a,b,...]`, each item by `each`.
 pub fn seq<W: Write + ?Sized, T>(
     w: &mut W,
@@ -234,6 +280,21 @@ mod tests {
         let mut out = Vec::new();
         float(&mut out, f64::NAN).unwrap();
         assert_eq!(out, b"null");
+    }
+
+    #[test]
+    fn formatted_points_are_the_same_text() {
+        let pts = [[0.5, -1.0], [1e-300, 3.0], [2.0, 1e300]];
+        let f = Formatted::new(&pts);
+        for (i, &p) in pts.iter().enumerate() {
+            let mut one = Vec::new();
+            point(&mut one, p).unwrap();
+            assert_eq!(f.get(i), one);
+        }
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        f.ring(&mut a, &[2, 0, 1], true).unwrap();
+        points(&mut b, [pts[2], pts[0], pts[1]], true).unwrap();
+        assert_eq!(a, b);
     }
 
     #[test]
