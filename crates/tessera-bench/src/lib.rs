@@ -26,6 +26,7 @@
 use tessera::testing::rng::Rng;
 use tessera::testing::{gen2 as dist2, gen3 as dist3};
 pub mod alloc;
+pub mod cli;
 pub mod markdown;
 pub mod peers;
 pub mod proximity;

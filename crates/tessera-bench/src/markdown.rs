@@ -211,6 +211,8 @@ pub struct Report {
     pub nearest: crate::proximity::NearestSuite,
     /// The Voronoi cells table (no sizes when not measured).
     pub voronoi: crate::voronoi::Suite,
+    /// The command-line table (no cells when not measured).
+    pub cli: crate::cli::Suite,
 }
 
 impl Report {
@@ -450,6 +452,7 @@ pub fn render(report: &Report) -> String {
     crate::proximity::render_emst(&mut out, info, &report.emst);
     crate::proximity::render_nearest(&mut out, info, &report.nearest);
     crate::voronoi::render(&mut out, info, &report.voronoi);
+    crate::cli::render(&mut out, info, &report.cli);
     out
 }
 
@@ -756,7 +759,7 @@ pub struct Goal {
 /// ```
 /// // An empty report measured nothing.
 /// let goals = tessera_bench::markdown::goals(&Default::default());
-/// assert_eq!(goals.len(), 12);
+/// assert_eq!(goals.len(), 14);
 /// assert!(goals.iter().all(|g| g.met.is_none()));
 /// ```
 pub fn goals(report: &Report) -> Vec<Goal> {
@@ -904,6 +907,7 @@ pub fn goals(report: &Report) -> Vec<Goal> {
     delaunay_goals(report, &mut out);
     voronoi_goal(report, &mut out);
     proximity_goals(report, &mut out);
+    crate::cli::goals(&report.cli, &mut out);
     out
 }
 
@@ -1486,8 +1490,9 @@ mod tests {
     #[test]
     fn delaunay_goals_are_checked_against_the_numbers() {
         let g = goals(&delaunay_report());
-        // 4 hull goals, 5 Delaunay goals, 3 of issue 4 (Voronoi, EMST, nearest sites).
-        assert_eq!(g.len(), 12);
+        // 4 hull goals, 5 Delaunay goals, 3 of issue 4 (Voronoi, EMST, nearest sites), 2 of
+        // the CLI writers (issue 12).
+        assert_eq!(g.len(), 14);
         // 200 ms against delaunator's 450 ms: 2.25×.
         assert_eq!(g[4].met, Some(true), "{}", g[4].measured);
         assert!(
@@ -1584,7 +1589,7 @@ mod tests {
     #[test]
     fn goals_are_checked_against_the_numbers() {
         let g = goals(&report());
-        assert_eq!(g.len(), 12);
+        assert_eq!(g.len(), 14);
         // No Delaunay suite in this report: nothing measured.
         assert!(g[4..].iter().all(|g| g.met.is_none()), "{g:?}");
         // 500 ms vs 100 ms: five times faster.

@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- [--quick]
-//!     [--only hull2,hull3,delaunay,memory,seeds,emst,nearest,voronoi] [--dist LIST] [--max-n N] [--limit SECONDS] [--out FILE]
+//!     [--only hull2,hull3,delaunay,memory,seeds,emst,nearest,voronoi,cli] [--dist LIST] [--max-n N] [--limit SECONDS]
+//!     [--tessera PATH] [--out FILE]
 //! ```
 //!
 //! Peers that may take very long on a distribution (gift wrapping on circles, the 3D crates
@@ -26,7 +27,7 @@ use tessera_bench::{seed_for, Dist2, Dist3, Peer};
 static ALLOC: alloc::Counting = alloc::Counting;
 
 const USAGE: &str =
-    "usage: report [--quick] [--only LIST] [--dist LIST] [--max-n N] [--limit SECONDS] [--out FILE]
+    "usage: report [--quick] [--only LIST] [--dist LIST] [--max-n N] [--limit SECONDS] [--tessera PATH] [--out FILE]
 
   --quick        sizes up to 10^5, 3-5 runs per measurement: a smoke test of the harness
   --only LIST    only these suites, comma-separated: hull2 (2D hulls), hull3 (3D hulls),
@@ -34,7 +35,9 @@ const USAGE: &str =
                  memory (peak heap of the Delaunay columns), seeds (triangulate::Method),
                  emst (tessera emst vs delaunator / spade + Kruskal), nearest (voronoi::Sites
                  vs kiddo ImmutableKdTree: build, nearest, 10 nearest), voronoi (cells
-                 clipped to the box vs delaunator + circumcentres and spade's Voronoi edges)
+                 clipped to the box vs delaunator + circumcentres and spade's Voronoi edges),
+                 cli (the tessera binary: wall time and peak memory per command and output
+                 format, 10^6 points, 3 runs each; needs the binary built, see --tessera)
   --dist LIST    only these distributions, comma-separated (uniform,gaussian,disk,circle,grid
                  for hull2; cube,sphere for hull3; uniform,gaussian,clustered,grid,circle for
                  delaunay; uniform,gaussian,grid for emst; memory, seeds and nearest use uniform)
@@ -42,14 +45,16 @@ const USAGE: &str =
                  hull3, the other delaunay distributions, seeds, memory, emst and nearest;
                  10^5 with --quick)
   --limit S      per-call time limit in seconds (default 20; 5 with --quick)
+  --tessera PATH the binary of the cli suite (default target/release/tessera at the workspace
+                 root: build it first with `cargo build --release -p tessera-cli`)
   --out FILE     where to write the report (default BENCHMARKS.md at the workspace root)
 
 example: cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- \\
            --quick --only delaunay --out /tmp/bench.md";
 
 /// The suites of `--only`, in report order.
-const SUITES: [&str; 8] = [
-    "hull2", "hull3", "delaunay", "memory", "seeds", "emst", "nearest", "voronoi",
+const SUITES: [&str; 9] = [
+    "hull2", "hull3", "delaunay", "memory", "seeds", "emst", "nearest", "voronoi", "cli",
 ];
 
 /// The resolved command line.
@@ -60,18 +65,24 @@ struct Config {
     max_n: Option<usize>,
     dists: Option<Vec<String>>,
     limit: Duration,
+    /// The binary of the cli suite.
+    tessera: String,
     out: String,
     args: Vec<String>,
 }
 
-/// BENCHMARKS.md at the workspace root (two levels above this crate).
-fn default_out() -> String {
+/// The workspace root (two levels above this crate).
+fn workspace_root() -> &'static std::path::Path {
     let crate_dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let root = crate_dir
+    crate_dir
         .parent()
         .and_then(|p| p.parent())
-        .unwrap_or(crate_dir);
-    root.join("BENCHMARKS.md").display().to_string()
+        .unwrap_or(crate_dir)
+}
+
+/// BENCHMARKS.md at the workspace root.
+fn default_out() -> String {
+    workspace_root().join("BENCHMARKS.md").display().to_string()
 }
 
 impl Config {
@@ -93,6 +104,10 @@ fn parse(args: &[String]) -> Result<Config, String> {
         max_n: None,
         dists: None,
         limit: Duration::ZERO,
+        tessera: workspace_root()
+            .join("target/release/tessera")
+            .display()
+            .to_string(),
         out: default_out(),
         args: args.to_vec(),
     };
@@ -145,6 +160,7 @@ fn parse(args: &[String]) -> Result<Config, String> {
                 cfg.dists = Some(list);
             }
             "--out" => cfg.out = value("--out")?,
+            "--tessera" => cfg.tessera = value("--tessera")?,
             "-h" | "--help" => return Err(String::new()),
             other => return Err(format!("unknown argument {other:?}")),
         }
@@ -195,6 +211,16 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // The cli suite runs last: a missing binary is better said before the other suites run.
+    if cfg.runs("cli") && !std::path::Path::new(&cfg.tessera).is_file() {
+        eprintln!(
+            "report: the cli suite needs the release tessera binary, and there is none at {} — \
+             run `cargo build --release -p tessera-cli` at the workspace root first, give \
+             --tessera PATH, or leave cli out of --only",
+            cfg.tessera
+        );
+        return ExitCode::from(2);
+    }
     let policy = if cfg.quick {
         Policy::QUICK
     } else {
@@ -307,6 +333,17 @@ fn main() -> ExitCode {
     }
     if cfg.runs("nearest") {
         report.nearest = nearest_suite(&policy, default_max(1_000_000));
+    }
+    if cfg.runs("cli") {
+        let n = default_max(1_000_000);
+        let runs = if cfg.quick { 1 } else { 3 };
+        match tessera_bench::cli::run(std::path::Path::new(&cfg.tessera), n, runs) {
+            Ok(suite) => report.cli = suite,
+            Err(e) => {
+                eprintln!("report: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
     }
     info.wall = started.elapsed();
     info.load.1 = loadavg();
@@ -843,6 +880,8 @@ mod tests {
         assert_eq!(cfg.suites, vec!["delaunay", "seeds"]);
         assert!(cfg.wants("clustered") && !cfg.wants("uniform"));
         assert_eq!(parse(&[]).unwrap().suites, SUITES.to_vec());
+        let cfg = parse(&strings(&["--only", "cli", "--tessera", "/x/tessera"])).unwrap();
+        assert_eq!((cfg.suites, cfg.tessera.as_str()), (vec!["cli"], "/x/tessera"));
         assert_eq!(
             common_options(&strings(&[
                 "--quick", "--only", "memory", "--limit", "3", "--out", "x"
