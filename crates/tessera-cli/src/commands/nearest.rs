@@ -4,10 +4,8 @@ use super::{count, note};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::Result;
-use crate::io::json;
+use crate::io::{geojson, json};
 use crate::render::svg;
-use serde_json::json;
-use std::io::Write;
 use std::path::PathBuf;
 
 /// The `--help` epilogue.
@@ -140,19 +138,27 @@ pub fn run(config: Config) -> Result<()> {
             o.end()
         }),
         OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
-            let lines: Vec<[[f64; 2]; 2]> = queries
-                .iter()
-                .zip(&answers)
-                .filter_map(|(q, a)| a.first().map(|&s| [*q, sites[s as usize]]))
-                .collect();
-            let doc = json!({"type": "FeatureCollection", "features": [
-                {"type": "Feature", "properties": {"type": "nearest", "k": config.k, "nearest": answers},
-                 "geometry": {"type": "MultiLineString", "coordinates": lines}},
-                {"type": "Feature", "properties": {"role": "sites"},
-                 "geometry": {"type": "MultiPoint", "coordinates": sites}},
-            ]});
-            serde_json::to_writer(&mut *w, &doc)?;
-            w.write_all(b"\n")
+            // Streamed: the query-to-site segments, then the sites.
+            let mut fc = geojson::Collection::begin(w)?;
+            fc.feature(
+                |p| {
+                    p.field("type", "nearest")?;
+                    p.field("k", &config.k)?;
+                    p.field_with("nearest", |w| {
+                        json::seq(w, &answers, |w, a| json::indices(w, a))
+                    })
+                },
+                Some("MultiLineString"),
+                |w| {
+                    let lines = queries
+                        .iter()
+                        .zip(&answers)
+                        .filter_map(|(q, a)| a.first().map(|&s| [*q, sites[s as usize]]));
+                    json::seq(w, lines, |w, l| json::points(w, l, false))
+                },
+            )?;
+            fc.multipoint(|p| p.field("role", "sites"), &sites)?;
+            fc.end()
         }),
         OutputFormat::Svg => {
             // Sites first, then the queries, each joined to its nearest site.
@@ -176,6 +182,8 @@ pub fn run(config: Config) -> Result<()> {
             };
             out.write(config.quiet, &what, |w| svg::write_graph(w, &scene))
         }
-        OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => Err(config::no_faces("nearest sites")),
+        OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
+            Err(config::no_faces("nearest sites"))
+        }
     }
 }

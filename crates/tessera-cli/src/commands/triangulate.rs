@@ -108,8 +108,8 @@ pub struct Args {
     /// lawson) and fail with the first violation.
     #[arg(long)]
     validate: bool,
-    /// Threads for --method delaunay (default: every core; 1 runs the sequential algorithm).
-    /// The triangulation is the same for every count.
+    /// Threads for --method delaunay and for formatting geojson output (default: every core;
+    /// 1 runs the sequential algorithm). The output is the same for every count.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
     threads: Option<u16>,
 }
@@ -362,9 +362,14 @@ fn write_output(
             o.field("stats", stats)?;
             o.end()
         }),
-        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
-            write_geojson(w, points, tri, &method, stats)
-        }),
+        OutputFormat::Geojson => {
+            let threads = config.threads.unwrap_or_else(|| {
+                std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
+            });
+            out.write(config.quiet, &what, |w| {
+                write_geojson(w, points, tri, &method, stats, threads)
+            })
+        }
         OutputFormat::Svg => {
             let min_angles = config
                 .color_by_angle
@@ -463,11 +468,15 @@ fn write_geojson<W: Write + ?Sized>(
     tri: &Triangulation,
     method: &str,
     stats: &Value,
+    threads: usize,
 ) -> std::io::Result<()> {
-    // Each point is a corner of about six triangles: format its coordinates once.
+    // Each point is a corner of about six triangles: format its coordinates once. A feature
+    // per triangle is 15 times the bytes of the json output: formatted on every thread.
     let text = json::Formatted::new(points);
     let mut fc = geojson::Collection::begin(w)?;
-    for (k, t) in tri.triangles().iter().enumerate() {
+    let triangles = tri.triangles();
+    fc.par_features(triangles.len(), threads, |fc, k| {
+        let t = &triangles[k];
         fc.feature(
             |p| {
                 p.field("triangle", &k)?;
@@ -475,8 +484,8 @@ fn write_geojson<W: Write + ?Sized>(
             },
             Some("Polygon"),
             |w| json::seq(w, [t], |w, t| text.ring(w, t, true)),
-        )?;
-    }
+        )
+    })?;
     fc.multipoint(
         |p| {
             p.field("type", "triangulation")?;

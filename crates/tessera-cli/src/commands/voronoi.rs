@@ -230,7 +230,11 @@ pub fn run(config: Config) -> Result<()> {
     )?;
     let dups = tessera::input::duplicates(&points);
     report_duplicates(config.quiet, config.output.format, &set, &dups);
-    let cells = progress::phase(config.quiet, "clipping the cells", || vor.cells(&region));
+    // The diagram (its own copy of the points, the triangulation) is not needed past the
+    // cells: `into_cells` moves its vertices into them and frees the rest before writing.
+    let cells = progress::phase(config.quiet, "clipping the cells", || {
+        vor.into_cells(&region)
+    });
     let shown = cells.iter().filter(|c| !c.is_empty()).count();
     let empty = cells.len() - shown - dups.len();
     if empty > 0 {

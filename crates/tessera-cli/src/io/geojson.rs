@@ -406,25 +406,77 @@ impl<'w, W: Write + ?Sized> Collection<'w, W> {
         kind: Option<&str>,
         coordinates: impl FnOnce(&mut W) -> io::Result<()>,
     ) -> io::Result<()> {
-        if !self.first {
-            self.w.write_all(b",\n")?;
-        }
-        self.first = false;
+        const START: &[u8] = b",\n{\"type\": \"Feature\", \"properties\": ";
         self.w
-            .write_all(b"{\"type\": \"Feature\", \"properties\": ")?;
+            .write_all(if self.first { &START[2..] } else { START })?;
+        self.first = false;
         let mut p = json::Object::begin(&mut *self.w)?;
         properties(&mut p)?;
         p.close()?;
         match kind {
             Some(kind) => {
-                self.w.write_all(b", \"geometry\": {\"type\": ")?;
-                serde_json::to_writer(&mut *self.w, kind)?;
-                self.w.write_all(b", \"coordinates\": ")?;
+                // Geometry types are GeoJSON names: nothing to escape.
+                self.w.write_all(b", \"geometry\": {\"type\": \"")?;
+                self.w.write_all(kind.as_bytes())?;
+                self.w.write_all(b"\", \"coordinates\": ")?;
                 coordinates(self.w)?;
                 self.w.write_all(b"}}")
             }
             None => self.w.write_all(b", \"geometry\": null}"),
         }
+    }
+
+    /// Writes `count` features, feature `k` by `each(collection, k)`, formatting them on
+    /// `threads` threads: chunks of features are formatted into buffers side by side, then
+    /// written in order, so the output is the same for every thread count and at most
+    /// `threads` chunks are held at a time. For the biggest outputs (a feature per triangle),
+    /// where formatting, not the computation, would dominate the run.
+    pub fn par_features(
+        &mut self,
+        count: usize,
+        threads: usize,
+        each: impl Fn(&mut Collection<'_, Vec<u8>>, usize) -> io::Result<()> + Sync,
+    ) -> io::Result<()> {
+        const CHUNK: usize = 8192;
+        let threads = threads.max(1);
+        let mut bufs: Vec<Vec<u8>> = vec![Vec::new(); threads];
+        let first = self.first;
+        let fill = |buf: &mut Vec<u8>, start: usize| -> io::Result<()> {
+            buf.clear();
+            let end = (start + CHUNK).min(count);
+            let mut fc = Collection {
+                w: buf,
+                first: first && start == 0,
+            };
+            (start..end).try_for_each(|k| each(&mut fc, k))
+        };
+        let mut start = 0;
+        while start < count {
+            std::thread::scope(|scope| -> io::Result<()> {
+                let (mine, others) = bufs.split_at_mut(1);
+                let helpers: Vec<_> = others
+                    .iter_mut()
+                    .enumerate()
+                    .map(|(t, buf)| {
+                        let at = start + (t + 1) * CHUNK;
+                        // Past the end the chunk is empty: the buffer is only cleared.
+                        scope.spawn(move || fill(buf, at))
+                    })
+                    .collect();
+                fill(&mut mine[0], start)?;
+                for h in helpers {
+                    h.join()
+                        .unwrap_or_else(|_| Err(io::Error::other("a formatting thread failed")))?;
+                }
+                Ok(())
+            })?;
+            for buf in &bufs {
+                self.w.write_all(buf)?;
+            }
+            start += threads * CHUNK;
+        }
+        self.first = first && count == 0;
+        Ok(())
     }
 
     /// Writes a Feature that is already a value (a small one: a measure's segment).
@@ -672,5 +724,44 @@ mod tests {
         let s = s.unwrap();
         let of: Vec<_> = (0..3).map(|i| s.features.of_point(i)).collect();
         assert_eq!(of, [None, Some(0), None]);
+    }
+
+    #[test]
+    fn features_formatted_on_threads_are_the_same() {
+        let write = |threads: Option<usize>| {
+            let mut out = Vec::new();
+            let mut fc = Collection::begin(&mut out).unwrap();
+            let each = |fc: &mut Collection<'_, Vec<u8>>, k: usize| {
+                fc.feature(
+                    |p| p.field("k", &k),
+                    Some("Point"),
+                    |w| json::point(w, [k as f64, 0.5]),
+                )
+            };
+            match threads {
+                Some(t) => fc.par_features(20_000, t, each).unwrap(),
+                None => {
+                    let mut buf = Vec::new();
+                    let mut one = Collection {
+                        w: &mut buf,
+                        first: true,
+                    };
+                    for k in 0..20_000 {
+                        each(&mut one, k).unwrap();
+                    }
+                    fc.w.write_all(&buf).unwrap();
+                    fc.first = false;
+                }
+            }
+            fc.multipoint(|_| Ok(()), &[[1.0, 2.0]]).unwrap();
+            fc.end().unwrap();
+            out
+        };
+        let one_by_one = write(None);
+        let v: Value = serde_json::from_slice(&one_by_one).unwrap();
+        assert_eq!(v["features"].as_array().map(Vec::len), Some(20_001));
+        for t in [1, 2, 3, 8] {
+            assert_eq!(write(Some(t)), one_by_one, "{t} threads");
+        }
     }
 }

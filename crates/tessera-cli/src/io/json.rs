@@ -26,12 +26,21 @@ impl<'w, W: Write + ?Sized> Object<'w, W> {
     }
 
     fn key(&mut self, key: &str) -> io::Result<()> {
-        if !self.first {
-            self.w.write_all(b", ")?;
-        }
+        let lead: &[u8] = if self.first { b"\"" } else { b", \"" };
         self.first = false;
-        serde_json::to_writer(&mut *self.w, key)?;
-        self.w.write_all(b": ")
+        // tessera's own keys need no escaping; a copied property's might.
+        if key
+            .bytes()
+            .all(|b| b >= 0x20 && b != b'"' && b != b'\\' && b < 0x7f)
+        {
+            self.w.write_all(lead)?;
+            self.w.write_all(key.as_bytes())?;
+            self.w.write_all(b"\": ")
+        } else {
+            self.w.write_all(&lead[..lead.len() - 1])?;
+            serde_json::to_writer(&mut *self.w, key)?;
+            self.w.write_all(b": ")
+        }
     }
 
     /// Writes `"key": value` (small values: a count, a name, a short list).
@@ -280,6 +289,18 @@ mod tests {
         let mut out = Vec::new();
         float(&mut out, f64::NAN).unwrap();
         assert_eq!(out, b"null");
+    }
+
+    #[test]
+    fn keys_are_escaped_when_needed() {
+        let mut out = Vec::new();
+        let mut o = Object::begin(&mut out).unwrap();
+        o.field("plain", &1).unwrap();
+        o.field("quo\"te\\é\n", &2).unwrap();
+        o.close().unwrap();
+        assert_eq!(out, b"{\"plain\": 1, \"quo\\\"te\\\\\xc3\xa9\\n\": 2}");
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        assert_eq!(v["quo\"te\\é\n"], 2);
     }
 
     #[test]

@@ -457,3 +457,33 @@ fn progress_on_a_terminal() {
     let quiet = transcript(" --quiet");
     assert!(quiet.trim().is_empty(), "{quiet:?}");
 }
+
+/// The GeoJSON of a triangulation is formatted on `--threads` threads: the same bytes for
+/// every count.
+#[test]
+fn triangulation_geojson_is_the_same_for_every_thread_count() {
+    let env = TestEnv::new();
+    let input = env.write("p.txt", points(30_000));
+    let p = input.to_str().expect("utf-8 path");
+    let mut outputs = Vec::new();
+    for threads in ["1", "2", "3", "8"] {
+        let name = format!("t{threads}.geojson");
+        let r = env.run(&["triangulate", p, "--threads", threads, "-q", "-o", &name]);
+        assert_eq!(r.code, 0, "{r:?}");
+        outputs.push(env.read(&name));
+    }
+    assert!(outputs.windows(2).all(|w| w[0] == w[1]));
+    let g: Value = serde_json::from_str(&outputs[0]).expect("geojson");
+    let features = g["features"].as_array().expect("features");
+    // 2n − 2 − h triangles of the 30000 distinct points, then the points.
+    assert!(
+        features.len() > 59_900 && features.len() < 60_000,
+        "{}",
+        features.len()
+    );
+    let ks: Vec<u64> = features[..features.len() - 1]
+        .iter()
+        .map(|f| f["properties"]["triangle"].as_u64().expect("index"))
+        .collect();
+    assert!(ks.iter().enumerate().all(|(i, &k)| k == i as u64));
+}
