@@ -427,10 +427,11 @@ impl<'w, W: Write + ?Sized> Collection<'w, W> {
     }
 
     /// Writes `count` features, feature `k` by `each(collection, k)`, formatting them on
-    /// `threads` threads: chunks of features are formatted into buffers side by side, then
-    /// written in order, so the output is the same for every thread count and at most
-    /// `threads` chunks are held at a time. For the biggest outputs (a feature per triangle),
-    /// where formatting, not the computation, would dominate the run.
+    /// `threads` threads: while this thread writes one window of chunks, the threads format
+    /// the next, one chunk each, into buffers that are then written in order — so the output
+    /// is the same for every thread count and at most two windows are held at a time. With one
+    /// thread, formatting and writing take turns on this one. For the biggest outputs (a
+    /// feature per triangle), where formatting, not the computation, would dominate the run.
     pub fn par_features(
         &mut self,
         count: usize,
@@ -439,7 +440,6 @@ impl<'w, W: Write + ?Sized> Collection<'w, W> {
     ) -> io::Result<()> {
         const CHUNK: usize = 8192;
         let threads = threads.max(1);
-        let mut bufs: Vec<Vec<u8>> = vec![Vec::new(); threads];
         let first = self.first;
         let fill = |buf: &mut Vec<u8>, start: usize| -> io::Result<()> {
             buf.clear();
@@ -450,30 +450,44 @@ impl<'w, W: Write + ?Sized> Collection<'w, W> {
             };
             (start..end).try_for_each(|k| each(&mut fc, k))
         };
-        let mut start = 0;
-        while start < count {
-            std::thread::scope(|scope| -> io::Result<()> {
-                let (mine, others) = bufs.split_at_mut(1);
-                let helpers: Vec<_> = others
-                    .iter_mut()
-                    .enumerate()
-                    .map(|(t, buf)| {
-                        let at = start + (t + 1) * CHUNK;
-                        // Past the end the chunk is empty: the buffer is only cleared.
-                        scope.spawn(move || fill(buf, at))
-                    })
-                    .collect();
-                fill(&mut mine[0], start)?;
-                for h in helpers {
-                    h.join()
-                        .unwrap_or_else(|_| Err(io::Error::other("a formatting thread failed")))?;
-                }
-                Ok(())
-            })?;
-            for buf in &bufs {
-                self.w.write_all(buf)?;
+        if threads == 1 {
+            let mut buf = Vec::new();
+            for start in (0..count).step_by(CHUNK) {
+                fill(&mut buf, start)?;
+                self.w.write_all(&buf)?;
             }
-            start += threads * CHUNK;
+        } else {
+            let mut current: Vec<Vec<u8>> = vec![Vec::new(); threads];
+            let mut next: Vec<Vec<u8>> = vec![Vec::new(); threads];
+            let mut start = 0;
+            loop {
+                let formatting = start < count;
+                let w = &mut *self.w;
+                std::thread::scope(|scope| -> io::Result<()> {
+                    let helpers: Vec<_> = next
+                        .iter_mut()
+                        .enumerate()
+                        .filter(|_| formatting)
+                        .map(|(t, buf)| {
+                            let at = start + t * CHUNK;
+                            // Past the end a chunk is empty: its buffer is only cleared.
+                            scope.spawn(move || fill(buf, at))
+                        })
+                        .collect();
+                    let written = current.iter().try_for_each(|b| w.write_all(b));
+                    for h in helpers {
+                        h.join().unwrap_or_else(|_| {
+                            Err(io::Error::other("a formatting thread failed"))
+                        })?;
+                    }
+                    written
+                })?;
+                if !formatting {
+                    break;
+                }
+                std::mem::swap(&mut current, &mut next);
+                start += threads * CHUNK;
+            }
         }
         self.first = first && count == 0;
         Ok(())
