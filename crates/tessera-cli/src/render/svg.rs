@@ -188,8 +188,8 @@ fn path_into(out: &mut impl fmt::Write, f: &Frame, pts: &[[f64; 2]], closed: boo
 
 /// Formatted text streamed into an `io::Write`, keeping the first I/O error (`fmt::Write` can
 /// only say that something failed). The drawing code writes through `fmt::Write`, so the same
-/// code fills a `String` (the `render*` functions) or streams to the output (the `write*`
-/// functions); after an error the remaining writes do nothing.
+/// code fills a `String` (the tests' `render*` functions) or streams to the output (the
+/// `write*` functions); after an error the remaining writes do nothing.
 struct Stream<'w, W: io::Write + ?Sized> {
     w: &'w mut W,
     err: Option<io::Error>,
