@@ -1,12 +1,11 @@
 //! `tessera nearest`: the nearest site (or k nearest) of every query point.
 
-use super::note;
+use super::{count, note};
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::Result;
-use crate::io::json;
+use crate::io::{geojson, json};
 use crate::render::svg;
-use serde_json::json;
 use std::path::PathBuf;
 
 /// The `--help` epilogue.
@@ -114,8 +113,17 @@ pub fn run(config: Config) -> Result<()> {
             .map_err(|e| query_set.lib_error(e))?
     };
     let out = &config.output;
+    let what = format!(
+        "the {} of {}",
+        if config.k == 1 {
+            "nearest site".to_string()
+        } else {
+            format!("{} nearest sites", config.k)
+        },
+        count(queries.len(), "query", "queries")
+    );
     match out.format {
-        OutputFormat::Json => out.write(|w| {
+        OutputFormat::Json => out.write(config.quiet, &what, |w| {
             let mut o = json::Object::begin(w)?;
             o.field("type", "nearest")?;
             o.field("k", &config.k)?;
@@ -129,20 +137,28 @@ pub fn run(config: Config) -> Result<()> {
             }
             o.end()
         }),
-        OutputFormat::Geojson => out.write(|w| {
-            let lines: Vec<[[f64; 2]; 2]> = queries
-                .iter()
-                .zip(&answers)
-                .filter_map(|(q, a)| a.first().map(|&s| [*q, sites[s as usize]]))
-                .collect();
-            let doc = json!({"type": "FeatureCollection", "features": [
-                {"type": "Feature", "properties": {"type": "nearest", "k": config.k, "nearest": answers},
-                 "geometry": {"type": "MultiLineString", "coordinates": lines}},
-                {"type": "Feature", "properties": {"role": "sites"},
-                 "geometry": {"type": "MultiPoint", "coordinates": sites}},
-            ]});
-            serde_json::to_writer(&mut *w, &doc)?;
-            w.write_all(b"\n")
+        OutputFormat::Geojson => out.write(config.quiet, &what, |w| {
+            // Streamed: the query-to-site segments, then the sites.
+            let mut fc = geojson::Collection::begin(w)?;
+            fc.feature(
+                |p| {
+                    p.field("type", "nearest")?;
+                    p.field("k", &config.k)?;
+                    p.field_with("nearest", |w| {
+                        json::seq(w, &answers, |w, a| json::indices(w, a))
+                    })
+                },
+                Some("MultiLineString"),
+                |w| {
+                    let lines = queries
+                        .iter()
+                        .zip(&answers)
+                        .filter_map(|(q, a)| a.first().map(|&s| [*q, sites[s as usize]]));
+                    json::seq(w, lines, |w, l| json::points(w, l, false))
+                },
+            )?;
+            fc.multipoint(|p| p.field("role", "sites"), &sites)?;
+            fc.end()
         }),
         OutputFormat::Svg => {
             // Sites first, then the queries, each joined to its nearest site.
@@ -154,7 +170,7 @@ pub fn run(config: Config) -> Result<()> {
                 .enumerate()
                 .filter_map(|(i, a)| a.first().map(|&s| [s, base + i as u32]))
                 .collect();
-            let picture = svg::render_graph(&svg::GraphScene {
+            let scene = svg::GraphScene {
                 points: &points,
                 edges: &edges,
                 label: format!(
@@ -163,9 +179,11 @@ pub fn run(config: Config) -> Result<()> {
                     queries.len()
                 ),
                 caption: vec![config.command_line.clone()],
-            });
-            out.write(|w| w.write_all(picture.as_bytes()))
+            };
+            out.write(config.quiet, &what, |w| svg::write_graph(w, &scene))
         }
-        OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => Err(config::no_faces("nearest sites")),
+        OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
+            Err(config::no_faces("nearest sites"))
+        }
     }
 }
