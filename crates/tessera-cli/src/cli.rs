@@ -75,8 +75,9 @@ pub enum Command {
 /// Input, output and verbosity options shared by the commands that read a point file.
 #[derive(clap::Args, Debug, Clone)]
 pub struct IoArgs {
-    /// Input file (.txt .xyz .csv .tsv, .geojson .json, .ply, .obj, .off); `-` or nothing reads
-    /// standard input (its format is recognised from the content, or give --input-format).
+    /// Input file (.txt .xyz .csv .tsv, .geojson .json, .ply, .obj, .off, .las .laz, .pcd, .asc
+    /// ESRI grid; any of them gzip-compressed, e.g. .csv.gz); `-` or nothing reads standard
+    /// input (its format is recognised from the content, or give --input-format).
     pub input: Option<PathBuf>,
     /// Output file, written atomically; its extension gives the format. Without it the result
     /// goes to standard output as json.
@@ -88,9 +89,35 @@ pub struct IoArgs {
     /// Input format, overriding the extension of INPUT.
     #[arg(long, value_enum, value_name = "FORMAT")]
     pub input_format: Option<InputFormatArg>,
+    /// How to read the input: columns, grids, LAS filters.
+    #[command(flatten)]
+    pub read: ReadArgs,
     /// No progress bar and no notes on standard error (errors are still printed).
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+/// Reader options: which columns of a CSV, how a matrix of heights is placed, which LAS points.
+#[derive(clap::Args, Debug, Clone, Default, PartialEq, Eq)]
+#[command(next_help_heading = "Reading")]
+pub struct ReadArgs {
+    /// Delimited text: the columns holding x,y[,z], as 1-based numbers (`--columns 2,3,4`) or
+    /// header names (`--columns lon,lat,elev`). Without it a header picks them by name (x y z,
+    /// lon lat, easting northing, elevation, ...), and files without one must have 2 or 3
+    /// columns.
+    #[arg(long, value_name = "COLS")]
+    pub columns: Option<String>,
+    /// A text matrix of heights (rows of numbers, no header): the value in row i, column j is
+    /// the point (X0 + j·DX, Y0 + i·DY, value). DY defaults to -DX: row 0 is the top (north)
+    /// row, as in images and ESRI grids; give a positive DY when row 0 is the bottom.
+    #[arg(long, value_name = "X0,Y0,DX[,DY]", allow_hyphen_values = true)]
+    pub grid: Option<String>,
+    /// LAS/LAZ: keep only points of these classifications (`--class 2` ground, `--class 2,9`).
+    #[arg(long, value_name = "N[,M...]")]
+    pub class: Option<String>,
+    /// LAS/LAZ: keep only first returns, last returns, or return number N.
+    #[arg(long, value_name = "first|last|N")]
+    pub returns: Option<String>,
 }
 
 /// Output formats.
@@ -113,7 +140,7 @@ pub enum OutputFormat {
 /// Input formats for --input-format.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum InputFormatArg {
-    /// `x y [z]` per line.
+    /// `x y [z]` per line (CSV/TSV with a header choosing the columns), or a matrix with --grid.
     Text,
     /// GeoJSON, or a JSON array of [x, y] positions.
     Geojson,
@@ -123,6 +150,12 @@ pub enum InputFormatArg {
     Obj,
     /// OFF.
     Off,
+    /// ASPRS LAS or LAZ.
+    Las,
+    /// PCL point cloud data (ascii, binary, binary_compressed).
+    Pcd,
+    /// ESRI ASCII grid (ncols, nrows, xllcorner, ...).
+    Grid,
 }
 
 #[cfg(test)]

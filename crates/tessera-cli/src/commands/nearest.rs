@@ -68,6 +68,7 @@ impl Config {
             output: None,
             format: None,
             input_format: args.io.input_format,
+            read: args.io.read.clone(),
             quiet: args.io.quiet,
         };
         let (sites, _) = config::resolve_io(&site_args)?;

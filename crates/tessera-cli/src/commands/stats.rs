@@ -78,6 +78,7 @@ fn io_args(input: Option<PathBuf>, output: Option<PathBuf>, quiet: bool) -> IoAr
         output,
         format: Some(crate::cli::OutputFormat::Json),
         input_format: None,
+        read: Default::default(),
         quiet,
     }
 }

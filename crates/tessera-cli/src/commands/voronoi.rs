@@ -123,6 +123,7 @@ fn parse_clip(text: &str, io: &IoArgs) -> Result<Clip> {
         output: None,
         format: None,
         input_format: None,
+        read: Default::default(),
         quiet: io.quiet,
     };
     let (spec, _) = config::resolve_io(&clip_args)?;

@@ -1,17 +1,27 @@
 //! Reading point sets from files and writing results. Readers stream and remember, for every
-//! point, where it came from (line or byte offset) so that errors can name the place.
+//! point, where it came from (line, byte offset or record) so that errors can name the place.
+//!
+//! [`read_stream`] is the one door for inputs: gzip is recognised by its magic bytes and
+//! decompressed while streaming, the format is the one asked for (`--input-format` or the
+//! extension) or else recognised from the content, binary data handed to a text reader is
+//! refused with a message saying what it looks like, and the reader options (`--columns`,
+//! `--grid`, `--class`, `--returns`) are checked to apply to the format before reading.
 
 pub mod atomic;
 pub mod detect;
+// FUZZ pub mod fuzz;
 pub mod geojson;
+pub mod grid;
 pub mod json;
+pub mod las;
 pub mod mesh;
 pub mod obj_off;
+pub mod pcd;
 pub mod ply;
 pub mod text;
 
 use crate::error::{CliError, Result};
-use std::io::Read;
+use std::io::{Cursor, Read, Seek, SeekFrom};
 
 /// The coordinates read from a file: two or three per point, as the file gave them.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,6 +39,11 @@ impl Coords {
             Coords::D2(p) => p.len(),
             Coords::D3(p) => p.len(),
         }
+    }
+
+    /// Whether there are no points.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 
     /// Coordinates per point (2 or 3).
@@ -62,6 +77,15 @@ pub enum Origin {
         /// Bytes per vertex record.
         stride: u64,
     },
+    /// Binary records of which some were skipped (filtered LAS, NaN points of a PCD): `runs`
+    /// map points to record numbers as [`Origin::Lines`] maps them to lines; with `bytes =
+    /// Some((start, stride))` the place is record `r`'s byte offset `start + r * stride`.
+    Records {
+        /// Runs `(first point, its record)`.
+        runs: Vec<(u32, u64)>,
+        /// `(byte offset of record 0, bytes per record)` when records sit at fixed offsets.
+        bytes: Option<(u64, u64)>,
+    },
     /// Formats without useful positions (GeoJSON values): points are named by index only.
     Index,
 }
@@ -73,32 +97,50 @@ pub enum Loc {
     Line(u64),
     /// A 0-based byte offset.
     Byte(u64),
+    /// A 0-based record number of a binary body without fixed offsets (LAZ, compressed PCD).
+    Record(u64),
+}
+
+/// Extends `runs` by point `index` at `at`, starting a new run unless consecutive.
+fn push_run(runs: &mut Vec<(u32, u64)>, index: usize, at: u64) {
+    if let Some(&(first, start)) = runs.last() {
+        if start + (index as u64 - first as u64) == at {
+            return;
+        }
+    }
+    // Past u32::MAX points the library refuses the input anyway; saturating keeps the map
+    // well-formed until that error is reported.
+    runs.push((u32::try_from(index).unwrap_or(u32::MAX), at));
+}
+
+fn locate_run(runs: &[(u32, u64)], index: usize) -> Option<u64> {
+    let k = runs.partition_point(|&(first, _)| first as usize <= index);
+    let (first, at) = *runs.get(k.checked_sub(1)?)?;
+    Some(at + (index as u64 - first as u64))
 }
 
 impl Origin {
-    /// Records that point `index` is on `line`, extending the current run when consecutive.
+    /// Records that point `index` is on `line` (or is record `line` of [`Origin::Records`]),
+    /// extending the current run when consecutive.
     pub fn push_line(&mut self, index: usize, line: u64) {
-        if let Origin::Lines(runs) = self {
-            if let Some(&(first, start)) = runs.last() {
-                if start + (index as u64 - first as u64) == line {
-                    return;
-                }
-            }
-            // Past u32::MAX points the library refuses the input anyway; saturating keeps the
-            // map well-formed until that error is reported.
-            runs.push((u32::try_from(index).unwrap_or(u32::MAX), line));
+        match self {
+            Origin::Lines(runs) | Origin::Records { runs, .. } => push_run(runs, index, line),
+            Origin::Bytes { .. } | Origin::Index => {}
         }
     }
 
     /// Where point `index` came from, when known.
     pub fn locate(&self, index: usize) -> Option<Loc> {
         match self {
-            Origin::Lines(runs) => {
-                let k = runs.partition_point(|&(first, _)| first as usize <= index);
-                let (first, line) = *runs.get(k.checked_sub(1)?)?;
-                Some(Loc::Line(line + (index as u64 - first as u64)))
-            }
+            Origin::Lines(runs) => Some(Loc::Line(locate_run(runs, index)?)),
             Origin::Bytes { start, stride } => Some(Loc::Byte(start + index as u64 * stride)),
+            Origin::Records { runs, bytes } => {
+                let r = locate_run(runs, index)?;
+                Some(match bytes {
+                    Some((start, stride)) => Loc::Byte(start + r * stride),
+                    None => Loc::Record(r),
+                })
+            }
             Origin::Index => None,
         }
     }
@@ -136,6 +178,7 @@ impl PointSet {
         match self.origin.locate(index) {
             Some(Loc::Line(l)) => format!("{}:{l}", self.name),
             Some(Loc::Byte(b)) => format!("{}: byte {b}", self.name),
+            Some(Loc::Record(r)) => format!("{}: record {r}", self.name),
             None => self.name.clone(),
         }
     }
@@ -145,6 +188,7 @@ impl PointSet {
         match self.origin.locate(index) {
             Some(Loc::Line(l)) => format!("point {index} at line {l}"),
             Some(Loc::Byte(b)) => format!("point {index} at byte {b}"),
+            Some(Loc::Record(r)) => format!("point {index} (record {r})"),
             None => format!("point {index}"),
         }
     }
@@ -176,7 +220,7 @@ impl PointSet {
 /// What kind of file an input is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum InputFormat {
-    /// `x y [z]` per line (`.txt .xyz .csv .tsv`).
+    /// `x y [z]` per line (`.txt .xyz .csv .tsv`), or a matrix of heights with `--grid`.
     Text,
     /// GeoJSON (`.geojson .json`), also a bare JSON array of `[x, y]` positions.
     GeoJson,
@@ -186,33 +230,298 @@ pub enum InputFormat {
     Obj,
     /// OFF.
     Off,
+    /// ASPRS LAS or LAZ (`.las .laz`).
+    Las,
+    /// PCL's point cloud data (`.pcd`), ascii, binary or binary_compressed.
+    Pcd,
+    /// An ESRI ASCII grid (`ncols nrows xllcorner ...`, usually `.asc`).
+    Grid,
 }
 
-/// Reads a point set in `format` from `reader`; `name` is used in messages and `total` (the
-/// file size, when known) drives the progress bar.
+impl InputFormat {
+    /// The name used in messages and by `--input-format`.
+    pub fn name(self) -> &'static str {
+        match self {
+            InputFormat::Text => "text",
+            InputFormat::GeoJson => "geojson",
+            InputFormat::Ply => "ply",
+            InputFormat::Obj => "obj",
+            InputFormat::Off => "off",
+            InputFormat::Las => "las",
+            InputFormat::Pcd => "pcd",
+            InputFormat::Grid => "grid",
+        }
+    }
+
+    /// Whether its reader expects text (and so must refuse binary data with a clear message).
+    fn is_text(self) -> bool {
+        matches!(
+            self,
+            InputFormat::Text
+                | InputFormat::GeoJson
+                | InputFormat::Obj
+                | InputFormat::Off
+                | InputFormat::Grid
+        )
+    }
+}
+
+/// Which columns of delimited text hold x, y (and z): `--columns`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Columns {
+    /// 0-based column numbers (the command line takes them 1-based).
+    Numbers(Vec<usize>),
+    /// Header names, matched case-insensitively.
+    Names(Vec<String>),
+}
+
+/// Which LAS returns to keep: `--returns`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Returns {
+    /// Return number 1.
+    First,
+    /// Return number equal to the number of returns of the pulse.
+    Last,
+    /// Return number N.
+    Number(u8),
+}
+
+/// The georeferencing of a matrix of heights: `--grid X0,Y0,DX[,DY]`. The value in row `i`,
+/// column `j` is the point `(x0 + j·dx, y0 + i·dy, value)`; `dy` defaults to `-dx` (row 0 at
+/// the top, as in images, ESRI grids and GDAL).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GridSpec {
+    /// x of the value in row 0, column 0 (a cell centre).
+    pub x0: f64,
+    /// y of the value in row 0, column 0.
+    pub y0: f64,
+    /// Step in x from one column to the next.
+    pub dx: f64,
+    /// Step in y from one row to the next (negative: rows go down).
+    pub dy: f64,
+}
+
+/// The reader options of the command line, resolved.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ReadOptions {
+    /// `--columns`: which columns of delimited text are x y [z].
+    pub columns: Option<Columns>,
+    /// `--class`: the LAS classifications to keep.
+    pub classes: Option<Vec<u8>>,
+    /// `--returns`: the LAS returns to keep.
+    pub returns: Option<Returns>,
+    /// `--grid`: read a matrix of heights as a grid.
+    pub grid: Option<GridSpec>,
+}
+
+impl ReadOptions {
+    /// Refuses options that the format does not use (they would silently do nothing).
+    fn check(&self, format: InputFormat, name: &str) -> Result<()> {
+        let used_by = |flag: &str, what: &str| {
+            CliError::usage(
+                format!(
+                    "{flag} is for {what}, but {name} is read as {}",
+                    format.name()
+                ),
+                "drop it, or give --input-format if the format was guessed wrong",
+            )
+        };
+        if format != InputFormat::Las {
+            if self.classes.is_some() {
+                return Err(used_by("--class", "LAS/LAZ input"));
+            }
+            if self.returns.is_some() {
+                return Err(used_by("--returns", "LAS/LAZ input"));
+            }
+        }
+        if format != InputFormat::Text {
+            if self.columns.is_some() {
+                return Err(used_by("--columns", "delimited text"));
+            }
+            if self.grid.is_some() {
+                let what = if format == InputFormat::Grid {
+                    "a text matrix of heights (an ESRI grid's header already places it)"
+                } else {
+                    "a text matrix of heights"
+                };
+                return Err(used_by("--grid", what));
+            }
+        }
+        if self.columns.is_some() && self.grid.is_some() {
+            return Err(CliError::usage(
+                "--columns and --grid cannot be used together",
+                "--grid reads every value of a matrix; --columns picks x y z columns",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Reads a point set in `format` from `reader` with the default reader options; `name` is used
+/// in messages.
+///
+/// # Errors
+/// Everything the readers report.
 pub fn read_points(
     reader: impl Read,
     format: InputFormat,
     name: &str,
     progress: &crate::progress::Progress,
 ) -> Result<PointSet> {
-    let reader = crate::progress::Counting::new(reader, progress);
-    let set = match format {
-        InputFormat::Text => text::read(reader, name)?,
-        InputFormat::GeoJson => geojson::read(reader, name)?,
-        InputFormat::Ply => ply::read(reader, name)?,
-        InputFormat::Obj => obj_off::read_obj(reader, name)?,
-        InputFormat::Off => obj_off::read_off(reader, name)?,
+    read_stream(
+        reader,
+        Some(format),
+        name,
+        &ReadOptions::default(),
+        progress,
+    )
+}
+
+/// Reads `name` from an open file: a LAS/LAZ file is read in place (the las crate seeks in
+/// it), everything else streams through [`read_stream`].
+///
+/// # Errors
+/// Everything the readers report, and read/seek failures.
+pub fn read_file(
+    mut file: std::fs::File,
+    format: Option<InputFormat>,
+    name: &str,
+    options: &ReadOptions,
+    progress: &crate::progress::Progress,
+) -> Result<PointSet> {
+    let mut magic = [0u8; 4];
+    let got =
+        read_up_to(&mut file, &mut magic).map_err(|e| CliError::io(name, "cannot read", &e))?;
+    file.seek(SeekFrom::Start(0))
+        .map_err(|e| CliError::io(name, "cannot read", &e))?;
+    let las = &magic[..got] == b"LASF";
+    if las && matches!(format, None | Some(InputFormat::Las)) {
+        options.check(InputFormat::Las, name)?;
+        let set = las::read(std::io::BufReader::new(file), name, options, progress)?;
+        progress.finish();
+        return non_empty(set);
+    }
+    read_stream(file, format, name, options, progress)
+}
+
+fn read_up_to(r: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut n = 0;
+    while n < buf.len() {
+        match r.read(&mut buf[n..]) {
+            Ok(0) => break,
+            Ok(k) => n += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(n)
+}
+
+/// The first `n` bytes of `r` (fewer at the end of the input), and `r` itself.
+fn peek<R: Read>(mut r: R, n: usize) -> std::io::Result<(Vec<u8>, R)> {
+    let mut head = Vec::with_capacity(n);
+    (&mut r).take(n as u64).read_to_end(&mut head)?;
+    Ok((head, r))
+}
+
+/// A gzip stream whose read errors say that the compressed data is at fault.
+struct Gunzip<R: Read>(flate2::read::MultiGzDecoder<R>);
+
+impl<R: Read> Read for Gunzip<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        self.0.read(buf).map_err(|e| {
+            std::io::Error::other(format!("the gzip data is corrupt or cut off ({e})"))
+        })
+    }
+}
+
+/// Reads a point set from a stream: gzip (by its magic bytes) is decompressed on the fly, the
+/// format is `format` or else recognised from the (decompressed) content, binary data for a
+/// text reader is refused naming what it looks like, and the options are checked against the
+/// format. `progress` sees the bytes of the stream as given (compressed).
+///
+/// # Errors
+/// Everything the readers report, an option the format does not use (exit 2), read failures.
+pub fn read_stream(
+    reader: impl Read,
+    format: Option<InputFormat>,
+    name: &str,
+    options: &ReadOptions,
+    progress: &crate::progress::Progress,
+) -> Result<PointSet> {
+    let io_err = |e: std::io::Error| CliError::io(name, "cannot read", &e);
+    let counting = crate::progress::Counting::new(reader, progress);
+    let (head, rest) = peek(counting, detect::HEAD).map_err(io_err)?;
+    let set = if detect::is_gzip(&head) {
+        let gz = Gunzip(flate2::read::MultiGzDecoder::new(
+            Cursor::new(head).chain(rest),
+        ));
+        let (head, rest) = peek(gz, detect::HEAD).map_err(io_err)?;
+        read_known(head, rest, format, name, options, progress)?
+    } else {
+        read_known(head, rest, format, name, options, progress)?
     };
     progress.finish();
-    if set.coords.len() == 0 {
+    non_empty(set)
+}
+
+fn non_empty(set: PointSet) -> Result<PointSet> {
+    if set.coords.is_empty() {
         return Err(CliError::input(
-            name,
+            set.name.clone(),
             "no points found (the file is empty or has only comments/headers)",
             "give a file with one point per line, `x y` or `x y z`",
         ));
     }
     Ok(set)
+}
+
+/// Dispatches on the format once the first bytes `head` of the (decompressed) content are
+/// known; `rest` is what follows them.
+fn read_known(
+    head: Vec<u8>,
+    rest: impl Read,
+    format: Option<InputFormat>,
+    name: &str,
+    options: &ReadOptions,
+    progress: &crate::progress::Progress,
+) -> Result<PointSet> {
+    let format = format.unwrap_or_else(|| detect::input_from_content(&head));
+    options.check(format, name)?;
+    if format.is_text() {
+        if let Some(looks) = detect::binary_kind(&head) {
+            return Err(CliError::input(
+                name,
+                format!(
+                    "this looks like {}, not {} input",
+                    looks.what,
+                    format.name()
+                ),
+                looks.hint,
+            ));
+        }
+    }
+    let mut reader = Cursor::new(head).chain(rest);
+    match format {
+        InputFormat::Text => match &options.grid {
+            Some(grid) => grid::read_matrix(reader, name, grid),
+            None => text::read_with(reader, name, options.columns.as_ref()),
+        },
+        InputFormat::GeoJson => geojson::read(reader, name),
+        InputFormat::Ply => ply::read(reader, name),
+        InputFormat::Obj => obj_off::read_obj(reader, name),
+        InputFormat::Off => obj_off::read_off(reader, name),
+        InputFormat::Pcd => pcd::read(reader, name),
+        InputFormat::Grid => grid::read_esri(reader, name),
+        InputFormat::Las => {
+            // The las crate seeks: hold the (decompressed or piped) bytes in memory.
+            let mut bytes = Vec::new();
+            reader
+                .read_to_end(&mut bytes)
+                .map_err(|e| CliError::io(name, "cannot read", &e))?;
+            las::read(Cursor::new(bytes), name, options, progress)
+        }
+    }
 }
 
 /// An error at `name:line`.
@@ -237,6 +546,25 @@ pub(crate) fn check_finite(name: &str, line: u64, point: usize, coords: &[f64]) 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn records_map_points_to_bytes_or_record_numbers() {
+        let mut o = Origin::Records {
+            runs: Vec::new(),
+            bytes: Some((227, 34)),
+        };
+        for (i, r) in [(0, 0), (1, 1), (2, 5)] {
+            o.push_line(i, r);
+        }
+        assert_eq!(o.locate(1), Some(Loc::Byte(227 + 34)));
+        assert_eq!(o.locate(2), Some(Loc::Byte(227 + 5 * 34)));
+        let mut o = Origin::Records {
+            runs: Vec::new(),
+            bytes: None,
+        };
+        o.push_line(0, 7);
+        assert_eq!(o.locate(0), Some(Loc::Record(7)));
+    }
 
     #[test]
     fn origin_runs_compress_consecutive_lines() {
