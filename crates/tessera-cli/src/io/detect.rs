@@ -246,7 +246,7 @@ pub fn binary_kind(head: &[u8]) -> Option<Looks> {
     };
     if head.contains(&0) || bad_utf8 {
         return Some(Looks {
-            what: "binary data, not text",
+            what: "binary data",
             hint: "give a text point file, or name the format with --input-format (ply, las, pcd)",
         });
     }

@@ -414,6 +414,45 @@ mod tests {
         assert!(e.to_string().contains("unknown header key \"foo\""), "{e}");
     }
 
+    /// See: ../shared/data/terrain: `values[j*87+i] = R_volcano[i+1, 61−j]` in volcano.json.
+    #[test]
+    fn volcano_matrix_matches_the_json() {
+        let dir =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/terrain");
+        let (Ok(csv), Ok(json)) = (
+            std::fs::read(dir.join("volcano_R_87x61.csv")),
+            std::fs::read_to_string(dir.join("volcano.json")),
+        ) else {
+            eprintln!("note: ../shared/data/terrain is missing; skipping");
+            return;
+        };
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let values: Vec<f64> = v["values"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        // Row i (from 0) at y = i, column j at x = j: the point's place gives R's indices.
+        let g = GridSpec {
+            x0: 0.0,
+            y0: 0.0,
+            dx: 1.0,
+            dy: 1.0,
+        };
+        let s = read_matrix(&csv[..], "volcano.csv", &g).unwrap();
+        let Coords::D3(p) = &s.coords else {
+            panic!("3D")
+        };
+        assert_eq!(p.len(), 87 * 61);
+        for q in p {
+            let (i, j) = (q[1] as usize, q[0] as usize);
+            assert_eq!(q[2], values[(60 - j) * 87 + i], "R[{}, {}]", i + 1, j + 1);
+        }
+        assert_eq!(p[0], [0.0, 0.0, 100.0]);
+        assert_eq!(p[87 * 61 - 1], [60.0, 86.0, 94.0]);
+    }
+
     #[test]
     fn matrix_rows_and_columns() {
         let g = GridSpec {

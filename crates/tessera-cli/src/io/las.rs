@@ -415,6 +415,46 @@ mod tests {
         assert_eq!(laz.origin.locate(3), Some(Loc::Record(3)));
     }
 
+    /// See: ../shared/data/lidar (laspy's simple.las and its CSV export with 2 decimals).
+    #[test]
+    fn simple_las_is_its_csv_bit_for_bit() {
+        let dir =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/lidar");
+        let (Ok(las), Ok(csv)) = (
+            std::fs::read(dir.join("simple.las")),
+            std::fs::read_to_string(dir.join("simple_las_points.csv")),
+        ) else {
+            eprintln!("note: ../shared/data/lidar is missing; skipping");
+            return;
+        };
+        let s = read_bytes(las, &ReadOptions::default()).unwrap();
+        let want: Vec<[f64; 3]> = csv
+            .lines()
+            .skip(1)
+            .map(|l| {
+                let v: Vec<f64> = l.split(',').take(3).map(|t| t.parse().unwrap()).collect();
+                [v[0], v[1], v[2]]
+            })
+            .collect();
+        assert_eq!(want.len(), 1065);
+        let Coords::D3(got) = &s.coords else {
+            panic!("LAS is 3D")
+        };
+        // Every coordinate is the double nearest the printed decimal ...
+        assert_eq!(got, &want);
+        // ... where the specification's X·scale + offset misses many of them.
+        let affine = got
+            .iter()
+            .flatten()
+            .filter(|c| {
+                let raw = (**c * 100.0).round() as i32;
+                f64::from(raw) * 0.01 + -0.0 != **c
+            })
+            .count();
+        assert_eq!(affine, 427);
+        assert_eq!(s.origin.locate(1), Some(Loc::Byte(227 + 34)));
+    }
+
     #[test]
     fn broken_files_are_errors() {
         let full = las_bytes(&PTS, 0.01, 0.0, false);

@@ -442,14 +442,16 @@ fn match_names(h: &Header, name: &str, wanted: &[String]) -> Result<Vec<usize>> 
             .collect();
         match hits.as_slice() {
             [k] => sel.push(*k),
-            [] => return Err(CliError::input(
-                format!("{name}:{}", h.line),
-                format!(
+            [] => {
+                return Err(CliError::input(
+                    format!("{name}:{}", h.line),
+                    format!(
                     "--columns names \"{w}\", but the header has no such column (columns seen: {})",
                     seen_columns(h)
                 ),
-                "use one of the names seen, or column numbers from 1",
-            )),
+                    "use one of the names seen, or column numbers from 1",
+                ))
+            }
             _ => {
                 return Err(CliError::input(
                     format!("{name}:{}", h.line),

@@ -13,6 +13,7 @@ mod medial_axis;
 mod nearest;
 mod polygon;
 mod proximity;
+mod readers;
 mod stats;
 mod triangulate;
 mod voronoi;

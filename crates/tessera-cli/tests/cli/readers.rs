@@ -1,0 +1,551 @@
+//! The readers through the real binary: LAS/LAZ against laspy's CSV export, PCD clouds, gzip,
+//! CSV headers and --columns, grids, binary files handed to text readers, content sniffing on
+//! standard input.
+
+use crate::harness::{shared_data, vertices, TestEnv};
+use serde_json::Value;
+use std::io::Write;
+use std::path::Path;
+
+fn gzip(bytes: &[u8]) -> Vec<u8> {
+    let mut e = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    e.write_all(bytes).expect("gzip in memory");
+    e.finish().expect("gzip in memory")
+}
+
+/// The MultiPoint of a `--format geojson` hull output: every input point's x y.
+fn geojson_points(v: &Value) -> Vec<[f64; 2]> {
+    let features = v["features"].as_array().expect("a FeatureCollection");
+    let points = features
+        .iter()
+        .find(|f| f["properties"]["type"] == "points")
+        .unwrap_or_else(|| panic!("no points feature in {v}"));
+    points["geometry"]["coordinates"]
+        .as_array()
+        .expect("coordinates")
+        .iter()
+        .map(|p| [p[0].as_f64().expect("x"), p[1].as_f64().expect("y")])
+        .collect()
+}
+
+/// The first columns of a CSV with a header line, parsed as f64.
+fn csv_columns(path: &Path, n: usize) -> Vec<Vec<f64>> {
+    std::fs::read_to_string(path)
+        .expect("the csv is readable")
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .take(n)
+                .map(|f| f.parse::<f64>().expect("a number"))
+                .collect()
+        })
+        .collect()
+}
+
+fn xy(rows: &[Vec<f64>]) -> Vec<[f64; 2]> {
+    rows.iter().map(|r| [r[0], r[1]]).collect()
+}
+
+/// The vertex lines of an OFF output.
+fn off_vertices(text: &str) -> Vec<[f64; 3]> {
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty());
+    assert_eq!(lines.next(), Some("OFF"));
+    let counts: Vec<usize> = lines
+        .next()
+        .expect("counts")
+        .split_whitespace()
+        .map(|t| t.parse().expect("a count"))
+        .collect();
+    (0..counts[0])
+        .map(|_| {
+            let v: Vec<f64> = lines
+                .next()
+                .expect("a vertex")
+                .split_whitespace()
+                .map(|t| t.parse().expect("a coordinate"))
+                .collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect()
+}
+
+#[test]
+fn las_gives_exactly_the_points_of_laspys_csv() {
+    let (Some(las), Some(csv)) = (
+        shared_data("lidar/simple.las"),
+        shared_data("lidar/simple_las_points.csv"),
+    ) else {
+        return;
+    };
+    let env = TestEnv::new();
+    let las = las.to_str().expect("utf-8 path");
+    let csv = csv.to_str().expect("utf-8 path");
+    let want = csv_columns(Path::new(csv), 3);
+    assert_eq!(want.len(), 1065);
+    // x y of all 1065 points, bit for bit: the scale 0.01 is applied as a division by 100,
+    // giving the double nearest the decimal that laspy printed (X·0.01 misses 427 of them).
+    let v = env.run(&["hull", las, "--format", "geojson"]).json();
+    assert_eq!(geojson_points(&v), xy(&want));
+    // z too: the 3D hull of the LAS is the 3D hull of the CSV (whose header picks x,y,z out
+    // of 7 columns), vertices and faces.
+    let a = env.run(&["hull", "--3d", las]).json();
+    let r = env.run(&["hull", "--3d", csv]);
+    assert!(
+        r.stderr.contains("4 other columns ignored"),
+        "the header note: {r:?}"
+    );
+    let b = r.json();
+    assert_eq!(a["vertices"], b["vertices"]);
+    assert_eq!(a["faces"], b["faces"]);
+    let hull = env.run(&["hull", "--3d", las, "--format", "off"]);
+    assert_eq!(hull.code, 0, "{hull:?}");
+    for (k, p) in vertices(&a).iter().zip(off_vertices(&hull.stdout)) {
+        let w = &want[*k as usize];
+        assert_eq!(p, [w[0], w[1], w[2]], "point {k}");
+    }
+}
+
+#[test]
+fn las_class_and_return_filters() {
+    let (Some(las), Some(ground), Some(all)) = (
+        shared_data("lidar/simple.las"),
+        shared_data("lidar/simple_las_ground.csv"),
+        shared_data("lidar/simple_las_points.csv"),
+    ) else {
+        return;
+    };
+    let env = TestEnv::new();
+    let las = las.to_str().expect("utf-8 path");
+    let r = env.run(&["hull", las, "--class", "2", "--format", "geojson"]);
+    assert!(
+        r.stderr.contains("--class 2 kept 276 of 1065 points"),
+        "{r:?}"
+    );
+    let want = csv_columns(&ground, 3);
+    assert_eq!(want.len(), 276);
+    assert_eq!(geojson_points(&r.json()), xy(&want));
+    // Return numbers: laspy's header counts 925 first returns.
+    let rows = csv_columns(&all, 7);
+    let r = env.run(&["hull", las, "--returns", "first", "--format", "geojson"]);
+    assert_eq!(geojson_points(&r.json()).len(), 925, "{r:?}");
+    let last: Vec<[f64; 2]> = rows
+        .iter()
+        .filter(|r| r[4] == r[5])
+        .map(|r| [r[0], r[1]])
+        .collect();
+    let r = env.run(&["hull", las, "--returns", "last", "--format", "geojson"]);
+    assert_eq!(geojson_points(&r.json()), last);
+    let second: Vec<[f64; 2]> = rows
+        .iter()
+        .filter(|r| r[4] == 2.0 && r[6] == 1.0)
+        .map(|r| [r[0], r[1]])
+        .collect();
+    let r = env.run(&[
+        "hull",
+        las,
+        "--returns",
+        "2",
+        "--class",
+        "1",
+        "--format",
+        "geojson",
+    ]);
+    assert_eq!(geojson_points(&r.json()), second);
+    env.run(&["hull", las, "--class", "7"]).fails(
+        1,
+        "--class 7 keeps none of the 1065 points: the file has class 1 (789 points), class 2 (276 points)",
+    );
+    env.run(&["hull", las, "--class", "ground"]).fails(
+        2,
+        "--class ground: \"ground\" is not a classification 0-255",
+    );
+    env.run(&["hull", las, "--returns", "0"])
+        .fails(2, "--returns 0: not first, last or a return number");
+    // A filter that cannot apply is refused rather than ignored.
+    env.write("p.txt", "0 0\n1 0\n0 1\n");
+    env.run(&["hull", "p.txt", "--class", "2"])
+        .fails(2, "--class is for LAS/LAZ input, but p.txt is read as text");
+}
+
+#[test]
+fn laz_reads_like_las_from_files_stdin_and_gzip() {
+    let Some(las_path) = shared_data("lidar/simple.las") else {
+        return;
+    };
+    let env = TestEnv::new();
+    // A LAZ of the same records, written by the las crate (laz-rs).
+    let mut reader = las::Reader::from_path(&las_path).expect("simple.las opens");
+    let mut header = reader.header().clone();
+    let points = reader.read_all().expect("simple.las reads");
+    header.clear();
+    let laz = env.path("simple.laz");
+    {
+        let mut w = las::Writer::from_path(&laz, header).expect("the LAZ writer starts");
+        w.write_points(&points).expect("the points compress");
+        w.close().expect("the LAZ file closes");
+    }
+    let las_bytes = std::fs::read(&las_path).expect("simple.las");
+    let laz_bytes = std::fs::read(&laz).expect("simple.laz");
+    assert!(
+        laz_bytes.len() < las_bytes.len() / 2,
+        "compressed: {}",
+        laz_bytes.len()
+    );
+    let las = las_path.to_str().expect("utf-8 path");
+    let want = env.run(&["hull", las, "--format", "geojson"]).json();
+    assert_eq!(geojson_points(&want).len(), 1065);
+    let got = env
+        .run(&["hull", "simple.laz", "--format", "geojson"])
+        .json();
+    assert_eq!(got, want);
+    // Standard input: LASF is recognised; a gzip of it too.
+    for bytes in [las_bytes.clone(), laz_bytes, gzip(&las_bytes)] {
+        let r = env.run_stdin(&["hull", "--format", "geojson"], Some(&bytes));
+        assert_eq!(r.json(), want);
+    }
+    env.write("cloud.las.gz", gzip(&las_bytes));
+    assert_eq!(
+        env.run(&["hull", "cloud.las.gz", "--format", "geojson"])
+            .json(),
+        want
+    );
+    // A cut-off LAS names the file.
+    env.write("cut.las", &las_bytes[..150]);
+    env.run(&["hull", "cut.las"])
+        .fails(1, "cut.las: cannot read the LAS file");
+}
+
+#[test]
+fn pcd_ascii_binary_and_compressed() {
+    let Some(bunny) = shared_data("pcl/bunny.pcd") else {
+        return;
+    };
+    let env = TestEnv::new();
+    let b = bunny.to_str().expect("utf-8 path");
+    // bunny.pcd: 397 points, whose 3D hull qhull gives as 105 vertices and 206 triangles.
+    let v = env.run(&["hull", "--3d", b]).json();
+    assert_eq!(vertices(&v).len(), 105);
+    assert_eq!(v["faces"].as_array().expect("faces").len(), 206);
+    // The same points as double fields in a binary PCD, behind an intensity field, and
+    // compressed (LZF literal runs), and on standard input.
+    let text = std::fs::read_to_string(&bunny).expect("bunny.pcd");
+    let pts: Vec<[f64; 3]> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("DATA"))
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .map(|t| t.parse().expect("a number"))
+                .collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect();
+    assert_eq!(pts.len(), 397);
+    let head = |data: &str| {
+        format!(
+            "# .PCD v0.7\nVERSION 0.7\nFIELDS intensity x y z\nSIZE 2 8 8 8\nTYPE U F F F\nCOUNT 1 1 1 1\nWIDTH 397\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 397\nDATA {data}\n"
+        )
+        .into_bytes()
+    };
+    let mut binary = head("binary");
+    for p in &pts {
+        binary.extend(9u16.to_le_bytes());
+        for c in p {
+            binary.extend(c.to_le_bytes());
+        }
+    }
+    env.write("bin.pcd", &binary);
+    let mut soa: Vec<u8> = pts.iter().flat_map(|_| 9u16.to_le_bytes()).collect();
+    for k in 0..3 {
+        soa.extend(pts.iter().flat_map(|p| p[k].to_le_bytes()));
+    }
+    let packed: Vec<u8> = soa
+        .chunks(32)
+        .flat_map(|c| std::iter::once((c.len() - 1) as u8).chain(c.iter().copied()))
+        .collect();
+    let mut compressed = head("binary_compressed");
+    compressed.extend((packed.len() as u32).to_le_bytes());
+    compressed.extend((soa.len() as u32).to_le_bytes());
+    compressed.extend(&packed);
+    env.write("packed.pcd", &compressed);
+    for f in ["bin.pcd", "packed.pcd"] {
+        let w = env.run(&["hull", "--3d", f]).json();
+        assert_eq!(w, v, "{f}");
+    }
+    let r = env.run_stdin(&["hull", "--3d"], Some(&binary));
+    assert_eq!(r.json(), v);
+    // A binary PCD named .txt is named, not parsed as text.
+    env.write("bin.txt", &binary);
+    env.run(&["hull", "bin.txt"]).fails(
+        1,
+        "bin.txt: this looks like a PCD point cloud, not text input — name it .pcd",
+    );
+    // Cut off: the byte offset of the cut record.
+    env.write("cut.pcd", &binary[..binary.len() - 10]);
+    env.run(&["hull", "cut.pcd"])
+        .fails(1, "truncated binary PCD: point 396 of 397 is cut off");
+}
+
+#[test]
+fn pcd_nan_points_are_skipped_with_a_note() {
+    let env = TestEnv::new();
+    env.write(
+        "org.pcd",
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 3\nPOINTS 6\nDATA ascii\n0 0 0\nnan nan nan\n4 0 1\nnan nan nan\n4 4 2\n0 4 3\n",
+    );
+    let r = env.run(&["hull", "org.pcd"]);
+    assert_eq!(vertices(&r.json()), [0, 1, 2, 3]);
+    assert!(
+        r.stderr
+            .contains("org.pcd: 2 of 6 points have NaN coordinates (PCL's mark for no measurement) and were skipped"),
+        "{r:?}"
+    );
+}
+
+#[test]
+fn gzip_is_recognised_by_its_bytes() {
+    let env = TestEnv::new();
+    let text = "x,y\n0,0\n4,0\n4,4\n0,4\n1,1\n";
+    let want = vertices(&env.run_stdin(&["hull"], Some(text.as_bytes())).json());
+    assert_eq!(want, [0, 1, 2, 3]);
+    let gz = gzip(text.as_bytes());
+    env.write("p.csv.gz", &gz);
+    env.write("p.gz", &gz);
+    // Named like text but gzip inside: the bytes decide.
+    env.write("p.csv", &gz);
+    for f in ["p.csv.gz", "p.gz", "p.csv"] {
+        assert_eq!(vertices(&env.run(&["hull", f]).json()), want, "{f}");
+    }
+    assert_eq!(vertices(&env.run_stdin(&["hull"], Some(&gz)).json()), want);
+    // Errors keep the line numbers of the decompressed text.
+    env.write("bad.csv.gz", gzip(b"x,y\n0,0\n1,zz\n"));
+    env.run(&["hull", "bad.csv.gz"]).fails(
+        1,
+        "bad.csv.gz:3: cannot parse \"zz\" (column 2 \"y\") as a number",
+    );
+    // A cut-off gzip stream.
+    env.write("cut.csv.gz", &gz[..gz.len() - 12]);
+    env.run(&["hull", "cut.csv.gz"])
+        .fails(1, "cannot read: the gzip data is corrupt or cut off");
+    // Gzip of a PLY and of GeoJSON.
+    let ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nend_header\n0 0\n4 0\n4 4\n0 4\n";
+    env.write("m.ply.gz", gzip(ply.as_bytes()));
+    assert_eq!(
+        vertices(&env.run(&["hull", "m.ply.gz"]).json()),
+        [0, 1, 2, 3]
+    );
+    env.write("g.json.gz", gzip(b"[[0,0],[4,0],[4,4],[0,4]]"));
+    assert_eq!(
+        vertices(&env.run(&["hull", "g.json.gz"]).json()),
+        [0, 1, 2, 3]
+    );
+}
+
+#[test]
+fn csv_headers_choose_columns_and_never_swap_lat_lon() {
+    let env = TestEnv::new();
+    // lat before lon: x must be the longitude. The hull starts at the lowest point (smallest
+    // y = latitude), which is the second row here.
+    env.write(
+        "places.csv",
+        "name,lat,lon,elev\nA,-36.80,174.70,10\nB,-36.90,174.80,20\n\"C, the third\",-36.85,174.95,30\nD,-36.70,174.85,40\n",
+    );
+    let r = env.run(&["hull", "places.csv", "--format", "geojson"]);
+    assert!(
+        r.stderr
+            .contains("x = \"lon\" (column 3), y = \"lat\" (column 2), z = \"elev\" (column 4)"),
+        "{r:?}"
+    );
+    let pts = geojson_points(&r.json());
+    assert_eq!(pts[0], [174.70, -36.80]);
+    assert_eq!(pts[2], [174.95, -36.85]);
+    // --columns by names and by numbers give the same points.
+    for cols in ["lon,lat", "3,2", "LON,Lat"] {
+        let r = env.run(&[
+            "hull",
+            "places.csv",
+            "--columns",
+            cols,
+            "--format",
+            "geojson",
+        ]);
+        assert_eq!(geojson_points(&r.json()), pts, "--columns {cols}");
+    }
+    // A header that names no coordinates is an error listing what it saw.
+    env.write("polar.csv", "r,theta\n1,0\n1,1.5\n2,3\n");
+    env.run(&["hull", "polar.csv"]).fails(
+        1,
+        "polar.csv:1: the header names no x y columns (columns seen: \"r\", \"theta\")",
+    );
+    env.write("half.csv", "lat,elev\n1,0\n1,1.5\n2,3\n");
+    env.run(&["hull", "half.csv"])
+        .fails(1, "the header names \"lat\", \"elev\" but not both x and y");
+    // Wide rows without a header need --columns.
+    env.write("wide.txt", "1 0 0 9\n2 4 0 9\n3 4 4 9\n4 0 4 9\n");
+    env.run(&["hull", "wide.txt"])
+        .fails(1, "wide.txt:1: found 4 values on the first point line, expected 2 or 3 (x y [z]) — say which columns are x y [z] with --columns");
+    let r = env.run(&["hull", "wide.txt", "--columns", "2,3"]);
+    assert_eq!(vertices(&r.json()), [0, 1, 2, 3]);
+    env.run(&["hull", "wide.txt", "--columns", "lon,lat"])
+        .fails(1, "names columns, but the file has no header line");
+    env.run(&["hull", "wide.txt", "--columns", "2,7"]).fails(
+        1,
+        "--columns asks for column 7, but the first point (line 1) has 4 columns",
+    );
+    env.run(&["hull", "wide.txt", "--columns", "0,1"])
+        .fails(2, "--columns 0,1: column numbers start at 1");
+    env.run(&["hull", "wide.txt", "--columns", "1,2,3,4"])
+        .fails(2, "4 columns named, x y [z] needs 2 or 3");
+    // --columns on a format without columns is refused.
+    env.write("m.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+    env.run(&["hull", "m.off", "--columns", "1,2"]).fails(
+        2,
+        "--columns is for delimited text, but m.off is read as off",
+    );
+    // The options reach both inputs of a two-input command.
+    env.write("sites.csv", "id,x,y\n1,0,0\n2,10,0\n");
+    env.write("queries.csv", "id,x,y\n1,1,1\n2,9,1\n");
+    let v = env
+        .run(&["nearest", "sites.csv", "queries.csv", "--columns", "x,y"])
+        .json();
+    assert_eq!(v["nearest"], serde_json::json!([0, 1]));
+}
+
+#[test]
+fn grids_read_as_points() {
+    let (Some(volcano), Some(jacksboro)) = (
+        shared_data("terrain/volcano_R_87x61.csv"),
+        shared_data("terrain/jacksboro_fault_dem_344x403.csv"),
+    ) else {
+        return;
+    };
+    let env = TestEnv::new();
+    let v = volcano.to_str().expect("utf-8 path");
+    // R's volcano as printed: 87 rows × 61 columns, R[1,1] = 100, R[87,61] = 94. With row 0
+    // placed at y = 0 and rows going up (DY = +10), R[1,1] is (0, 0) and R[87,61] (600, 860).
+    let r = env.run(&["hull", "--3d", v, "--grid", "0,0,10,10"]);
+    assert!(r.stderr.contains("a 87 × 61 matrix"), "{r:?}");
+    let hull = r.json();
+    let ids = vertices(&hull);
+    assert!(ids.contains(&0) && ids.contains(&5306), "{ids:?}");
+    let off = env.run(&["hull", "--3d", v, "--grid", "0,0,10,10", "--format", "off"]);
+    let corners = off_vertices(&off.stdout);
+    assert!(corners.contains(&[0.0, 0.0, 100.0]), "{corners:?}");
+    assert!(corners.contains(&[600.0, 860.0, 94.0]), "{corners:?}");
+    // The default DY = -DX: row 0 on top, R[87,61] at (600, -860).
+    let off = env.run(&["hull", "--3d", v, "--grid", "0,0,10", "--format", "off"]);
+    assert!(off_vertices(&off.stdout).contains(&[600.0, -860.0, 94.0]));
+    // Jacksboro: row 0 is the north edge 36.73291666666667, columns from -84.41375 (cell
+    // edges, 3″ cells): the first cell centre is half a cell in.
+    let dx = 1.0 / 1200.0;
+    let (x0, y0) = (-84.41375 + dx / 2.0, 36.73291666666667 - dx / 2.0);
+    let grid = format!("{x0},{y0},{dx}");
+    let r = env.run(&[
+        "hull",
+        jacksboro.to_str().expect("utf-8 path"),
+        "--grid",
+        &grid,
+        "--format",
+        "geojson",
+    ]);
+    let pts = geojson_points(&r.json());
+    assert_eq!(pts.len(), 344 * 403);
+    assert_eq!(pts[0], [x0, y0]);
+    let last = pts[pts.len() - 1];
+    assert_eq!(last, [x0 + 402.0 * dx, y0 + 343.0 * -dx]);
+    // The far cell centre is half a cell inside the documented edges (constructions: within
+    // a few ulps).
+    assert!(
+        (last[0] - (-84.07791666666667 - dx / 2.0)).abs() < 1e-9,
+        "{last:?}"
+    );
+    assert!((last[1] - (36.44625 + dx / 2.0)).abs() < 1e-9, "{last:?}");
+    // An ESRI ASCII grid, from a file (.asc is recognised by its content) and standard input.
+    let asc = "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 2\nNODATA_value -9999\n1 2 3\n4 -9999 6\n";
+    env.write("dem.asc", asc);
+    let r = env.run(&["hull", "dem.asc", "--format", "geojson"]);
+    assert!(r.stderr.contains("1 of 6 cells are NODATA"), "{r:?}");
+    let pts = geojson_points(&r.json());
+    assert_eq!(
+        pts,
+        [[1.0, 3.0], [3.0, 3.0], [5.0, 3.0], [1.0, 1.0], [5.0, 1.0]]
+    );
+    let r = env.run_stdin(&["hull", "--format", "geojson"], Some(asc.as_bytes()));
+    assert_eq!(geojson_points(&r.json()), pts);
+    env.run(&["hull", "dem.asc", "--grid", "0,0,1"]).fails(
+        2,
+        "--grid is for a text matrix of heights (an ESRI grid's header already places it)",
+    );
+    env.run(&["hull", v, "--grid", "0,0"])
+        .fails(2, "--grid 0,0: needs 3 or 4 numbers");
+    env.run(&["hull", v, "--grid", "0,0,0"])
+        .fails(2, "a step of 0 puts every value at one place");
+    // A grid with a negative origin parses (clap would take "-84" for a flag otherwise).
+    let r = env.run(&["hull", v, "--grid", "-84,-36,0.5"]);
+    assert_eq!(r.code, 0, "{r:?}");
+}
+
+#[test]
+fn binary_files_handed_to_text_readers_are_named() {
+    let env = TestEnv::new();
+    env.write("scan.txt", b"LASF\x00\x00\x00\x00\x00\x00\x01\x02");
+    env.run(&["hull", "scan.txt"]).fails(
+        1,
+        "scan.txt: this looks like a LAS/LAZ point cloud (binary), not text input — name it .las or .laz, or give --input-format las",
+    );
+    env.write("points.csv", b"PK\x03\x04\x14\x00\x06\x00");
+    env.run(&["hull", "points.csv"])
+        .fails(1, "points.csv: this looks like a zip archive");
+    env.write("image.xyz", b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR");
+    env.run(&["hull", "image.xyz"])
+        .fails(1, "image.xyz: this looks like a PNG image");
+    env.write("blob.txt", b"1 2\n3 4\x00\x00\x07\x81\n");
+    env.run(&["hull", "blob.txt"])
+        .fails(1, "blob.txt: this looks like binary data, not text input");
+    // A binary PLY named .obj, and a gzip inside a gzip.
+    env.write(
+        "m.obj",
+        b"ply\nformat binary_little_endian 1.0\nelement vertex 0\nend_header\n",
+    );
+    env.run(&["hull", "m.obj"])
+        .fails(1, "m.obj: this looks like a binary PLY file, not obj input");
+    env.write("twice.csv.gz", gzip(&gzip(b"0 0\n1 0\n0 1\n")));
+    env.run(&["hull", "twice.csv.gz"])
+        .fails(1, "this looks like gzip-compressed data");
+    // Standard input with unknown binary content.
+    env.run_stdin(&["hull"], Some(b"\x00\x01\x02\x03garbage"))
+        .fails(1, "<stdin>: this looks like binary data, not text input");
+    // A UTF-8 byte-order mark (spreadsheets) is text.
+    env.write("bom.csv", "\u{feff}x,y\n0,0\n1,0\n0,1\n");
+    assert_eq!(vertices(&env.run(&["hull", "bom.csv"]).json()), [0, 1, 2]);
+}
+
+#[test]
+fn input_format_names_the_new_readers() {
+    let env = TestEnv::new();
+    env.write(
+        "cloud.dat",
+        "FIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 3\nDATA ascii\n0 0\n1 0\n0 1\n",
+    );
+    // Unknown extension: the content says PCD.
+    assert_eq!(vertices(&env.run(&["hull", "cloud.dat"]).json()), [0, 1, 2]);
+    assert_eq!(
+        vertices(
+            &env.run(&["hull", "cloud.dat", "--input-format", "pcd"])
+                .json()
+        ),
+        [0, 1, 2]
+    );
+    env.write(
+        "g.dat",
+        "ncols 2\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 1\n1 2\n3 4\n",
+    );
+    let v = env.run(&["hull", "g.dat", "--input-format", "grid"]).json();
+    assert_eq!(vertices(&v), [2, 3, 1, 0]);
+    env.run(&["hull", "cloud.dat", "--input-format", "las"])
+        .fails(1, "cloud.dat: cannot read the LAS file");
+}
