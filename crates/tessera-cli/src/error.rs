@@ -85,14 +85,32 @@ fn lower_first(s: &str) -> String {
     }
 }
 
+/// Writes `s` with control characters escaped (`\r`, `\u{1b}`), so that text quoted from the
+/// input can never break the one-line message.
+fn write_one_line(f: &mut fmt::Formatter<'_>, s: &str) -> fmt::Result {
+    if !s.chars().any(char::is_control) {
+        return f.write_str(s);
+    }
+    for c in s.chars() {
+        if c.is_control() {
+            write!(f, "{}", c.escape_default())?;
+        } else {
+            write!(f, "{c}")?;
+        }
+    }
+    Ok(())
+}
+
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if !self.place.is_empty() {
-            write!(f, "{}: ", self.place)?;
+            write_one_line(f, &self.place)?;
+            f.write_str(": ")?;
         }
-        f.write_str(&self.what)?;
+        write_one_line(f, &self.what)?;
         if !self.hint.is_empty() {
-            write!(f, " — {}", self.hint)?;
+            f.write_str(" — ")?;
+            write_one_line(f, &self.hint)?;
         }
         Ok(())
     }
@@ -119,6 +137,12 @@ mod tests {
             "points.txt:14: cannot parse \"1.2.3\" as a number — fix the line or remove it"
         );
         assert_eq!(e.exit_code(), 1);
+        // Text quoted from the input cannot break the line.
+        let e = CliError::input("a.pcd:3", "unknown header line \"HEI\rHT\n\"", "");
+        assert_eq!(
+            e.to_string(),
+            "a.pcd:3: unknown header line \"HEI\\rHT\\n\""
+        );
         let u = CliError::usage("--facets needs --3d", "");
         assert_eq!(u.to_string(), "--facets needs --3d");
         assert_eq!(u.exit_code(), 2);

@@ -217,10 +217,7 @@ pub fn read_esri(reader: impl Read, name: &str) -> Result<PointSet> {
             return Err(header_err(
                 name,
                 line,
-                format!(
-                    "expected `key value`, found \"{}\"",
-                    String::from_utf8_lossy(l).trim()
-                ),
+                format!("expected `key value`, found \"{}\"", super::quote(l)),
             ));
         }
         let text = String::from_utf8_lossy(&l[ranges[1].0..ranges[1].1]).to_string();

@@ -9,7 +9,8 @@
 
 pub mod atomic;
 pub mod detect;
-// FUZZ pub mod fuzz;
+#[cfg(feature = "fuzzing")]
+pub mod fuzz;
 pub mod geojson;
 pub mod grid;
 pub mod json;
@@ -521,6 +522,16 @@ fn read_known(
                 .map_err(|e| CliError::io(name, "cannot read", &e))?;
             las::read(Cursor::new(bytes), name, options, progress)
         }
+    }
+}
+
+/// Input text for a message: at most 60 characters (then `…`), lossy UTF-8, trimmed.
+pub(crate) fn quote(bytes: &[u8]) -> String {
+    let text = String::from_utf8_lossy(bytes);
+    let text = text.trim();
+    match text.char_indices().nth(60) {
+        Some((k, _)) => format!("{}…", &text[..k]),
+        None => text.to_string(),
     }
 }
 

@@ -287,7 +287,8 @@ pub fn read_off(reader: impl Read, name: &str) -> Result<PointSet> {
                 name,
                 line,
                 format!(
-                    "a face needs a corner count >= 3 and that many indices, found \"{content}\""
+                    "a face needs a corner count >= 3 and that many indices, found \"{}\"",
+                    super::quote(content.as_bytes())
                 ),
                 "write faces as `k i1 .. ik`",
             ));

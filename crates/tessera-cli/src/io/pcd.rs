@@ -5,7 +5,9 @@
 //!   signed, `U` unsigned; sizes 1, 2, 4, 8), `COUNT` (1 each when absent), `WIDTH`, `HEIGHT`,
 //!   `VIEWPOINT`, `POINTS` (WIDTH × HEIGHT when absent) and `DATA`, one per line.
 //! * x, y (and z when present) are read wherever they are among the FIELDS; the other fields
-//!   (normals, rgb, intensity, ...) are read past.
+//!   (normals, rgb, intensity, ...) are read past. Values have the precision of their field:
+//!   the text of a `F` field of `SIZE 4` is read as a 32-bit float (as PCL reads it), so an
+//!   ascii cloud and its binary twin give the same points.
 //! * `binary` records are little-endian and packed (as PCL writes them on every machine it
 //!   runs on); `binary_compressed` is a 4-byte compressed size, a 4-byte uncompressed size and
 //!   LZF data holding the fields one after the other (all x, then all y, ...).
@@ -180,7 +182,13 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
             continue;
         };
         let key = key.to_ascii_uppercase();
-        let bad = |what: &str| header_err(name, line_no, format!("{key}: {what} in \"{content}\""));
+        let bad = |what: &str| {
+            header_err(
+                name,
+                line_no,
+                format!("{key}: {what} in \"{}\"", super::quote(content.as_bytes())),
+            )
+        };
         let numbers = |what: &str| -> Result<Vec<u64>> {
             rest.iter()
                 .map(|w| w.parse::<u64>().map_err(|_| bad(what)))
@@ -244,7 +252,10 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
                 return Err(header_err(
                     name,
                     line_no,
-                    format!("unknown header line \"{content}\""),
+                    format!(
+                        "unknown header line \"{}\"",
+                        super::quote(content.as_bytes())
+                    ),
                 ))
             }
         }
@@ -481,7 +492,14 @@ fn read_ascii(
         for (c, role) in p.iter_mut().zip(roles) {
             let Some(f) = role else { continue };
             let tok = toks[starts[f]];
-            *c = tok.parse::<f64>().map_err(|_| {
+            // A 4-byte float field holds floats: read the text as PCL does (strtof), so that
+            // an ascii cloud and its binary twin give the same points.
+            let parsed = if fields[f].kind == Kind::F && fields[f].size == 4 {
+                tok.parse::<f32>().map(f64::from)
+            } else {
+                tok.parse::<f64>()
+            };
+            *c = parsed.map_err(|_| {
                 CliError::input(
                     format!("{name}:{line_no}"),
                     format!("cannot parse \"{tok}\" ({}) as a number", fields[f].name),

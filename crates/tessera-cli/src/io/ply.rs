@@ -283,7 +283,7 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
                     return Err(header_err(
                         name,
                         line_no,
-                        format!("unknown list property type in \"{}\"", text.trim()),
+                        format!("unknown list property type in \"{}\"", super::quote(&line)),
                     ));
                 };
                 elements
@@ -318,7 +318,7 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
                 return Err(header_err(
                     name,
                     line_no,
-                    format!("unexpected header line \"{}\"", text.trim()),
+                    format!("unexpected header line \"{}\"", super::quote(&line)),
                 ))
             }
         }

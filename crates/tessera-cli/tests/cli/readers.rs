@@ -229,15 +229,15 @@ fn pcd_ascii_binary_and_compressed() {
     let v = env.run(&["hull", "--3d", b]).json();
     assert_eq!(vertices(&v).len(), 105);
     assert_eq!(v["faces"].as_array().expect("faces").len(), 206);
-    // The same points as double fields in a binary PCD, behind an intensity field, and
-    // compressed (LZF literal runs), and on standard input.
+    // The same points as float fields (PCL reads `F 4` text as floats) in a binary PCD,
+    // behind an intensity field, and compressed (LZF literal runs), and on standard input.
     let text = std::fs::read_to_string(&bunny).expect("bunny.pcd");
-    let pts: Vec<[f64; 3]> = text
+    let pts: Vec<[f32; 3]> = text
         .lines()
         .skip_while(|l| !l.starts_with("DATA"))
         .skip(1)
         .map(|l| {
-            let v: Vec<f64> = l
+            let v: Vec<f32> = l
                 .split_whitespace()
                 .map(|t| t.parse().expect("a number"))
                 .collect();
@@ -247,7 +247,7 @@ fn pcd_ascii_binary_and_compressed() {
     assert_eq!(pts.len(), 397);
     let head = |data: &str| {
         format!(
-            "# .PCD v0.7\nVERSION 0.7\nFIELDS intensity x y z\nSIZE 2 8 8 8\nTYPE U F F F\nCOUNT 1 1 1 1\nWIDTH 397\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 397\nDATA {data}\n"
+            "# .PCD v0.7\nVERSION 0.7\nFIELDS intensity x y z\nSIZE 2 4 4 4\nTYPE U F F F\nCOUNT 1 1 1 1\nWIDTH 397\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 397\nDATA {data}\n"
         )
         .into_bytes()
     };
@@ -548,4 +548,232 @@ fn input_format_names_the_new_readers() {
     assert_eq!(vertices(&v), [2, 3, 1, 0]);
     env.run(&["hull", "cloud.dat", "--input-format", "las"])
         .fails(1, "cloud.dat: cannot read the LAS file");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Seeded structure-aware mutations of ../shared/data through every reader's fuzz contract
+// (`tessera_cli::io::fuzz`: no panic, one-line errors naming a place, finite points, and each
+// reader's round-trip oracle). CI runs a few hundred cases per reader; the full run, 10⁶ cases
+// per reader (the command FUZZING.md records):
+//
+//   TESSERA_MUTATIONS=1000000 cargo test --release -p tessera-cli --test cli \
+//       readers::mutations_full -- --ignored --nocapture
+
+use tessera_cli::io::fuzz;
+
+fn head_lines(path: &Path, bytes: usize) -> Vec<u8> {
+    let all = std::fs::read(path).unwrap_or_default();
+    let cut = all[..all.len().min(bytes)]
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(all.len().min(bytes), |k| k + 1);
+    all[..cut].to_vec()
+}
+
+/// A reader's name, its fuzz contract and its seed inputs.
+type Seeds = (&'static str, fn(&[u8]), Vec<Vec<u8>>);
+
+/// The seed inputs of each reader: shared data files (text ones cut to a few KB at a line
+/// end) and files written from them in the binary variants.
+fn bases() -> Vec<Seeds> {
+    let data = |rel: &str| shared_data(rel);
+    let read = |rel: &str| data(rel).map(|p| std::fs::read(p).unwrap_or_default());
+    let head = |rel: &str, n: usize| data(rel).map(|p| head_lines(&p, n));
+    let text: Vec<Vec<u8>> = [
+        head("lidar/simple_las_points.csv", 3000),
+        head("lidar/simple_las_ground.csv", 2000),
+        read("qhull-rbox/cube_corners_3d.txt"),
+        read("qhull-rbox/cone_3d.txt"),
+        read("qhull-rbox/lattice_rotated_100_2d.txt"),
+        head("scipy-spatial/degenerate_pointset.csv", 2000),
+        Some(b"name,lat,lon,elev\n\"A, b\",-36.8,174.7,10\nB,-36.9,174.8,\n".to_vec()),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    let geojson: Vec<Vec<u8>> = [
+        read("delaunator/fixtures/issue13.json"),
+        read("delaunator/fixtures/robustness4.json"),
+        read("earcut/fixtures/steiner.json"),
+        read("earcut/fixtures/hourglass.json"),
+        Some(br#"{"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"a"},"geometry":{"type":"Polygon","coordinates":[[[0,0],[4,0],[4,4],[0,4],[0,0]],[[1,1],[2,1],[2,2],[1,1]]]}},{"type":"Feature","properties":null,"geometry":{"type":"MultiPoint","coordinates":[[5,5,1],[6,6,2]]}}]}"#.to_vec()),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    let ply_ascii = read("stanford-bunny/bun_zipper_res4.ply").unwrap_or_default();
+    // Small meshes from the bunny: its first 60 vertices and the faces among them.
+    let mesh = tessera_cli::io::ply::read(&ply_ascii[..], "bunny").ok();
+    let (pts, faces): (Vec<[f64; 3]>, Vec<Vec<u32>>) = match mesh.map(|m| (m.coords, m.faces)) {
+        Some((tessera_cli::io::Coords::D3(p), f)) => {
+            let f = f
+                .into_iter()
+                .filter(|f| f.iter().all(|&i| i < 60))
+                .collect();
+            (p.into_iter().take(60).collect(), f)
+        }
+        _ => (
+            vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.5]],
+            vec![vec![0, 1, 2]],
+        ),
+    };
+    let mut obj = String::from("# bunny part\n");
+    let mut off = format!("OFF\n{} {} 0\n", pts.len(), faces.len());
+    let mut ply_small = format!("ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\nelement face {}\nproperty list uchar int vertex_indices\nend_header\n", pts.len(), faces.len()).into_bytes();
+    for p in &pts {
+        obj += &format!("v {} {} {}\n", p[0], p[1], p[2]);
+        off += &format!("{} {} {}\n", p[0], p[1], p[2]);
+        for c in p {
+            ply_small.extend((*c as f32).to_le_bytes());
+        }
+    }
+    for f in &faces {
+        obj += &format!("f {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1);
+        off += &format!("3 {} {} {}\n", f[0], f[1], f[2]);
+        ply_small.push(3);
+        for &i in f {
+            ply_small.extend((i as i32).to_le_bytes());
+        }
+    }
+    let ply_ascii_head = head_lines(
+        &data("stanford-bunny/bun_zipper_res4.ply").unwrap_or_default(),
+        4000,
+    );
+    let las_file = read("lidar/simple.las").unwrap_or_default();
+    let bunny = read("pcl/bunny.pcd").unwrap_or_default();
+    let bunny_head = head_lines(&data("pcl/bunny.pcd").unwrap_or_default(), 2000);
+    // Binary and compressed PCD twins of the first 50 bunny points.
+    let pcd_pts: Vec<[f32; 3]> = String::from_utf8_lossy(&bunny)
+        .lines()
+        .skip_while(|l| !l.starts_with("DATA"))
+        .skip(1)
+        .take(50)
+        .filter_map(|l| {
+            let v: Vec<f32> = l
+                .split_whitespace()
+                .filter_map(|t| t.parse().ok())
+                .collect();
+            (v.len() == 3).then(|| [v[0], v[1], v[2]])
+        })
+        .collect();
+    let pcd_head = |mode: &str| {
+        format!("VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH {n}\nHEIGHT 1\nPOINTS {n}\nDATA {mode}\n", n = pcd_pts.len()).into_bytes()
+    };
+    let mut pcd_bin = pcd_head("binary");
+    pcd_bin.extend(pcd_pts.iter().flatten().flat_map(|c| c.to_le_bytes()));
+    let soa: Vec<u8> = (0..3)
+        .flat_map(|k| pcd_pts.iter().flat_map(move |p| p[k].to_le_bytes()))
+        .collect();
+    let packed = fuzz::lzf_literals(&soa);
+    let mut pcd_comp = pcd_head("binary_compressed");
+    pcd_comp.extend((packed.len() as u32).to_le_bytes());
+    pcd_comp.extend((soa.len() as u32).to_le_bytes());
+    pcd_comp.extend(packed);
+    let volcano = head("terrain/volcano_R_87x61.csv", 3000).unwrap_or_default();
+    let esri = {
+        let rows: Vec<&[u8]> = volcano
+            .split(|&b| b == b'\n')
+            .filter(|r| !r.is_empty())
+            .collect();
+        let mut g = format!("ncols 61\nnrows {}\nxllcorner 2667400\nyllcorner 6478700\ncellsize 10\nNODATA_value 100\n", rows.len()).into_bytes();
+        for r in &rows {
+            g.extend(r.iter().map(|&b| if b == b',' { b' ' } else { b }));
+            g.push(b'\n');
+        }
+        g
+    };
+    // Generator seeds (inputs that do not start with the magic): LAS/LAZ and PCD from bytes.
+    let generated: Vec<Vec<u8>> = (0..8u8)
+        .map(|k| {
+            (0..64)
+                .map(|i| k.wrapping_mul(37).wrapping_add(i * 11))
+                .collect()
+        })
+        .collect();
+    let mut stream: Vec<Vec<u8>> = text.clone();
+    stream.push(gzip(&text[0]));
+    stream.push(las_file.clone());
+    stream.push(pcd_bin.clone());
+    stream.push(esri.clone());
+    vec![
+        ("text", fuzz::check_text as fn(&[u8]), text),
+        ("geojson", fuzz::check_geojson, geojson),
+        ("ply", fuzz::check_ply, vec![ply_small, ply_ascii_head]),
+        ("obj", fuzz::check_obj, vec![obj.into_bytes()]),
+        ("off", fuzz::check_off, vec![off.into_bytes()]),
+        (
+            "las",
+            fuzz::check_las,
+            [vec![las_file], generated.clone()].concat(),
+        ),
+        (
+            "pcd",
+            fuzz::check_pcd,
+            [vec![bunny_head, pcd_bin, pcd_comp], generated].concat(),
+        ),
+        ("grid", fuzz::check_grid, vec![esri, volcano]),
+        ("stream", fuzz::check_stream, stream),
+    ]
+}
+
+/// Runs `cases` mutations per reader; a failing input is saved to the temp folder and named.
+fn run_mutations(cases: u64) {
+    let mut failures = Vec::new();
+    let quiet_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    for (reader, check, seeds) in bases() {
+        let seeds: Vec<Vec<u8>> = seeds.into_iter().filter(|s| !s.is_empty()).collect();
+        if seeds.is_empty() {
+            continue;
+        }
+        let start = std::time::Instant::now();
+        let mut rng = 0x5eed_0000 ^ reader.len() as u64 ^ (reader.as_bytes()[0] as u64) << 32;
+        let mut failed = 0;
+        for case in 0..cases {
+            let base = &seeds[(fuzz::splitmix(&mut rng) % seeds.len() as u64) as usize];
+            let input = fuzz::mutate(base, &mut rng);
+            if std::panic::catch_unwind(|| check(&input)).is_err() {
+                failed += 1;
+                let path =
+                    std::env::temp_dir().join(format!("tessera-mutation-{reader}-{case}.bin"));
+                let _ = std::fs::write(&path, &input);
+                // Rerun with the hook to show the message.
+                let msg = std::panic::catch_unwind(|| check(&input))
+                    .err()
+                    .and_then(|e| {
+                        e.downcast_ref::<String>()
+                            .cloned()
+                            .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                    })
+                    .unwrap_or_default();
+                failures.push(format!("{reader} case {case} ({}): {msg}", path.display()));
+                if failed >= 5 {
+                    break;
+                }
+            }
+        }
+        eprintln!(
+            "mutations: {reader}: {cases} cases in {:.1} s, {failed} failures",
+            start.elapsed().as_secs_f64()
+        );
+    }
+    std::panic::set_hook(quiet_hook);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn mutations_quick() {
+    run_mutations(300);
+}
+
+/// `TESSERA_MUTATIONS=1000000 cargo test --release -p tessera-cli --test cli
+/// readers::mutations_full -- --ignored --nocapture` (10⁶ per reader by default).
+#[test]
+#[ignore = "long: 10^6 mutations per reader; run as the comment says"]
+fn mutations_full() {
+    let cases = std::env::var("TESSERA_MUTATIONS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1_000_000);
+    run_mutations(cases);
 }
