@@ -20,6 +20,12 @@ Examples:
   tessera polygon lake.geojson -o lake.svg       triangles of a polygon with holes
   tessera nearest offices.txt homes.txt          each home's nearest office
   tessera medial-axis lake.geojson -o axis.svg   the medial axis of a polygon, pruned with --lambda
+  tessera triangulate scan.laz --class 2 -o tin.svg    the ground points of a LAZ scan, triangulated
+  tessera hull places.csv --columns lon,lat      choose CSV columns (a header picks x y z by name)
+  tessera hull --3d dem.csv --grid 0,0,10        a matrix of heights as points (row 0 on top)
+
+Inputs: text/CSV/TSV, GeoJSON, PLY, OBJ, OFF, LAS/LAZ, PCD, ESRI ASCII grids; any of them
+gzip-compressed. The format comes from the extension or, for standard input, the content.
 
 Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.
 Run `tessera <command> --help` for each command's options and examples.";

@@ -595,7 +595,9 @@ pub fn check_las_bytes(data: &[u8]) {
         panic!("our reader read it, so the las crate opens it");
     };
     let t = *reader.header().transforms();
-    let Ok(pd) = reader.read_all() else {
+    // As many records as ours gave (and one more, which must not come): a mutated header may
+    // claim billions, and `read_all` would allocate for all of them.
+    let Ok(pd) = reader.read_points(set.coords.len() as u64 + 1) else {
         panic!("our reader read every record, so the las crate does");
     };
     let ours = rows(&set.coords);
@@ -913,6 +915,23 @@ mod tests {
             }
             check_las_generated(&b[..12 + (seed as usize % 30)]);
             check_pcd_generated(&b[..8 + (seed as usize % 40)]);
+        }
+    }
+
+    // See: fuzz/corpus/read_las/slow_oracle_huge_count: a generated LAS whose mutated header
+    // claims billions of records made this oracle (`read_all`) allocate for all of them. The
+    // las crate itself still takes about 1.5 GB (resident) on these 73 bytes before answering,
+    // so this is not run in CI: `cargo test --release -p tessera-cli --lib -- --ignored
+    // regression_fuzz_las`.
+    #[test]
+    #[ignore = "1.5 GB and seconds inside the las crate; run as the comment says"]
+    fn regression_fuzz_las_oracle_reads_only_what_ours_read() {
+        let dir =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus/read_las");
+        for name in ["slow_oracle_huge_count", "slow_oracle_huge_count_2"] {
+            if let Ok(bytes) = std::fs::read(dir.join(name)) {
+                check_las(&bytes);
+            }
         }
     }
 

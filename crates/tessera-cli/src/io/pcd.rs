@@ -715,6 +715,22 @@ mod tests {
         assert_eq!(s.origin.locate(1), Some(Loc::Record(2)));
     }
 
+    // See: io::fuzz::check_pcd_generated (found by its generator): a float field's text is a
+    // float, so "8.9372e-41" in an F4 field is the float 8.9372e-41, as in the binary twin.
+    #[test]
+    fn float_fields_read_at_their_precision() {
+        let s = read(
+            "FIELDS x y z\nSIZE 4 8 4\nTYPE F F I\nPOINTS 1\nDATA ascii\n8.9372e-41 0.1 7\n"
+                .as_bytes(),
+            "f.pcd",
+        )
+        .unwrap();
+        assert_eq!(
+            s.coords,
+            Coords::D3(vec![[f64::from(8.9372e-41f32), 0.1, 7.0]])
+        );
+    }
+
     #[test]
     fn lzf_back_references() {
         // "abcabcabcd": literal "abc", then a back-reference of 6 bytes 3 back, then "d".

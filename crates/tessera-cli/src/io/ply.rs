@@ -421,6 +421,11 @@ fn read_body(
         let face_list = element.props.iter().position(|p| {
             matches!(p, Prop::List { name, .. } if name == "vertex_indices" || name == "vertex_index")
         });
+        // Records without properties hold no bytes: there is nothing to read, however many the
+        // header announces (`element face 4000000000` alone must not spin or fill memory).
+        if element.props.is_empty() {
+            continue;
+        }
         let mut values = vec![0.0; element.props.len()];
         for record in 0..element.count {
             let mut line = None;
@@ -489,7 +494,7 @@ fn read_body(
                 if with_normals {
                     normals.push([get(inx), get(iny), get(inz)]);
                 }
-            } else if is_face {
+            } else if is_face && face_list.is_some() {
                 faces.push(face);
             }
         }
@@ -577,6 +582,20 @@ pub(crate) mod tests {
             let header_len = bytes.len() - 4 * 20 - 2 * 13;
             assert_eq!(s.origin.locate(1), Some(Loc::Byte(header_len as u64 + 20)));
         }
+    }
+
+    // See: the PLY mutation/fuzz runs (FUZZING.md): a huge count on an element without
+    // properties made the reader push 4·10⁸ empty faces (out of memory) or spin 4·10⁹ times.
+    #[test]
+    fn regression_fuzz_empty_elements_with_huge_counts() {
+        let s = read(
+            "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\nelement face 4000000000\nelement foo 4294967295\nend_header\n\0\0\0\0\0\0\0\0"
+                .as_bytes(),
+            "e.ply",
+        )
+        .unwrap();
+        assert_eq!(s.coords.len(), 1);
+        assert!(s.faces.is_empty());
     }
 
     #[test]

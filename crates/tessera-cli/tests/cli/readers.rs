@@ -524,6 +524,25 @@ fn binary_files_handed_to_text_readers_are_named() {
     assert_eq!(vertices(&env.run(&["hull", "bom.csv"]).json()), [0, 1, 2]);
 }
 
+// See: io::fuzz::check_pcd_generated, which met a header line with a carriage return inside a
+// keyword: the error quoted it and broke the one-line contract.
+#[test]
+fn regression_fuzz_control_characters_stay_on_one_line() {
+    let env = TestEnv::new();
+    env.write("cr.pcd", "VERSION 0.7\nFIELDS x y\nHEI\rHT 1\nDATA ascii\n");
+    let r = env.run(&["hull", "cr.pcd"]);
+    r.fails(1, "cr.pcd:3: unknown header line \"HEI\\rHT 1\"");
+    assert_eq!(r.stderr.lines().count(), 1, "{r:?}");
+    // A very long line is cut in the message.
+    env.write(
+        "long.ply",
+        format!("ply\nformat ascii 1.0\n{}\n", "x".repeat(5000)),
+    );
+    let r = env.run(&["hull", "long.ply"]);
+    assert!(r.stderr.len() < 300, "{r:?}");
+    r.fails(1, "long.ply:3: unexpected header line");
+}
+
 #[test]
 fn input_format_names_the_new_readers() {
     let env = TestEnv::new();
@@ -721,7 +740,12 @@ fn run_mutations(cases: u64) {
     let mut failures = Vec::new();
     let quiet_hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
+    // TESSERA_MUTATIONS_READERS=las,pcd runs only those.
+    let only = std::env::var("TESSERA_MUTATIONS_READERS").unwrap_or_default();
     for (reader, check, seeds) in bases() {
+        if !only.is_empty() && !only.split(',').any(|r| r == reader) {
+            continue;
+        }
         let seeds: Vec<Vec<u8>> = seeds.into_iter().filter(|s| !s.is_empty()).collect();
         if seeds.is_empty() {
             continue;
@@ -730,6 +754,12 @@ fn run_mutations(cases: u64) {
         let mut rng = 0x5eed_0000 ^ reader.len() as u64 ^ (reader.as_bytes()[0] as u64) << 32;
         let mut failed = 0;
         for case in 0..cases {
+            if case > 0 && case % 100_000 == 0 {
+                eprintln!(
+                    "mutations: {reader}: {case} cases in {:.1} s",
+                    start.elapsed().as_secs_f64()
+                );
+            }
             let base = &seeds[(fuzz::splitmix(&mut rng) % seeds.len() as u64) as usize];
             let input = fuzz::mutate(base, &mut rng);
             if std::panic::catch_unwind(|| check(&input)).is_err() {

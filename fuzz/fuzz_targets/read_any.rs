@@ -1,0 +1,10 @@
+//! Fuzz target `read_any`: any input through the sniffing door (gzip, every format). The assertions live in
+//! `tessera_cli::io::fuzz::check_stream` (no panic, one-line errors naming a place, finite points, the
+//! reader's round-trip oracle), shared with the CLI's seeded mutation test.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    tessera_cli::io::fuzz::check_stream(data);
+});

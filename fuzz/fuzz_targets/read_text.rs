@@ -1,0 +1,10 @@
+//! Fuzz target `read_text`: text and CSV (headers, --columns 1,2). The assertions live in
+//! `tessera_cli::io::fuzz::check_text` (no panic, one-line errors naming a place, finite points, the
+//! reader's round-trip oracle), shared with the CLI's seeded mutation test.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    tessera_cli::io::fuzz::check_text(data);
+});
