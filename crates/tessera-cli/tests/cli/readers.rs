@@ -589,8 +589,11 @@ fn head_lines(path: &Path, bytes: usize) -> Vec<u8> {
     all[..cut].to_vec()
 }
 
+/// A reader's fuzz contract.
+type Check = fn(&[u8]);
+
 /// A reader's name, its fuzz contract and its seed inputs.
-type Seeds = (&'static str, fn(&[u8]), Vec<Vec<u8>>);
+type Seeds = (&'static str, Check, Vec<Vec<u8>>);
 
 /// The seed inputs of each reader: shared data files (text ones cut to a few KB at a line
 /// end) and files written from them in the binary variants.
@@ -715,7 +718,7 @@ fn bases() -> Vec<Seeds> {
     stream.push(pcd_bin.clone());
     stream.push(esri.clone());
     vec![
-        ("text", fuzz::check_text as fn(&[u8]), text),
+        ("text", fuzz::check_text as Check, text),
         ("geojson", fuzz::check_geojson, geojson),
         ("ply", fuzz::check_ply, vec![ply_small, ply_ascii_head]),
         ("obj", fuzz::check_obj, vec![obj.into_bytes()]),
@@ -806,4 +809,38 @@ fn mutations_full() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(1_000_000);
     run_mutations(cases);
+}
+
+/// Every committed input of the readers' fuzz targets (`fuzz/corpus/read_*`) through its
+/// contract, as the fuzzers assert it: crashes found by fuzzing are kept there. The two
+/// `slow_oracle_*` LAS inputs are left to the ignored `io::fuzz` test (1.5 GB in the las crate).
+#[test]
+fn fuzz_corpus_replays() {
+    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus");
+    let targets: [(&str, Check); 8] = [
+        ("read_text", fuzz::check_text),
+        ("read_geojson", fuzz::check_geojson),
+        ("read_ply", fuzz::check_ply),
+        ("read_obj", fuzz::check_obj),
+        ("read_off", fuzz::check_off),
+        ("read_las", fuzz::check_las),
+        ("read_pcd", fuzz::check_pcd),
+        ("read_any", fuzz::check_stream),
+    ];
+    for (target, check) in targets {
+        let Ok(entries) = std::fs::read_dir(corpus.join(target)) else {
+            panic!("fuzz/corpus/{target} exists");
+        };
+        let mut n = 0;
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if name.starts_with("slow_oracle") {
+                continue;
+            }
+            let data = std::fs::read(entry.path()).expect("a corpus file");
+            check(&data);
+            n += 1;
+        }
+        assert!(n >= 1, "seeds for {target}");
+    }
 }
