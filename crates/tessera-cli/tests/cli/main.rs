@@ -14,6 +14,7 @@ mod nearest;
 mod output;
 mod polygon;
 mod proximity;
+mod readers;
 mod stats;
 mod triangulate;
 mod voronoi;
