@@ -777,13 +777,9 @@ pub fn check_las_generated(data: &[u8]) {
 // ---------------------------------------------------------------------------------------------
 // Seeded mutations
 
-/// One step of SplitMix64 (the seeded generator of the mutation test).
+/// One step of the house's SplitMix64 (the seeded generator of the mutation test).
 pub fn splitmix(state: &mut u64) -> u64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
+    tessera::splitmix::next(state)
 }
 
 /// Tokens worth splicing into text formats.
