@@ -28,6 +28,10 @@ Exit codes: 0 success, 1 bad input or a processing/writing error, 2 usage error.
 pub struct Args {
     #[command(flatten)]
     io: IoArgs,
+    /// Threads for the triangulation under the tree (default: every core). The tree is the
+    /// same for every count.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 /// A validated `tessera emst` configuration.
@@ -37,6 +41,8 @@ pub struct Config {
     pub input: InputSpec,
     /// Where the tree goes.
     pub output: OutputSpec,
+    /// Threads (`None`: every core).
+    pub threads: Option<usize>,
     /// No notes.
     pub quiet: bool,
     /// The command line, for the picture caption.
@@ -59,6 +65,7 @@ impl Config {
         Ok(Config {
             input,
             output,
+            threads: args.threads.map(usize::from),
             quiet: args.io.quiet,
             command_line: config::command_line(),
         })
@@ -85,7 +92,7 @@ pub fn run(config: Config) -> Result<()> {
     let edges = progress::phase(
         config.quiet,
         &format!("computing the spanning tree of {} points", points.len()),
-        || tessera::emst(&points),
+        || super::in_pool(config.threads, || tessera::emst_parallel(&points)),
     )
     .map_err(|e| set.lib_error(e))?;
     let dups = tessera::input::duplicates(&points);

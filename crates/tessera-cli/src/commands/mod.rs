@@ -44,6 +44,16 @@ pub fn note(quiet: bool, text: &str) {
     }
 }
 
+/// Runs `work` on a pool of `threads` threads (`None`: rayon's global pool, one thread per
+/// core). The library's parallel functions give the same output for every thread count, so a
+/// pool that cannot be built falls back to the global one without changing the result.
+pub fn in_pool<R: Send>(threads: Option<usize>, work: impl FnOnce() -> R + Send) -> R {
+    match threads.map(|k| rayon::ThreadPoolBuilder::new().num_threads(k).build()) {
+        Some(Ok(pool)) => pool.install(work),
+        _ => work(),
+    }
+}
+
 /// The one line every command prints after writing a file: `note: wrote <path>: <what>`,
 /// e.g. `note: wrote cells.geojson: 1000 voronoi cells`. [`OutputSpec::write`] calls it;
 /// commands that write several files call it once per file.

@@ -25,7 +25,7 @@ Examples:
   tessera triangulate points.txt --method greedy      another construction (scan, split,
                                                       incremental, greedy; lawson flips one to Delaunay)
   tessera triangulate points.txt --method lawson --from split --validate
-  tessera triangulate big.txt --threads 1 -o mesh.json   the sequential Delaunay algorithm
+  tessera triangulate big.txt --threads 1 -o mesh.json   on one thread (the same output)
   tessera triangulate terrain.xyz --lift -o terrain.off    a 3D surface mesh from x y z points
   cat points.txt | tessera triangulate --format geojson > mesh.geojson
 
@@ -108,8 +108,8 @@ pub struct Args {
     /// lawson) and fail with the first violation.
     #[arg(long)]
     validate: bool,
-    /// Threads for --method delaunay and for formatting geojson output (default: every core;
-    /// 1 runs the sequential algorithm). The output is the same for every count.
+    /// Threads for --method delaunay and for formatting geojson output (default: every core).
+    /// The output is the same, byte for byte, for every count.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
     threads: Option<u16>,
 }
@@ -293,20 +293,14 @@ fn compute(
     })
 }
 
-/// The Delaunay triangulation on `threads` threads (every core by default).
+/// The Delaunay triangulation on `threads` threads (every core by default): always the
+/// parallel build, whose triangles (in order), twins and hull are the same for every thread
+/// count, one included — so `--threads 1` writes the same bytes as the default.
 fn delaunay(
     points: &[[f64; 2]],
     threads: Option<usize>,
 ) -> std::result::Result<Triangulation, tessera::Error> {
-    match threads {
-        Some(1) => tessera::delaunay::triangulate(points),
-        None => tessera::delaunay::triangulate_parallel(points),
-        Some(k) => match rayon::ThreadPoolBuilder::new().num_threads(k).build() {
-            Ok(pool) => pool.install(|| tessera::delaunay::triangulate_parallel(points)),
-            // No threads to be had: the sequential algorithm gives the same triangulation.
-            Err(_) => tessera::delaunay::triangulate(points),
-        },
-    }
+    super::in_pool(threads, || tessera::delaunay::triangulate_parallel(points))
 }
 
 fn validate(

@@ -52,6 +52,10 @@ pub struct Args {
     /// Lloyd relaxation: move each site to its cell's centroid this many times first.
     #[arg(long, value_name = "N", default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=100_000))]
     lloyd: u32,
+    /// Threads for the diagram and the cells (default: every core). The output is the same,
+    /// byte for byte, for every count.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 /// Where the cells are clipped.
@@ -76,6 +80,8 @@ pub struct Config {
     pub clip: Clip,
     /// Lloyd steps.
     pub lloyd: usize,
+    /// Threads (`None`: every core).
+    pub threads: Option<usize>,
     /// No notes.
     pub quiet: bool,
     /// The command line, for the picture caption.
@@ -104,6 +110,7 @@ impl Config {
             output,
             clip,
             lloyd: args.lloyd as usize,
+            threads: args.threads.map(usize::from),
             quiet: args.io.quiet,
             command_line: config::command_line(),
         })
@@ -225,7 +232,8 @@ pub fn run(config: Config) -> Result<()> {
             if config.lloyd > 0 {
                 points = lloyd(&points, &region, config.lloyd).map_err(|e| set.lib_error(e))?;
             }
-            let vor = Voronoi::new(&points).map_err(|e| set.lib_error(e))?;
+            let vor = super::in_pool(config.threads, || Voronoi::new_parallel(&points))
+                .map_err(|e| set.lib_error(e))?;
             Ok((points, vor))
         },
     )?;
@@ -234,7 +242,7 @@ pub fn run(config: Config) -> Result<()> {
     // The diagram (its own copy of the points, the triangulation) is not needed past the
     // cells: `into_cells` moves its vertices into them and frees the rest before writing.
     let cells = progress::phase(config.quiet, "clipping the cells", || {
-        vor.into_cells(&region)
+        super::in_pool(config.threads, || vor.into_cells_parallel(&region))
     });
     let shown = cells.iter().filter(|c| !c.is_empty()).count();
     let empty = cells.len() - shown - dups.len();

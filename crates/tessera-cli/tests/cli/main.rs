@@ -16,5 +16,6 @@ mod polygon;
 mod proximity;
 mod readers;
 mod stats;
+mod threads;
 mod triangulate;
 mod voronoi;
