@@ -50,6 +50,6 @@ pub mod voronoi;
 pub use emst::emst;
 #[cfg(feature = "parallel")]
 pub use emst::emst_parallel;
-pub use error::Error;
+pub use error::{Error, PolygonDefect, RingEdge};
 pub use point::{Point2, Point3};
 pub use triangulation::Triangulation;

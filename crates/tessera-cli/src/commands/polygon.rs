@@ -4,7 +4,7 @@ use super::note;
 use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
-use crate::io::{json, mesh};
+use crate::io::{json, mesh, PointSet};
 use crate::render::svg;
 use serde_json::json;
 
@@ -61,6 +61,68 @@ impl Config {
     }
 }
 
+/// What to do about a polygon the library refuses, fitted to the defect.
+pub fn defect_hint(e: &tessera::Error) -> &'static str {
+    use tessera::PolygonDefect as D;
+    match e {
+        tessera::Error::InvalidPolygon(d) => match d {
+            D::Crossing { .. } => {
+                "fix the polygon where the edges cross, or (once the constrained triangulation \
+                 lands) use --fill even-odd|nonzero"
+            }
+            D::Touching { .. } => {
+                "move that vertex off the edge, or split the edge there: rings may share \
+                 vertices, but a vertex must not sit inside an edge"
+            }
+            D::Overlap { .. } => {
+                "remove one of the two runs along that piece: rings may meet at vertices, not \
+                 along edges"
+            }
+            D::CrossingAtVertex { .. } => {
+                "the passes through that point must only touch: split the ring there into \
+                 two rings, or reorder its vertices"
+            }
+            D::Collinear { .. } => "drop the polygon: it covers nothing",
+            D::HoleOutside { .. } => {
+                "drop the hole, or make it a polygon of its own (another MultiPolygon part)"
+            }
+            D::HoleInHole { .. } => {
+                "drop the inner hole, or make it a polygon of its own (an island in the hole)"
+            }
+            _ => "fix the polygon",
+        },
+        tessera::Error::TooFewPoints { .. } => "drop the polygon: it needs 3 distinct vertices",
+        tessera::Error::NonFinite { .. } => "fix or remove that point",
+        _ => "fix the polygon (a ring must not cross itself or another ring)",
+    }
+}
+
+/// The one-line error for a polygon (`what`, such as "polygon 3") the library refuses; `ids`
+/// maps the library's flattened vertex numbers to the file's points, to name a bad point's
+/// line.
+pub fn polygon_error(set: &PointSet, what: &str, ids: &[u32], e: tessera::Error) -> CliError {
+    let hint = defect_hint(&e);
+    match e {
+        tessera::Error::NonFinite { index } => {
+            let id = ids.get(index).map_or(index, |&i| i as usize);
+            CliError::input(
+                set.place_of(id),
+                format!(
+                    "{what}: {} has a NaN or infinite coordinate",
+                    set.describe(id)
+                ),
+                hint,
+            )
+        }
+        tessera::Error::TooFewPoints { found, .. } => CliError::input(
+            set.name.clone(),
+            format!("{what}: the outer ring has {found} distinct vertices"),
+            hint,
+        ),
+        other => CliError::input(set.name.clone(), format!("{what}: {other}"), hint),
+    }
+}
+
 /// Runs `tessera polygon`.
 ///
 /// # Errors
@@ -89,13 +151,8 @@ pub fn run(config: Config) -> Result<()> {
             .collect();
         // The library numbers the rings' vertices in order: map them back to the file's.
         let ids: Vec<u32> = rings.iter().flatten().copied().collect();
-        let tris = tessera::polygon::triangulate(&coords).map_err(|e| {
-            CliError::input(
-                set.name.clone(),
-                format!("polygon {p}: {e}"),
-                "fix the polygon (a ring must not cross itself or another ring)",
-            )
-        })?;
+        let tris = tessera::polygon::triangulate(&coords)
+            .map_err(|e| polygon_error(&set, &format!("polygon {p}"), &ids, e))?;
         triangles.extend(tris.iter().map(|t| t.map(|i| ids[i as usize])));
     }
     let out = &config.output;
@@ -129,25 +186,12 @@ pub fn run(config: Config) -> Result<()> {
             w.write_all(b"\n")
         }),
         OutputFormat::Svg => {
-            let outer: &[u32] = if set.polygons.len() == 1 {
-                &set.rings[0]
-            } else {
-                &[]
-            };
-            let picture = svg::render_triangulation(&svg::TriangleScene {
+            let picture = svg::render_polygon(&svg::PolygonScene {
                 points: &points,
                 triangles: &triangles,
-                hull: outer,
-                min_angles: None,
-                caption: vec![
-                    config.command_line.clone(),
-                    format!(
-                        "{} polygon{}, {} rings",
-                        set.polygons.len(),
-                        if set.polygons.len() == 1 { "" } else { "s" },
-                        set.rings.len()
-                    ),
-                ],
+                rings: &set.rings,
+                polygons: set.polygons.len(),
+                caption: vec![config.command_line.clone()],
             });
             out.write(|w| w.write_all(picture.as_bytes()))
         }

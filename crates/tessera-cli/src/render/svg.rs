@@ -389,9 +389,73 @@ pub fn angle_color(deg: f64) -> String {
     format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
+/// A triangulated polygon picture: the triangles, the polygons' rings (outer boundaries and
+/// holes) and the points.
+pub struct PolygonScene<'a> {
+    /// All input points.
+    pub points: &'a [[f64; 2]],
+    /// The triangles as indices into `points`.
+    pub triangles: &'a [[u32; 3]],
+    /// Every ring of every polygon (outer boundaries and holes) as indices into `points`.
+    pub rings: &'a [Vec<u32>],
+    /// How many polygons the rings make (for the caption).
+    pub polygons: usize,
+    /// Caption lines (the first one is the command).
+    pub caption: Vec<String>,
+}
+
+/// What a triangle picture draws bold and how the legend and caption name it.
+struct Boundary<'a> {
+    /// Closed rings (or one open path of fewer than 3 points) as indices into the points.
+    rings: Vec<&'a [u32]>,
+    /// The caption's count ("4 hull vertices").
+    count: String,
+    /// The legend entry ("convex hull").
+    label: &'static str,
+    /// The path's class attribute.
+    class: &'static str,
+}
+
 /// Renders a triangulation: thin triangle edges (or angle-coloured fills with a legend), the
 /// hull bold, the points on top.
 pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
+    let boundary = Boundary {
+        rings: vec![scene.hull],
+        count: format!("{} hull vertices", scene.hull.len()),
+        label: "convex hull",
+        class: "hull",
+    };
+    render_triangles(scene, &boundary)
+}
+
+/// Renders a triangulated polygon: the triangles, every ring bold (labelled as the polygon's
+/// boundary, not a hull), the points on top.
+pub fn render_polygon(scene: &PolygonScene<'_>) -> String {
+    let s = |k: usize| if k == 1 { "" } else { "s" };
+    let holes = scene.rings.len().saturating_sub(scene.polygons);
+    let boundary = Boundary {
+        rings: scene.rings.iter().map(Vec::as_slice).collect(),
+        count: format!(
+            "{} polygon{}, {} hole{}",
+            scene.polygons,
+            s(scene.polygons),
+            holes,
+            s(holes)
+        ),
+        label: "polygon boundary (outer rings and holes)",
+        class: "boundary",
+    };
+    let tri = TriangleScene {
+        points: scene.points,
+        triangles: scene.triangles,
+        hull: &[],
+        min_angles: None,
+        caption: scene.caption.clone(),
+    };
+    render_triangles(&tri, &boundary)
+}
+
+fn render_triangles(scene: &TriangleScene<'_>, boundary: &Boundary<'_>) -> String {
     let pts = scene.points;
     let b = bbox(pts.iter().copied()).unwrap_or([[0.0, 0.0], [1.0, 1.0]]);
     let mut lines = scene.caption.clone();
@@ -402,15 +466,16 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
     }
     let _ = write!(
         info,
-        ", {} triangles, {} hull vertices",
+        ", {} triangles, {}",
         scene.triangles.len(),
-        scene.hull.len()
+        boundary.count
     );
     let drawn = scene.triangles.len() <= MAX_TRIANGLES;
     if !drawn {
         let _ = write!(
             info,
-            " (triangles not drawn: more than {MAX_TRIANGLES}; points and hull shown)"
+            " (triangles not drawn: more than {MAX_TRIANGLES}; points and {} shown)",
+            boundary.label
         );
     }
     lines.push(info);
@@ -450,12 +515,21 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
             );
         }
     }
-    let ring: Vec<[f64; 2]> = scene.hull.iter().map(|&i| pts[i as usize]).collect();
-    if ring.len() >= 2 {
+    let d: Vec<String> = boundary
+        .rings
+        .iter()
+        .filter(|r| r.len() >= 2)
+        .map(|r| {
+            let ring: Vec<[f64; 2]> = r.iter().map(|&i| pts[i as usize]).collect();
+            path_d(&f, &ring, ring.len() >= 3 && !scene.triangles.is_empty())
+        })
+        .collect();
+    if !d.is_empty() {
         let _ = writeln!(
             out,
-            r##"<path class="hull" d="{}" fill="none" stroke="#d1495b" stroke-width="2.5" stroke-linejoin="round"/>"##,
-            path_d(&f, &ring, ring.len() >= 3 && !scene.triangles.is_empty())
+            r##"<path class="{}" d="{}" fill="none" stroke="#d1495b" stroke-width="2.5" stroke-linejoin="round"/>"##,
+            boundary.class,
+            d.join(" ")
         );
     }
     dots(
@@ -468,12 +542,14 @@ pub fn render_triangulation(scene: &TriangleScene<'_>) -> String {
     let y = MARGIN * 0.5 + 4.0;
     let _ = writeln!(
         out,
-        r##"<line x1="8" y1="{y:.0}" x2="26" y2="{y:.0}" stroke="#d1495b" stroke-width="3"/><text x="30" y="{:.0}" font-size="12" fill="#333333">convex hull</text>"##,
-        y + 4.0
+        r##"<line x1="8" y1="{y:.0}" x2="26" y2="{y:.0}" stroke="#d1495b" stroke-width="3"/><text x="30" y="{:.0}" font-size="12" fill="#333333">{}</text>"##,
+        y + 4.0,
+        boundary.label
     );
     if scene.min_angles.is_some() && drawn {
         // A colour bar: smallest angle of the triangle, 0° to 60°.
-        let (x0, y0, w, h) = (150.0, y - 6.0, 180.0, 12.0);
+        let x0 = 40.0 + 7.0 * boundary.label.len() as f64;
+        let (y0, w, h) = (y - 6.0, 180.0, 12.0);
         let _ = writeln!(
             out,
             r##"<defs><linearGradient id="angle-ramp" x1="0" x2="1" y1="0" y2="0"><stop offset="0" stop-color="{}"/><stop offset="0.5" stop-color="{}"/><stop offset="1" stop-color="{}"/></linearGradient></defs>"##,
@@ -913,6 +989,45 @@ mod tests {
         assert_eq!(angle_color(0.0), "#d73027");
         assert_eq!(angle_color(60.0), "#1a9850");
         assert_eq!(angle_color(90.0), angle_color(60.0));
+    }
+
+    #[test]
+    fn polygon_picture_names_its_boundary_not_a_hull() {
+        // A square with a square hole, triangulated.
+        let pts = [
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [4.0, 4.0],
+            [0.0, 4.0],
+            [1.0, 1.0],
+            [1.0, 3.0],
+            [3.0, 3.0],
+            [3.0, 1.0],
+        ];
+        let rings = [vec![0, 1, 2, 3], vec![4, 5, 6, 7]];
+        let tris = [[0, 1, 7], [0, 7, 4], [1, 2, 6], [1, 6, 7]];
+        let svg = render_polygon(&PolygonScene {
+            points: &pts,
+            triangles: &tris,
+            rings: &rings,
+            polygons: 1,
+            caption: vec!["p".into()],
+        });
+        assert!(
+            svg.contains("8 points, 4 triangles, 1 polygon, 1 hole"),
+            "{svg}"
+        );
+        assert!(
+            svg.contains("polygon boundary") && !svg.contains("hull"),
+            "{svg}"
+        );
+        // Both rings are drawn, each closed.
+        let d = svg
+            .lines()
+            .find(|l| l.contains("class=\"boundary\""))
+            .unwrap_or("");
+        assert_eq!(d.matches('M').count(), 2, "{d}");
+        assert_eq!(d.matches('Z').count(), 2, "{d}");
     }
 
     #[test]

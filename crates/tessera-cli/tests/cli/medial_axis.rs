@@ -232,10 +232,7 @@ fn errors_name_the_problem() {
         .fails(1, "boundary samples, more than");
     let bow = env.write("bow.txt", "0 0\n1 1\n1 0\n0 1\n");
     env.run(&["medial-axis", bow.to_str().expect("utf-8 path")])
-        .fails(
-            1,
-            "the closed polyline: invalid argument: polygon not simple",
-        );
+        .fails(1, "the closed polyline: polygon not simple");
     let two = env.write("two.txt", "0 0\n1 1\n");
     env.run(&["medial-axis", two.to_str().expect("utf-8 path")])
         .fails(1, "too few distinct points");
@@ -247,7 +244,7 @@ fn errors_name_the_problem() {
         r#"{"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1]], [[5, 5], [6, 5], [5, 6]]]}"#,
     );
     env.run(&["medial-axis", holes.to_str().expect("utf-8 path")])
-        .fails(1, "polygon 0: invalid argument");
+        .fails(1, "polygon 0: hole ring 1 lies outside the outer ring");
     // Nothing half-written.
     assert!(!env.listing().iter().any(|f| f.starts_with("m.")));
 }

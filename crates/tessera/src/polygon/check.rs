@@ -2,7 +2,7 @@
 
 use super::{on_segment, segments_meet, Ring};
 use crate::predicates::{orient2d, Orientation};
-use crate::{Error, Point2};
+use crate::{Error, Point2, PolygonDefect, RingEdge};
 
 /// Exact equality of coordinates (−0 equals +0).
 fn same(p: Point2, q: Point2) -> bool {
@@ -61,19 +61,51 @@ pub(super) fn rings(input: &[Vec<Point2>], flat: &[Point2]) -> Result<Vec<Ring>,
         } else {
             Orientation::Cw
         };
-        match turn {
-            // A flat hole covers nothing: skipped.
-            Orientation::Collinear if r > 0 => continue,
-            Orientation::Collinear => {
-                return Err(Error::Degenerate {
-                    what: "the outer ring has no area (its vertices are collinear)",
-                })
+        let base_r = base - ring.len() as u32;
+        if turn == Orientation::Collinear {
+            // The lowest vertex comes first in (y, x) order, so its neighbours lie in the
+            // half-open upper half-plane around it; collinear with it they are on one ray, and
+            // the two edges at it run along each other. Only when every vertex is on that
+            // line does the ring have no area.
+            let (a, b) = (p(0), p(1));
+            let flat_ring = (2..n).all(|k| orient2d(a, b, p(k)) == Orientation::Collinear);
+            match (flat_ring, r > 0) {
+                // A flat hole covers nothing: skipped.
+                (true, true) => continue,
+                (true, false) => {
+                    return Err(Error::InvalidPolygon(PolygonDefect::Collinear { ring: r }))
+                }
+                (false, _) => {
+                    let (i, j, k) = ((low + n - 1) % n, low, (low + 1) % n);
+                    let near = if on_segment(p(j), p(i), p(k)) { k } else { i };
+                    let pos = |q: usize| (v[q] - base_r) as usize;
+                    return Err(Error::InvalidPolygon(PolygonDefect::Overlap {
+                        edges: [
+                            RingEdge {
+                                ring: r,
+                                from: pos(i),
+                                to: pos(j),
+                            },
+                            RingEdge {
+                                ring: r,
+                                from: pos(j),
+                                to: pos(k),
+                            },
+                        ],
+                        from: p(j),
+                        to: p(near),
+                    }));
+                }
             }
-            t if t != want => v.reverse(),
-            _ => {}
+        }
+        let reversed = turn != want;
+        if reversed {
+            v.reverse();
         }
         out.push(Ring {
             index: r,
+            base: base_r,
+            reversed,
             vertices: v,
         });
     }
@@ -155,7 +187,7 @@ pub(super) fn simple(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
                     flat[c as usize],
                     flat[d as usize],
                 );
-                let bad = if same(pa, pc) || same(pa, pd) || same(pb, pc) || same(pb, pd) {
+                let defect = if same(pa, pc) || same(pa, pd) || same(pb, pc) || same(pb, pd) {
                     // They share an end point (consecutive edges, or rings touching at a
                     // vertex, which GIS data has): allowed unless they overlap beyond it.
                     let (x, shared, y) = if same(pb, pc) || same(pb, pd) {
@@ -163,27 +195,132 @@ pub(super) fn simple(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
                     } else {
                         (pb, pa, if same(pa, pc) { pd } else { pc })
                     };
-                    let crosses_other = same(x, y)
-                        || (orient2d(x, shared, y) == Orientation::Collinear
-                            && (on_segment(x, shared, y) || on_segment(shared, y, x)));
-                    // Two shared ends: the same segment twice.
-                    crosses_other
+                    // Two shared ends: the same segment twice; or both run from the shared
+                    // end along one ray, as far as the nearer far end.
+                    if same(x, y) {
+                        Some(Meeting::Overlap(shared, x))
+                    } else if orient2d(x, shared, y) == Orientation::Collinear
+                        && (on_segment(x, shared, y) || on_segment(shared, y, x))
+                    {
+                        let near = if on_segment(shared, y, x) { x } else { y };
+                        Some(Meeting::Overlap(shared, near))
+                    } else {
+                        None
+                    }
+                } else if segments_meet(pa, pb, pc, pd) {
+                    Some(classify(pa, pb, pc, pd))
                 } else {
-                    segments_meet(pa, pb, pc, pd)
+                    None
                 };
-                if bad {
-                    return Err(Error::InvalidArgument {
-                        what: format!(
-                            "polygon not simple: edge {a}–{b} (ring {}) meets edge {c}–{d} \
-                             (ring {})",
-                            rings[ee.0].index, rings[ff.0].index
-                        ),
-                    });
+                if let Some(m) = defect {
+                    let name = |(r, i): (usize, usize)| {
+                        let ring = &rings[r];
+                        let (mut from, mut to) = ends((r, i));
+                        if ring.reversed {
+                            std::mem::swap(&mut from, &mut to);
+                        }
+                        RingEdge {
+                            ring: ring.index,
+                            from: (from - ring.base) as usize,
+                            to: (to - ring.base) as usize,
+                        }
+                    };
+                    let (first, second) = (name(ee), name(ff));
+                    let key = |e: &RingEdge| (e.ring, e.from);
+                    let sorted = if key(&second) < key(&first) {
+                        [second, first]
+                    } else {
+                        [first, second]
+                    };
+                    return Err(Error::InvalidPolygon(match m {
+                        Meeting::Crossing(at) => PolygonDefect::Crossing { edges: sorted, at },
+                        Meeting::Overlap(from, to) => PolygonDefect::Overlap {
+                            edges: sorted,
+                            from,
+                            to,
+                        },
+                        // The edge whose end lies on the other comes first.
+                        Meeting::FirstEndsOnSecond(at) => PolygonDefect::Touching {
+                            edges: [first, second],
+                            at,
+                        },
+                        Meeting::SecondEndsOnFirst(at) => PolygonDefect::Touching {
+                            edges: [second, first],
+                            at,
+                        },
+                    }));
                 }
             }
         }
     }
     Ok(())
+}
+
+/// How two edges without a common end point meet (they are known to meet).
+enum Meeting {
+    /// Inside both, at this (rounded) point.
+    Crossing(Point2),
+    /// Along the piece between these input points.
+    Overlap(Point2, Point2),
+    /// An end of the first edge (this point) lies inside the second.
+    FirstEndsOnSecond(Point2),
+    /// An end of the second edge lies inside the first.
+    SecondEndsOnFirst(Point2),
+}
+
+/// Classifies how the closed segments `ab` and `cd`, which meet and share no end point, do so.
+fn classify(a: Point2, b: Point2, c: Point2, d: Point2) -> Meeting {
+    use Orientation::Collinear as Z;
+    let (o1, o2) = (orient2d(a, b, c), orient2d(a, b, d));
+    let (o3, o4) = (orient2d(c, d, a), orient2d(c, d, b));
+    if o1 == Z && o2 == Z {
+        // On one line with no common end: they share a piece between the middle two of the
+        // four points in (x, y) order (the order along the line).
+        let mut four = [a, b, c, d];
+        four.sort_by(|p, q| p[0].total_cmp(&q[0]).then(p[1].total_cmp(&q[1])));
+        return Meeting::Overlap(four[1], four[2]);
+    }
+    if o1 == Z && on_segment(a, b, c) {
+        return Meeting::SecondEndsOnFirst(c);
+    }
+    if o2 == Z && on_segment(a, b, d) {
+        return Meeting::SecondEndsOnFirst(d);
+    }
+    if o3 == Z && on_segment(c, d, a) {
+        return Meeting::FirstEndsOnSecond(a);
+    }
+    if o4 == Z && on_segment(c, d, b) {
+        return Meeting::FirstEndsOnSecond(b);
+    }
+    Meeting::Crossing(crossing_point(a, b, c, d))
+}
+
+/// Where the segments `ab` and `cd` cross (they do, properly): `a + t (b − a)` with
+/// `t = ((c − a) × (d − c)) / ((b − a) × (d − c))`, a rounded construction. The differences are
+/// scaled by a power of two first, so huge and tiny coordinates neither overflow nor underflow;
+/// `t` is clamped to the segment.
+fn crossing_point(a: Point2, b: Point2, c: Point2, d: Point2) -> Point2 {
+    let half = |p: Point2, q: Point2| [p[0] * 0.5 - q[0] * 0.5, p[1] * 0.5 - q[1] * 0.5];
+    let (u, w, z) = (half(b, a), half(c, a), half(d, c));
+    let m = [u, w, z]
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let s = if m > 0.0 && m.is_finite() {
+        2f64.powi(-(m.log2().floor() as i32).clamp(-1000, 1000))
+    } else {
+        1.0
+    };
+    let sc = |v: Point2| [v[0] * s, v[1] * s];
+    let (u, w, z) = (sc(u), sc(w), sc(z));
+    let cross = |p: Point2, q: Point2| p[0] * q[1] - p[1] * q[0];
+    let t = (cross(w, z) / cross(u, z)).clamp(0.0, 1.0);
+    let t = if t.is_nan() { 0.5 } else { t };
+    // a + t (b − a) = a + 2 t · half(b, a), without forming b − a (it may overflow).
+    [
+        a[0] + (t * (b[0] * 0.5 - a[0] * 0.5)) * 2.0,
+        a[1] + (t * (b[1] * 0.5 - a[1] * 0.5)) * 2.0,
+    ]
 }
 
 /// Where a ring passes through one point more than once (or rings touch at a vertex), the
@@ -194,8 +331,8 @@ pub(super) fn simple(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
 /// so this is the rest of weak simplicity. Exact: the edges are sorted around the point by
 /// half-plane (coordinate comparisons) and [`orient2d`].
 pub(super) fn passes(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
-    // Every pass: (point, previous vertex, next vertex, ring), grouped by point.
-    let mut at: Vec<([u64; 2], u32, u32, usize)> = Vec::new();
+    // Every pass: (point, previous vertex, next vertex, ring, vertex), grouped by point.
+    let mut at: Vec<([u64; 2], u32, u32, usize, u32)> = Vec::new();
     for (r, ring) in rings.iter().enumerate() {
         let v = &ring.vertices;
         let n = v.len();
@@ -205,6 +342,7 @@ pub(super) fn passes(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
                 v[(i + n - 1) % n],
                 v[(i + 1) % n],
                 r,
+                v[i],
             ));
         }
     }
@@ -214,7 +352,7 @@ pub(super) fn passes(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
         let c = [f64::from_bits(group[0].0[0]), f64::from_bits(group[0].0[1])];
         // Each pass's two edge ends, tagged (pass, outgoing?).
         ends.clear();
-        for (k, &(_, prev, next, _)) in group.iter().enumerate() {
+        for (k, &(_, prev, next, _, _)) in group.iter().enumerate() {
             ends.push((prev, k, false));
             ends.push((next, k, true));
         }
@@ -235,22 +373,21 @@ pub(super) fn passes(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
             let (_, k, out) = ends[i];
             let (_, k2, out2) = ends[(i + 1) % m];
             if out == out2 {
-                let (r1, r2) = (group[k].3, group[k2].3);
-                return Err(Error::InvalidArgument {
-                    what: if r1 == r2 {
-                        format!(
-                            "polygon not simple: ring {} crosses itself at ({}, {}), which it \
-                             passes through more than once",
-                            rings[r1].index, c[0], c[1]
-                        )
-                    } else {
-                        format!(
-                            "polygon not simple: rings {} and {} cross at their common vertex \
-                             ({}, {})",
-                            rings[r1].index, rings[r2].index, c[0], c[1]
-                        )
-                    },
-                });
+                // Two passes, named by ring and position, the smaller first.
+                let pass = |k: usize| {
+                    let ring = &rings[group[k].3];
+                    (ring.index, (group[k].4 - ring.base) as usize)
+                };
+                // (Each pass has one outgoing and one incoming end: k and k2 differ.)
+                let (mut p1, mut p2) = (pass(k), pass(k2));
+                if p2 < p1 {
+                    std::mem::swap(&mut p1, &mut p2);
+                }
+                return Err(Error::InvalidPolygon(PolygonDefect::CrossingAtVertex {
+                    rings: [p1.0, p2.0],
+                    vertices: [p1.1, p2.1],
+                    at: c,
+                }));
             }
         }
     }
@@ -287,28 +424,30 @@ pub(super) fn nesting(rings: &[Ring], flat: &[Point2]) -> Result<(), Error> {
     for (h, hole) in rings.iter().enumerate().skip(1) {
         // A vertex that touches no other ring decides (a hole touching rings at every vertex
         // is a shape the simplicity check already limits; it is taken as placed).
+        // The first such vertex in the caller's order, for the message.
         let Some(&first) = hole
             .vertices
             .iter()
-            .find(|&&v| owners.get(&key(flat[v as usize])) == Some(&h))
+            .filter(|&&v| owners.get(&key(flat[v as usize])) == Some(&h))
+            .min()
         else {
             continue;
         };
         let p = flat[first as usize];
-        let name = hole.index;
+        let vertex = (first - hole.base) as usize;
         if winding(&rings[0], flat, p) == 0 {
-            return Err(Error::InvalidArgument {
-                what: format!("hole {name} (vertex {first}) is outside the outer ring"),
-            });
+            return Err(Error::InvalidPolygon(PolygonDefect::HoleOutside {
+                hole: hole.index,
+                vertex,
+            }));
         }
         for (g, other) in rings.iter().enumerate().skip(1) {
             if g != h && winding(other, flat, p) != 0 {
-                return Err(Error::InvalidArgument {
-                    what: format!(
-                        "hole {name} (vertex {first}) is inside hole {}",
-                        other.index
-                    ),
-                });
+                return Err(Error::InvalidPolygon(PolygonDefect::HoleInHole {
+                    hole: hole.index,
+                    vertex,
+                    other: other.index,
+                }));
             }
         }
     }

@@ -48,11 +48,13 @@ use crate::{Error, Point2};
 /// O(k · n) per hole for the bridges in the worst case.
 ///
 /// # Errors
-/// [`Error::TooFewPoints`] for a ring of fewer than 3 distinct vertices or no ring,
-/// [`Error::NonFinite`] naming the flattened index, [`Error::Degenerate`] for a ring with no
-/// area, [`Error::InvalidArgument`] naming the ring and vertices when edges cross or touch
-/// (or the point where passes cross), or a hole is outside the outer ring or inside another
-/// hole.
+/// [`Error::TooFewPoints`] for an outer ring of fewer than 3 distinct vertices or no ring,
+/// [`Error::NonFinite`] naming the flattened index, and [`Error::InvalidPolygon`] with a
+/// [`crate::PolygonDefect`] naming rings and vertices by their positions as given: two edges
+/// that cross (with the crossing point, rounded), an edge ending on another, edges running
+/// along each other (with the shared piece), passes crossing at a shared vertex, an outer ring
+/// with no area (all vertices on one line), a hole outside the outer ring or inside another
+/// hole. [`Error::Degenerate`] if ear clipping finds no ear (not expected after the checks).
 ///
 /// ```
 /// # fn main() -> Result<(), tessera::Error> {
@@ -93,6 +95,11 @@ pub fn triangulate(rings: &[Vec<Point2>]) -> Result<Vec<[u32; 3]>, Error> {
 pub(crate) struct Ring {
     /// The ring's position in the caller's list (skipped degenerate holes leave gaps).
     pub(crate) index: usize,
+    /// The flattened index of the ring's position 0: `vertex - base` is the caller's position
+    /// in the ring, for messages.
+    pub(crate) base: u32,
+    /// Reversed from the caller's order (to orient it): messages name edges the caller's way.
+    pub(crate) reversed: bool,
     pub(crate) vertices: Vec<u32>,
 }
 

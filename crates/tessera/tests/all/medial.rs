@@ -503,7 +503,7 @@ fn bad_input_is_an_error() {
     let bow = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
     assert!(matches!(
         bad(&[bow], Options::default()),
-        Error::InvalidArgument { .. }
+        Error::InvalidPolygon(_)
     ));
     let nan = vec![[0.0, 0.0], [f64::NAN, 0.0], [0.0, 1.0]];
     assert_eq!(

@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use tessera::polygon::triangulate;
 use tessera::predicates::{orient2d, Orientation};
 use tessera::testing::rng::Rng;
-use tessera::Error;
+use tessera::{Error, PolygonDefect, RingEdge};
 
 type P = [f64; 2];
 
@@ -192,9 +192,7 @@ fn random_star_polygons_with_holes() {
                 ok += 1;
             }
             Err(
-                Error::InvalidArgument { .. }
-                | Error::Degenerate { .. }
-                | Error::TooFewPoints { .. },
+                Error::InvalidPolygon(_) | Error::Degenerate { .. } | Error::TooFewPoints { .. },
             ) => rejected += 1,
             Err(e) => panic!("unexpected {e}"),
         }
@@ -322,7 +320,7 @@ fn errors_not_panics() {
     let bow = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
     assert!(matches!(
         triangulate(&[bow]),
-        Err(Error::InvalidArgument { .. })
+        Err(Error::InvalidPolygon(PolygonDefect::Crossing { .. }))
     ));
     assert!(matches!(triangulate(&[]), Err(Error::TooFewPoints { .. })));
     assert!(matches!(
@@ -331,7 +329,7 @@ fn errors_not_panics() {
     ));
     assert!(matches!(
         triangulate(&[vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]]),
-        Err(Error::Degenerate { .. })
+        Err(Error::InvalidPolygon(PolygonDefect::Collinear { ring: 0 }))
     ));
     assert!(matches!(
         triangulate(&[vec![[0.0, 0.0], [f64::NAN, 1.0], [2.0, 0.0]]]),
@@ -392,8 +390,8 @@ fn errors_not_panics() {
 #[test]
 fn passes_through_one_point_touch_or_cross() {
     let crossing = |rings: &[Vec<P>]| match triangulate(rings) {
-        Err(Error::InvalidArgument { what }) => {
-            assert!(what.contains("not simple"), "{what}: {rings:?}");
+        Err(e @ Error::InvalidPolygon(_)) => {
+            assert!(e.to_string().contains("not simple"), "{e}: {rings:?}");
         }
         other => panic!("{rings:?} crosses itself, got {other:?}"),
     };
@@ -481,6 +479,176 @@ fn passes_through_one_point_touch_or_cross() {
         [6.0, -1.0],
         [4.0, -0.0],
     ]]);
+}
+
+fn edge(ring: usize, from: usize, to: usize) -> RingEdge {
+    RingEdge { ring, from, to }
+}
+
+fn defect(rings: &[Vec<P>]) -> PolygonDefect {
+    match triangulate(rings) {
+        Err(Error::InvalidPolygon(d)) => d,
+        other => panic!("{rings:?}: expected a polygon defect, got {other:?}"),
+    }
+}
+
+/// Each kind of refusal names what it says: the rings and vertex positions as given (repeated
+/// vertices counted), the crossing point, the shared piece; and says it in one line.
+#[test]
+fn each_defect_names_rings_vertices_and_points() {
+    let sq = vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+    // A proper crossing: a bow tie, with a repeated vertex (the edge leaves from the first
+    // copy and skips the second).
+    let bow = vec![[0.0, 0.0], [0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 2.0]];
+    assert_eq!(
+        defect(&[bow]),
+        PolygonDefect::Crossing {
+            edges: [edge(0, 0, 2), edge(0, 3, 4)],
+            at: [1.0, 1.0]
+        }
+    );
+    // A crossing between a hole and the outer ring, at a point that needs rounding.
+    let poke = vec![[1.0, 1.0], [5.0, 2.0], [1.0, 3.0]];
+    let d = defect(&[sq.clone(), poke]);
+    let PolygonDefect::Crossing { edges, at } = d.clone() else {
+        panic!("{d:?}");
+    };
+    assert_eq!(edges, [edge(0, 1, 2), edge(1, 0, 1)]);
+    assert_eq!(at[0], 4.0);
+    assert!((at[1] - 1.75).abs() < 1e-15, "{at:?}");
+    assert!(d
+        .to_string()
+        .contains("ring 0 edge 1→2 crosses ring 1 edge 0→1 at about (4, 1.75)"));
+    // A vertex inside another edge (a T-junction): the edge whose end it is comes first.
+    let t = vec![[2.0, 0.0], [3.0, 1.0], [1.0, 1.0]];
+    assert_eq!(
+        defect(&[sq.clone(), t]),
+        PolygonDefect::Touching {
+            edges: [edge(1, 2, 0), edge(0, 0, 1)],
+            at: [2.0, 0.0]
+        }
+    );
+    // Edges along each other: a hole whose side lies on the outer ring's, the shared piece.
+    let along = vec![[1.0, 0.0], [3.0, 0.0], [2.0, 1.0]];
+    assert_eq!(
+        defect(&[sq.clone(), along]),
+        PolygonDefect::Overlap {
+            edges: [edge(0, 0, 1), edge(1, 0, 1)],
+            from: [1.0, 0.0],
+            to: [3.0, 0.0]
+        }
+    );
+    // A ring that doubles back on itself at its lowest vertex (water2's shape): not "no
+    // area", but two edges running along each other from that vertex.
+    let back = vec![[0.0, 0.0], [0.0, 2.0], [1.0, 3.0], [3.0, 3.0], [0.0, 5.0]];
+    let d = defect(&[back]);
+    assert_eq!(
+        d,
+        PolygonDefect::Overlap {
+            edges: [edge(0, 4, 0), edge(0, 0, 1)],
+            from: [0.0, 0.0],
+            to: [0.0, 2.0]
+        }
+    );
+    assert_eq!(
+        d.to_string(),
+        "polygon not simple: ring 0 edge 4→0 runs along ring 0 edge 0→1 from (0, 0) to (0, 2)"
+    );
+    // Passes through a shared point that cross there.
+    let eight = vec![
+        [0.0, 0.0],
+        [2.0, -1.0],
+        [2.0, 1.0],
+        [0.0, 0.0],
+        [-2.0, -1.0],
+        [-2.0, 1.0],
+    ];
+    let d = defect(&[eight]);
+    assert_eq!(
+        d,
+        PolygonDefect::CrossingAtVertex {
+            rings: [0, 0],
+            vertices: [0, 3],
+            at: [0.0, 0.0]
+        }
+    );
+    assert!(
+        d.to_string().contains("ring 0 crosses itself at (0, 0)"),
+        "{d}"
+    );
+    let big = vec![[-9.0, -9.0], [9.0, -9.0], [9.0, 9.0], [-9.0, 9.0]];
+    // Two holes through (0, 0), the second's wedge inside the first's: no edges cross, the
+    // passes do.
+    let d = defect(&[
+        big,
+        vec![[0.0, 0.0], [4.0, -2.0], [4.0, 2.0]],
+        vec![[2.0, 0.5], [0.0, 0.0], [2.0, -0.5]],
+    ]);
+    assert_eq!(
+        d,
+        PolygonDefect::CrossingAtVertex {
+            rings: [1, 2],
+            vertices: [0, 1],
+            at: [0.0, 0.0]
+        }
+    );
+    assert!(d
+        .to_string()
+        .contains("rings 1 and 2 cross at their common vertex (0, 0)"));
+    // No area: every vertex on one line (spikes removed first would leave too few).
+    let flat = vec![[0.0, 0.0], [1.0, 1.0], [3.0, 3.0], [2.0, 2.0]];
+    let d = defect(&[flat]);
+    assert_eq!(d, PolygonDefect::Collinear { ring: 0 });
+    assert_eq!(
+        d.to_string(),
+        "ring 0 has no area: its vertices all lie on one line"
+    );
+    // Holes outside the outer ring and inside another hole, named by ring and position.
+    let far = vec![[10.0, 10.0], [11.0, 10.0], [11.0, 11.0]];
+    let d = defect(&[sq.clone(), vec![[1.0, 1.0], [2.0, 1.0], [1.0, 2.0]], far]);
+    assert_eq!(d, PolygonDefect::HoleOutside { hole: 2, vertex: 0 });
+    assert!(d
+        .to_string()
+        .contains("hole ring 2 lies outside the outer ring"));
+    let ring_hole = vec![[0.5, 0.5], [3.5, 0.5], [3.5, 3.5], [0.5, 3.5]];
+    let inner = vec![[1.0, 1.0], [2.0, 1.0], [2.0, 2.0]];
+    let d = defect(&[sq.clone(), ring_hole, inner]);
+    assert_eq!(
+        d,
+        PolygonDefect::HoleInHole {
+            hole: 2,
+            vertex: 0,
+            other: 1
+        }
+    );
+    // Every message is one line.
+    for e in [
+        Error::InvalidPolygon(d),
+        triangulate(&[vec![[0.0, 0.0], [1.0, 0.0]]]).expect_err("two vertices"),
+    ] {
+        assert!(!e.to_string().contains('\n'), "{e}");
+    }
+}
+
+/// earcut's water2 (area 7.6e6) was refused as "the outer ring has no area": its lowest vertex
+/// (−128, −128) is where the ring, clipped at a map tile's border, runs back along x = −128.
+/// The refusal names that: ring 0's edge from position 1004 to 0 and its edge from 0 (three
+/// repeated copies, positions 0 to 2) to 3 run along each other up to (−128, 1998).
+#[test]
+fn water2_is_refused_for_its_overlap_not_for_no_area() {
+    let Some(path) = crate::data_path("earcut/fixtures/water2.json") else {
+        return;
+    };
+    let text = std::fs::read_to_string(path).expect("readable fixture");
+    let rings: Vec<Vec<P>> = serde_json::from_str::<Vec<Vec<[f64; 2]>>>(&text).expect("rings");
+    assert_eq!(
+        defect(&rings),
+        PolygonDefect::Overlap {
+            edges: [edge(0, 1004, 0), edge(0, 0, 3)],
+            from: [-128.0, -128.0],
+            to: [-128.0, 1998.0]
+        }
+    );
 }
 
 #[test]
