@@ -9,30 +9,130 @@
 use std::cmp::Ordering;
 
 use crate::triangulation::Triangulation;
-use crate::Point2;
+use crate::{Point2, Point3};
 
 /// The triangle's vertices translated to the first and scaled by a power of two (exact) so
 /// the largest coordinate difference is in [1, 2): no overflow or underflow in the products.
 fn normalized(points: &[Point2], t: [u32; 3]) -> Option<[Point2; 3]> {
-    let [a, b, c] = [
+    Some(normalize([
         *points.get(t[0] as usize)?,
         *points.get(t[1] as usize)?,
         *points.get(t[2] as usize)?,
-    ];
-    let d = [[b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]];
-    let m = d
-        .iter()
-        .flat_map(|v| v.iter())
-        .fold(0.0f64, |m, x| m.max(x.abs()));
+    ]))
+}
+
+/// The power-of-two factor (as two steps, so neither overflows) that brings `m`, the largest
+/// coordinate difference, into [1, 2); `None` for 0 or a non-finite `m`.
+fn unit_factor(m: f64) -> Option<(f64, f64)> {
     if !(m > 0.0 && m.is_finite()) {
-        return Some([[0.0; 2], d[0], d[1]]);
+        return None;
     }
-    // 2^-e with e the exponent of m; two steps so neither factor overflows.
     let e = m.log2().floor() as i32;
-    let half = 2f64.powi(-(e / 2));
-    let rest = 2f64.powi(-(e - e / 2));
+    Some((2f64.powi(-(e / 2)), 2f64.powi(-(e - e / 2))))
+}
+
+fn normalize([a, b, c]: [Point2; 3]) -> [Point2; 3] {
+    let d = [[b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]];
+    let m = d.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let Some((half, rest)) = unit_factor(m) else {
+        return [[0.0; 2], d[0], d[1]];
+    };
     let s = |v: Point2| [v[0] * half * rest, v[1] * half * rest];
-    Some([[0.0; 2], s(d[0]), s(d[1])])
+    [[0.0; 2], s(d[0]), s(d[1])]
+}
+
+fn normalize3([a, b, c]: [Point3; 3]) -> [Point3; 3] {
+    let sub = |p: Point3| [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
+    let d = [sub(b), sub(c)];
+    let m = d.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let Some((half, rest)) = unit_factor(m) else {
+        return [[0.0; 3], d[0], d[1]];
+    };
+    let s = |v: Point3| v.map(|x| x * half * rest);
+    [[0.0; 3], s(d[0]), s(d[1])]
+}
+
+/// The quality of one triangle: its interior angles and its aspect ratio (constructions, as
+/// everything here). [`triangle`] gives it for 2D points, [`triangle3`] for 3D ones.
+///
+/// ```
+/// let q = tessera::quality::triangle([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]);
+/// assert!((q.max_angle().to_degrees() - 90.0).abs() < 1e-12);
+/// assert!((q.min_angle().to_degrees() - 45.0).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TriangleQuality {
+    /// The interior angles (radians) at the three vertices, in the order given; they sum to π
+    /// (up to rounding). A repeated vertex has angle 0 at both copies.
+    pub angles: [f64; 3],
+    /// Circumradius / (2 × inradius): 1 for an equilateral triangle, larger for worse shapes,
+    /// infinite for a degenerate one.
+    pub aspect: f64,
+}
+
+impl TriangleQuality {
+    /// The smallest angle (radians).
+    pub fn min_angle(&self) -> f64 {
+        self.angles.iter().copied().fold(f64::INFINITY, f64::min)
+    }
+
+    /// The largest angle (radians).
+    pub fn max_angle(&self) -> f64 {
+        self.angles
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
+/// The angles and aspect ratio of the triangle `a b c` (2D, either orientation). O(1); the
+/// triangle is translated and scaled by a power of two first, so any finite scale gives the
+/// values of the unit-scale triangle.
+///
+/// ```
+/// let h = 3f64.sqrt() / 2.0;
+/// let q = tessera::quality::triangle([0.0, 0.0], [1e300, 0.0], [0.5e300, h * 1e300]);
+/// assert!((q.aspect - 1.0).abs() < 1e-12);
+/// assert!(q.angles.iter().all(|a| (a.to_degrees() - 60.0).abs() < 1e-9));
+/// ```
+pub fn triangle(a: Point2, b: Point2, c: Point2) -> TriangleQuality {
+    let t = normalize([a, b, c]);
+    TriangleQuality {
+        angles: triangle_angles(t),
+        aspect: aspect(t),
+    }
+}
+
+/// The angles and aspect ratio of the 3D triangle `a b c` (in its own plane). O(1);
+/// translated and scaled by a power of two first, as [`triangle`].
+///
+/// ```
+/// let q = tessera::quality::triangle3([0.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]);
+/// assert!((q.angles[0].to_degrees() - 90.0).abs() < 1e-12);
+/// assert!((q.angles[1].to_degrees() - 45.0).abs() < 1e-12);
+/// ```
+pub fn triangle3(a: Point3, b: Point3, c: Point3) -> TriangleQuality {
+    let [p, q, r] = normalize3([a, b, c]);
+    let sub = |u: Point3, v: Point3| [u[0] - v[0], u[1] - v[1], u[2] - v[2]];
+    let cross = |u: Point3, v: Point3| {
+        [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ]
+    };
+    let norm = |u: Point3| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+    let ang = |o: Point3, x: Point3, y: Point3| {
+        let (u, v) = (sub(x, o), sub(y, o));
+        let dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+        norm(cross(u, v)).atan2(dot)
+    };
+    let (la, lb, lc) = (norm(sub(q, r)), norm(sub(r, p)), norm(sub(p, q)));
+    let k = 0.5 * norm(cross(sub(q, p), sub(r, p)));
+    TriangleQuality {
+        angles: [ang(p, q, r), ang(q, r, p), ang(r, p, q)],
+        aspect: aspect_of(la, lb, lc, k),
+    }
 }
 
 /// The three interior angles (radians) at the vertices `[a, b, c]` of a normalized triangle.
@@ -130,13 +230,16 @@ pub fn max_angle(points: &[Point2], tri: &Triangulation) -> Option<f64> {
 /// equilateral triangle, larger for worse shapes, infinite for a degenerate one.
 fn aspect([p, q, r]: [Point2; 3]) -> f64 {
     let len = |u: Point2, v: Point2| (u[0] - v[0]).hypot(u[1] - v[1]);
-    let (a, b, c) = (len(q, r), len(r, p), len(p, q));
-    let s = 0.5 * (a + b + c);
     let cross = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
-    let k = 0.5 * cross.abs();
+    aspect_of(len(q, r), len(r, p), len(p, q), 0.5 * cross.abs())
+}
+
+/// abc·s / (8K²) from the side lengths and the area; infinite for zero area.
+fn aspect_of(a: f64, b: f64, c: f64, k: f64) -> f64 {
     if k == 0.0 {
         return f64::INFINITY;
     }
+    let s = 0.5 * (a + b + c);
     a * b * c * s / (8.0 * k * k)
 }
 
@@ -207,18 +310,19 @@ pub struct Stats {
 pub fn stats(points: &[Point2], tri: &Triangulation) -> Stats {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     let (mut sum, mut worst, mut count) = (0.0, f64::NEG_INFINITY, 0usize);
-    for t in tri
-        .triangles()
-        .iter()
-        .filter_map(|&t| normalized(points, t))
-    {
-        for a in triangle_angles(t) {
-            lo = lo.min(a);
-            hi = hi.max(a);
-        }
-        let r = aspect(t);
-        sum += r;
-        worst = worst.max(r);
+    for &[a, b, c] in tri.triangles() {
+        let (Some(&a), Some(&b), Some(&c)) = (
+            points.get(a as usize),
+            points.get(b as usize),
+            points.get(c as usize),
+        ) else {
+            continue;
+        };
+        let q = triangle(a, b, c);
+        lo = lo.min(q.min_angle());
+        hi = hi.max(q.max_angle());
+        sum += q.aspect;
+        worst = worst.max(q.aspect);
         count += 1;
     }
     let none = count == 0;

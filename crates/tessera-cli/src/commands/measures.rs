@@ -16,14 +16,15 @@ pub struct Measures {
     closest: Option<(u32, u32, f64)>,
 }
 
-/// Computes every measure of `points` with hull polygon `hull`.
+/// Computes every measure of `points` from their convex hull `hull` (computed once by the
+/// caller; the hull measures take it as it is).
 pub fn compute(points: &[[f64; 2]], hull: &[u32]) -> Measures {
     Measures {
         area: m::area(points, hull),
         perimeter: m::perimeter(points, hull),
-        diameter: m::farthest_pair(points).ok(),
-        width: m::width(points).ok(),
-        rect: m::min_area_rect(points).ok(),
+        diameter: m::farthest_pair_of_hull(points, hull),
+        width: (!hull.is_empty()).then(|| m::width_of_hull(points, hull)),
+        rect: m::min_area_rect_of_hull(points, hull),
         closest: m::closest_pair(points).ok(),
     }
 }

@@ -448,19 +448,13 @@ fn write_output(
 }
 
 /// The smallest angle (degrees) of each triangle, in triangle order, from the library's
-/// quality measures on a one-triangle triangulation.
+/// per-triangle quality.
 fn triangle_min_angles(points: &[[f64; 2]], tri: &Triangulation) -> Vec<f64> {
     tri.triangles()
         .iter()
-        .map(|&t| {
-            let one = Triangulation::from_parts(
-                points.len(),
-                vec![t],
-                vec![tessera::triangulation::NONE; 3],
-                Vec::new(),
-                Vec::new(),
-            );
-            tessera::quality::min_angle(points, &one).map_or(0.0, f64::to_degrees)
+        .map(|t| {
+            let [a, b, c] = t.map(|i| points[i as usize]);
+            tessera::quality::triangle(a, b, c).min_angle().to_degrees()
         })
         .collect()
 }

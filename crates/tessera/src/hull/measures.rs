@@ -5,13 +5,99 @@
 //!
 //! Combinatorial choices (which pair, which caliper position) are exact predicates; the
 //! returned lengths, areas and rectangle corners are floating-point constructions.
+//!
+//! The hull measures come in two forms: on a hull already computed
+//! ([`farthest_pair_of_hull`], [`width_of_hull`], [`min_area_rect_of_hull`], and [`area`] and
+//! [`perimeter`] of any polygon), which is what a caller wanting several measures uses, and on
+//! the points ([`farthest_pair`], [`width`], [`min_area_rect`]), each computing the hull once
+//! for itself.
+//!
+//! ```
+//! # fn main() -> Result<(), tessera::Error> {
+//! use tessera::hull::{convex_hull, Algorithm, measures as m};
+//! let pts = [[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0], [2.0, 0.5]];
+//! let hull = convex_hull(&pts, Algorithm::Auto)?; // once
+//! assert_eq!(m::width_of_hull(&pts, &hull), 1.0);
+//! assert_eq!(m::area(&pts, &hull), 4.0);
+//! assert_eq!(m::farthest_pair_of_hull(&pts, &hull), Some((0, 2, 17f64.sqrt())));
+//! assert_eq!(m::min_area_rect_of_hull(&pts, &hull).map(|r| r.area), Some(4.0));
+//! # Ok(())
+//! # }
+//! ```
 
-use super::common::{self, cmp_xy, locate_by, Loc};
+use super::common::{self, cmp_xy, cmp_yx, locate_by, Loc};
 use super::{convex_hull, Algorithm};
 use crate::point::dist2;
-use crate::predicates::{cmp_dist2, cmp_line_distance, dot_sign};
+use crate::predicates::{cmp_dist2, cmp_line_distance, dot_sign, orient2d, Orientation};
 use crate::{Error, Point2};
+use std::borrow::Cow;
 use std::cmp::Ordering;
+
+/// The hull's strictly convex vertices: those where the boundary turns (a hull computed with
+/// `keep_collinear` also lists points inside its edges); a flat hull becomes its two extreme
+/// points. O(h) exact `orient2d`; no copy when nothing is dropped.
+///
+/// The hull must be a convex polygon, counter-clockwise, as [`convex_hull`] returns it (checked
+/// in debug builds only: the measures trust their caller, as they run after the hull).
+fn strict<'a>(points: &[Point2], hull: &'a [u32]) -> Cow<'a, [u32]> {
+    debug_assert!(
+        is_convex_ccw(points, hull),
+        "the measures need the convex hull as convex_hull returns it"
+    );
+    let k = hull.len();
+    if k < 3 {
+        return Cow::Borrowed(hull);
+    }
+    let c = |i: usize| points[hull[i % k] as usize];
+    let turns = |i: usize| orient2d(c(i + k - 1), c(i), c(i + 1)) != Orientation::Collinear;
+    if (0..k).all(turns) {
+        return Cow::Borrowed(hull);
+    }
+    let kept: Vec<u32> = (0..k).filter(|&i| turns(i)).map(|i| hull[i]).collect();
+    if kept.len() >= 3 {
+        return Cow::Owned(kept);
+    }
+    // All on one line: its two extreme points, the lowest first (as `convex_hull` gives).
+    let by = |i: &&u32, j: &&u32| cmp_yx(points[**i as usize], points[**j as usize]);
+    match (hull.iter().min_by(by), hull.iter().max_by(by)) {
+        (Some(&a), Some(&b)) => Cow::Owned(vec![a, b]),
+        _ => Cow::Borrowed(hull),
+    }
+}
+
+/// Debug check of the measures' precondition: indices in range, and either all points on one
+/// line (a flat hull: its points in order along it) or every turn left or straight (never
+/// back) and one turn around (the edge directions cross from the lower to the upper
+/// half-plane at most once). O(h).
+fn is_convex_ccw(points: &[Point2], hull: &[u32]) -> bool {
+    let k = hull.len();
+    if hull.iter().any(|&i| i as usize >= points.len()) {
+        return false;
+    }
+    if k < 3 {
+        return true;
+    }
+    let c = |i: usize| points[hull[i % k] as usize];
+    let up = |i: usize| {
+        let (a, b) = (c(i), c(i + 1));
+        b[1] > a[1] || (b[1] == a[1] && b[0] > a[0])
+    };
+    let turn = |i: usize| orient2d(c(i + k - 1), c(i), c(i + 1));
+    if (0..k).all(|i| turn(i) == Orientation::Collinear) {
+        return true;
+    }
+    let left = (0..k).all(|i| {
+        let (a, b, d) = (c(i + k - 1), c(i), c(i + 1));
+        match orient2d(a, b, d) {
+            Orientation::Ccw => true,
+            Orientation::Cw => false,
+            // Straight on, not back.
+            Orientation::Collinear => common::in_box(a, d, b),
+        }
+    });
+    let rises = (0..k).filter(|&i| !up(i) && up(i + 1)).count();
+    left && rises <= 1
+}
 
 fn need_two(points: &[Point2]) -> Result<(), Error> {
     common::check(points)?;
@@ -30,7 +116,8 @@ fn need_two(points: &[Point2]) -> Result<(), Error> {
 /// The pair is chosen exactly (`cmp_dist2`); the distance is a rounded construction. When
 /// several pairs are equally far, one of them. All points equal: indices 0 and 1, distance 0.
 ///
-/// O(n) after the hull (O(n) expected for `Auto` on large inputs, O(n log n) worst case).
+/// O(n) after the hull (O(n) expected for `Auto` on large inputs, O(n log n) worst case). With
+/// the hull at hand, [`farthest_pair_of_hull`] skips computing it again.
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] for fewer than two points, [`Error::NonFinite`].
@@ -46,10 +133,32 @@ fn need_two(points: &[Point2]) -> Result<(), Error> {
 pub fn farthest_pair(points: &[Point2]) -> Result<(u32, u32, f64), Error> {
     need_two(points)?;
     let h = convex_hull(points, Algorithm::Auto)?;
+    Ok(farthest_pair_of_hull(points, &h).unwrap_or((0, 1, 0.0)))
+}
+
+/// The farthest pair `(i, j, distance)`, `i < j`, of the points whose convex hull is `hull`
+/// (indices into `points`, counter-clockwise, as [`convex_hull`] returns it, with or without
+/// `keep_collinear`), by rotating calipers: `None` for a hull of fewer than two vertices.
+///
+/// The pair is chosen exactly (`cmp_dist2`); the distance is a rounded construction. O(h).
+/// The hull is trusted (checked in debug builds only).
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::{convex_hull, Algorithm, measures::farthest_pair_of_hull};
+/// let pts = [[0.0, 0.0], [1.0, 3.0], [3.0, 0.0], [1.0, 1.0]];
+/// let hull = convex_hull(&pts, Algorithm::Auto)?;
+/// assert_eq!(farthest_pair_of_hull(&pts, &hull), Some((1, 2, 13f64.sqrt())));
+/// assert_eq!(farthest_pair_of_hull(&pts, &hull[..1]), None);
+/// # Ok(())
+/// # }
+/// ```
+pub fn farthest_pair_of_hull(points: &[Point2], hull: &[u32]) -> Option<(u32, u32, f64)> {
+    let h = strict(points, hull);
     let pt = |i: u32| points[i as usize];
     let k = h.len();
-    if k == 1 {
-        return Ok((0, 1, 0.0));
+    if k < 2 {
+        return None;
     }
     let c = |i: usize| pt(h[i % k]);
     let mut best = (h[0], h[1]);
@@ -79,7 +188,7 @@ pub fn farthest_pair(points: &[Point2]) -> Result<(u32, u32, f64), Error> {
         }
     }
     let (a, b) = (best.0.min(best.1), best.0.max(best.1));
-    Ok((a, b, dist2(pt(a), pt(b))))
+    Some((a, b, dist2(pt(a), pt(b))))
 }
 
 /// Unit vector along `b − a` and the rounded length; safe from overflow of the squared length.
@@ -93,7 +202,7 @@ fn unit(a: Point2, b: Point2) -> ([f64; 2], f64) {
 /// minimum over hull edges of the distance to the farthest vertex (rotating calipers).
 ///
 /// A rounded construction; the caliper positions are exact. Collinear or equal points: 0.
-/// O(h) after the hull.
+/// O(h) after the hull; with the hull at hand, [`width_of_hull`].
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] when empty, [`Error::NonFinite`].
@@ -107,9 +216,27 @@ fn unit(a: Point2, b: Point2) -> ([f64; 2], f64) {
 /// ```
 pub fn width(points: &[Point2]) -> Result<f64, Error> {
     let h = convex_hull(points, Algorithm::Auto)?;
+    Ok(width_of_hull(points, &h))
+}
+
+/// The width of the points whose convex hull is `hull` (as [`convex_hull`] returns it, with or
+/// without `keep_collinear`): 0 for a hull of fewer than three vertices. A rounded
+/// construction with exact caliper positions; O(h). The hull is trusted (checked in debug
+/// builds only).
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::{convex_hull, Algorithm, measures::width_of_hull};
+/// let pts = [[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0]];
+/// assert_eq!(width_of_hull(&pts, &convex_hull(&pts, Algorithm::Auto)?), 1.0);
+/// # Ok(())
+/// # }
+/// ```
+pub fn width_of_hull(points: &[Point2], hull: &[u32]) -> f64 {
+    let h = strict(points, hull);
     let k = h.len();
     if k <= 2 {
-        return Ok(0.0);
+        return 0.0;
     }
     let c = |i: usize| points[h[i % k] as usize];
     let mut best = f64::INFINITY;
@@ -127,7 +254,7 @@ pub fn width(points: &[Point2]) -> Result<f64, Error> {
         let d = u[0] * (p[1] - c(i)[1]) - u[1] * (p[0] - c(i)[0]);
         best = best.min(d);
     }
-    Ok(best)
+    best
 }
 
 /// A rectangle given by its corners, counter-clockwise, and its area (constructions).
@@ -154,7 +281,7 @@ pub struct Rect {
 /// Caliper positions are exact (`dot_sign`, `cmp_line_distance`); corners and area are
 /// rounded constructions, and the minimum is taken over the rounded areas. Collinear points
 /// give the degenerate rectangle `[a, b, b, a]` of area 0, a single point `[p; 4]`.
-/// O(h) after the hull.
+/// O(h) after the hull; with the hull at hand, [`min_area_rect_of_hull`].
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] when empty, [`Error::NonFinite`].
@@ -170,16 +297,41 @@ pub struct Rect {
 /// ```
 pub fn min_area_rect(points: &[Point2]) -> Result<Rect, Error> {
     let h = convex_hull(points, Algorithm::Auto)?;
+    min_area_rect_of_hull(points, &h).ok_or(Error::TooFewPoints {
+        needed: 1,
+        found: 0,
+    })
+}
+
+/// The minimum-area rectangle enclosing the points whose convex hull is `hull` (as
+/// [`convex_hull`] returns it, with or without `keep_collinear`): `None` for an empty hull.
+/// Exact caliper positions, rounded corners and area, as [`min_area_rect`]; O(h). The hull is
+/// trusted (checked in debug builds only).
+///
+/// ```
+/// # fn main() -> Result<(), tessera::Error> {
+/// use tessera::hull::{convex_hull, Algorithm, measures::min_area_rect_of_hull};
+/// let pts = [[1.0, 0.0], [2.0, 1.0], [1.0, 2.0], [0.0, 1.0], [1.0, 1.0]];
+/// let r = min_area_rect_of_hull(&pts, &convex_hull(&pts, Algorithm::Auto)?);
+/// assert!(r.is_some_and(|r| (r.area - 2.0).abs() < 1e-12));
+/// # Ok(())
+/// # }
+/// ```
+pub fn min_area_rect_of_hull(points: &[Point2], hull: &[u32]) -> Option<Rect> {
+    let h = strict(points, hull);
     let k = h.len();
     let c = |i: usize| points[h[i % k] as usize];
+    if k == 0 {
+        return None;
+    }
     if k == 1 {
-        return Ok(Rect {
+        return Some(Rect {
             corners: [c(0); 4],
             area: 0.0,
         });
     }
     if k == 2 {
-        return Ok(Rect {
+        return Some(Rect {
             corners: [c(0), c(1), c(1), c(0)],
             area: 0.0,
         });
@@ -224,7 +376,7 @@ pub fn min_area_rect(points: &[Point2]) -> Result<Rect, Error> {
             });
         }
     }
-    Ok(best.unwrap_or(Rect {
+    Some(best.unwrap_or(Rect {
         corners: [c(0); 4],
         area: 0.0,
     }))

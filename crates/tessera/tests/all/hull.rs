@@ -10,8 +10,8 @@ use crate::data_path;
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use tessera::hull::measures::{
-    area, closest_pair, farthest_pair, locate_in_convex, min_area_rect, perimeter, width,
-    Containment,
+    area, closest_pair, farthest_pair, farthest_pair_of_hull, locate_in_convex, min_area_rect,
+    min_area_rect_of_hull, perimeter, width, width_of_hull, Containment,
 };
 use tessera::hull::melkman::polyline_hull;
 use tessera::hull::{convex_hull, convex_hull_with, Algorithm, HullOptions};
@@ -718,6 +718,57 @@ fn width_and_rectangle_against_brute_force() {
             }
         }
     }
+}
+
+/// The measures of a computed hull equal the measures that compute the hull themselves, for
+/// hulls with and without the collinear boundary points (which the hull forms skip), on the
+/// mixed families, collinear sets and single points included.
+#[test]
+fn measures_of_a_computed_hull_match_the_point_forms() {
+    for seed in 0..600u64 {
+        let n = 1 + (seed % 40) as usize;
+        let pts = match seed % 4 {
+            0 => gen2::collinear(n, seed),
+            1 => gen2::grid(n, seed),
+            _ => gen2::mixed(n, seed),
+        };
+        for keep_collinear in [false, true] {
+            let hull = convex_hull_with(
+                &pts,
+                HullOptions {
+                    algorithm: Algorithm::Auto,
+                    keep_collinear,
+                },
+            )
+            .unwrap();
+            let w = width_of_hull(&pts, &hull);
+            assert_eq!(w.to_bits(), width(&pts).unwrap().to_bits(), "seed {seed}");
+            assert_eq!(
+                min_area_rect_of_hull(&pts, &hull),
+                Some(min_area_rect(&pts).unwrap()),
+                "seed {seed}"
+            );
+            match farthest_pair_of_hull(&pts, &hull) {
+                Some(p) => assert_eq!(p, farthest_pair(&pts).unwrap(), "seed {seed}"),
+                // One distinct point: the point form says 0 between its first two copies.
+                None => assert!(hull.len() < 2, "seed {seed}"),
+            }
+            // Area and perimeter of the hull polygon do not depend on collinear vertices
+            // (beyond rounding).
+            let strict = convex_hull(&pts, Algorithm::Auto).unwrap();
+            // (Huge mixed-family coordinates overflow the rounded shoelace: skipped.)
+            let near = |a: f64, b: f64| {
+                !(a.is_finite() && b.is_finite()) || (a - b).abs() <= 1e-12 * b.abs()
+            };
+            let (a, b) = (area(&pts, &hull), area(&pts, &strict));
+            assert!(near(a, b), "seed {seed}: {a} {b}");
+            let (a, b) = (perimeter(&pts, &hull), perimeter(&pts, &strict));
+            assert!(near(a, b), "seed {seed}: {a} {b}");
+        }
+    }
+    assert_eq!(width_of_hull(&[], &[]), 0.0);
+    assert_eq!(min_area_rect_of_hull(&[], &[]), None);
+    assert_eq!(farthest_pair_of_hull(&[[1.0, 2.0]], &[0]), None);
 }
 
 #[test]

@@ -15,6 +15,7 @@ mod parallel;
 mod polygon;
 mod predicates;
 mod proximity;
+mod quality;
 mod triangulation;
 mod voronoi;
 
