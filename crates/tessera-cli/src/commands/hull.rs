@@ -19,6 +19,7 @@ Examples:
   tessera hull lakes.geojson -o hull.geojson      the hull polygon (and the points) as GeoJSON
   tessera hull points.txt --algorithm chan        any algorithm: every one gives the same hull
   tessera hull points.txt --measures              area, perimeter, diameter, width, rectangle, closest pair
+  tessera hull scan.ply --3d --measures           volume, surface area, diameter (farthest pair)
   tessera hull scan.ply --3d -o hull.off          a 3D hull mesh (also .obj .ply .json .svg)
   tessera hull scan.ply --3d --facets -o hull.ply coplanar triangles merged into polygons
   cat points.txt | tessera hull --format svg > hull.svg
@@ -100,8 +101,9 @@ pub struct Args {
     /// off/obj/ply output).
     #[arg(long)]
     facets: bool,
-    /// Add "measures" (area, perimeter, diameter, width, min_area_rect, closest_pair) to json
-    /// and geojson output, and draw the diameter and rectangle in svg (2D).
+    /// Add "measures" to json and geojson output: 2D area, perimeter, diameter, width,
+    /// min_area_rect, closest_pair (svg draws the diameter and rectangle); with --3d volume,
+    /// surface area and diameter (in the caption of svg and the comment of off/obj/ply).
     #[arg(long)]
     measures: bool,
 }
@@ -122,6 +124,8 @@ pub enum Kind {
         algorithm: AlgorithmArg,
         /// Merge coplanar faces.
         facets: bool,
+        /// Compute volume, surface area and diameter.
+        measures: bool,
     },
 }
 
@@ -163,12 +167,6 @@ impl Config {
                     "drop it, or drop --3d",
                 ));
             }
-            if args.measures {
-                return Err(CliError::usage(
-                    "--measures is for 2D hulls",
-                    "drop it, or drop --3d",
-                ));
-            }
             if output.format == OutputFormat::Geojson {
                 return Err(CliError::usage(
                     "geojson output is 2D only",
@@ -178,6 +176,7 @@ impl Config {
             Kind::Space {
                 algorithm: args.algorithm,
                 facets: args.facets,
+                measures: args.measures,
             }
         } else {
             let Some(algorithm) = args.algorithm.two_d() else {
@@ -236,7 +235,11 @@ pub fn run(config: Config) -> Result<()> {
     }
     match &config.kind {
         Kind::Plane { options, measures } => run_2d(&config, set, *options, *measures),
-        Kind::Space { algorithm, facets } => run_3d(&config, set, *algorithm, *facets),
+        Kind::Space {
+            algorithm,
+            facets,
+            measures,
+        } => run_3d(&config, set, *algorithm, *facets, *measures),
     }
 }
 
@@ -372,7 +375,13 @@ fn hull_3d(points: &[[f64; 3]], algorithm: AlgorithmArg, facets: bool) -> Hull3R
     Ok((hull, f))
 }
 
-fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: bool) -> Result<()> {
+fn run_3d(
+    config: &Config,
+    mut set: PointSet,
+    algorithm: AlgorithmArg,
+    facets: bool,
+    with_measures: bool,
+) -> Result<()> {
     let points = match set.take_coords() {
         Coords::D3(p) => p,
         Coords::D2(_) => {
@@ -387,6 +396,7 @@ fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: b
     let dups = tessera::input::duplicates(&points);
     report_duplicates(config.quiet, config.output.format, located, &dups);
     let (hull, merged) = hull_3d(&points, algorithm, facets).map_err(|e| located.lib_error(e))?;
+    let measures = with_measures.then(|| super::measures::compute_3d(&points, &hull));
     let out = &config.output;
     match out.format {
         OutputFormat::Json | OutputFormat::Geojson => out.write(|w| {
@@ -400,15 +410,15 @@ fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: b
                 o.field("facets", f)?;
             }
             o.field("duplicates", &dups)?;
+            if let Some(m) = &measures {
+                o.field("measures", &m.to_json())?;
+            }
             o.end()
         })?,
         OutputFormat::Svg => {
-            let picture = svg::render3(
-                &points,
-                hull.faces(),
-                hull.vertices(),
-                vec![config.command_line.clone()],
-            );
+            let mut caption = vec![config.command_line.clone()];
+            caption.extend(measures.as_ref().map(|m| m.summary()));
+            let picture = svg::render3(&points, hull.faces(), hull.vertices(), caption);
             out.write(|w| w.write_all(picture.as_bytes()))?
         }
         OutputFormat::Off | OutputFormat::Obj | OutputFormat::Ply => {
@@ -423,11 +433,16 @@ fn run_3d(config: &Config, mut set: PointSet, algorithm: AlgorithmArg, facets: b
                 Some(f) => f.iter().map(|f| remap(f)).collect(),
                 None => hull.faces().iter().map(|f| remap(f)).collect(),
             };
+            let mut comment =
+                "tessera 3D convex hull: faces counter-clockwise seen from outside".to_string();
+            if let Some(m) = &measures {
+                comment += &format!("; {}", m.summary());
+            }
             let m = mesh::Mesh {
                 vertices: &vertices,
                 ids,
                 faces: &faces,
-                comment: "tessera 3D convex hull: faces counter-clockwise seen from outside",
+                comment: &comment,
             };
             out.write(|w| mesh::write(w, mesh_format(out.format), &m))?
         }

@@ -1,5 +1,6 @@
-//! Hull measures for `--measures` and the demo: computed by `tessera::hull::measures`, turned
-//! here into json, GeoJSON features and picture overlays (no geometry is computed here).
+//! Hull measures for `--measures` and the demo: computed by `tessera::hull::measures` (2D) and
+//! `tessera::hull3d::Hull3` (3D), turned here into json, GeoJSON features, picture overlays
+//! and caption lines (no geometry is computed here).
 
 use crate::render::svg::Overlay;
 use serde_json::{json, Value};
@@ -96,6 +97,46 @@ impl Measures {
             s += &format!(", width {}", short(w));
         }
         s
+    }
+}
+
+/// The measures of a 3D hull: volume, surface area and the farthest pair.
+pub struct Measures3 {
+    volume: f64,
+    area: f64,
+    diameter: (u32, u32, f64),
+}
+
+/// Computes the measures of the 3D hull `hull` of `points` (the hull computed once by the
+/// caller).
+pub fn compute_3d(points: &[[f64; 3]], hull: &tessera::hull3d::Hull3) -> Measures3 {
+    Measures3 {
+        volume: hull.volume(points),
+        area: hull.area(points),
+        diameter: hull.farthest_pair(points),
+    }
+}
+
+impl Measures3 {
+    /// The `"measures"` json object (scipy's names: `volume`, `area` of the surface).
+    pub fn to_json(&self) -> Value {
+        let (i, j, l) = self.diameter;
+        json!({
+            "volume": self.volume,
+            "area": self.area,
+            "diameter": {"pair": [i, j], "length": l},
+        })
+    }
+
+    /// One line for captions, notes and mesh comments.
+    pub fn summary(&self) -> String {
+        let (i, j, l) = self.diameter;
+        format!(
+            "volume {}, surface area {}, diameter {} (points {i}-{j})",
+            short(self.volume),
+            short(self.area),
+            short(l)
+        )
     }
 }
 

@@ -26,7 +26,8 @@
 //! * Flat input (fewer than 4 points, all equal, collinear or coplanar) is an error, never a
 //!   2D answer: [`Error::TooFewPoints`] or [`Error::Degenerate`].
 //! * Every decision is an exact [`crate::predicates`] call or a coordinate comparison;
-//!   measures ([`Hull3::volume`], [`Hull3::area`]) are rounded constructions.
+//!   measures ([`Hull3::volume`], [`Hull3::area`], the length of [`Hull3::farthest_pair`])
+//!   are rounded constructions.
 //!
 //! ```
 //! # fn main() -> Result<(), tessera::Error> {
@@ -49,6 +50,7 @@
 
 mod divide_conquer;
 mod incremental;
+mod measures;
 
 use crate::predicates::{orient2d, orient3d, Orientation, PlaneSide};
 use crate::{input, Error, Point3};
@@ -274,70 +276,6 @@ impl Hull3 {
         }
         out
     }
-
-    /// The enclosed volume (a rounded construction: the sum of signed tetrahedra from the
-    /// first vertex, each computed in floating point). O(F).
-    ///
-    /// `points` must be the slice the hull was computed from.
-    ///
-    /// ```
-    /// # fn main() -> Result<(), tessera::Error> {
-    /// let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    /// let v = tessera::hull3d::convex_hull(&pts)?.volume(&pts);
-    /// assert!((v - 1.0 / 6.0).abs() < 1e-15);
-    /// # Ok(())
-    /// # }
-    /// ```
-    pub fn volume(&self, points: &[Point3]) -> f64 {
-        let Some(&o) = self.vertices.first() else {
-            return 0.0;
-        };
-        let o = points[o as usize];
-        let mut sum = 0.0;
-        for &[a, b, c] in &self.faces {
-            let a = sub(points[a as usize], o);
-            let b = sub(points[b as usize], o);
-            let c = sub(points[c as usize], o);
-            sum += dot(a, cross(b, c));
-        }
-        sum / 6.0
-    }
-
-    /// The surface area (a rounded construction: the sum of the triangle areas). O(F).
-    ///
-    /// `points` must be the slice the hull was computed from.
-    ///
-    /// ```
-    /// # fn main() -> Result<(), tessera::Error> {
-    /// let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    /// let a = tessera::hull3d::convex_hull(&pts)?.area(&pts);
-    /// assert!((a - (1.5 + 3f64.sqrt() / 2.0)).abs() < 1e-12);
-    /// # Ok(())
-    /// # }
-    /// ```
-    pub fn area(&self, points: &[Point3]) -> f64 {
-        let mut sum = 0.0;
-        for &[a, b, c] in &self.faces {
-            let pa = points[a as usize];
-            let n = cross(sub(points[b as usize], pa), sub(points[c as usize], pa));
-            sum += dot(n, n).sqrt();
-        }
-        sum / 2.0
-    }
-}
-
-fn sub(a: Point3, b: Point3) -> Point3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(a: Point3, b: Point3) -> Point3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn dot(a: Point3, b: Point3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// The vertex of `g` that is not in `f` (g and f share an edge).

@@ -3,6 +3,7 @@
 
 use proptest::prelude::*;
 use tessera::hull3d::{convex_hull, convex_hull_with, Algorithm, Hull3};
+use tessera::predicates::cmp_dist3;
 use tessera::testing::gen3;
 use tessera::testing::oracle3::{brute_force_hull3, validate_hull3};
 use tessera::{Error, Point3};
@@ -528,5 +529,201 @@ fn stress_medium() {
                 "seed {seed}"
             );
         }
+    }
+}
+
+// The measures: volume against exact rational arithmetic, area against a plain sum, the
+// farthest pair against brute force over every point, and exact scaling by powers of two.
+
+type Q = num_rational::BigRational;
+
+fn q(x: f64) -> Q {
+    Q::from_float(x).unwrap()
+}
+
+/// Six times the exact volume: the signed tetrahedra from the first face's first vertex.
+fn exact_volume6(h: &Hull3, pts: &[Point3]) -> Q {
+    let p = |i: u32| pts[i as usize].map(q);
+    let o = p(h.faces()[0][0]);
+    let mut sum = q(0.0);
+    for &[a, b, c] in h.faces() {
+        let d = |v: [Q; 3]| [&v[0] - &o[0], &v[1] - &o[1], &v[2] - &o[2]];
+        let (a, b, c) = (d(p(a)), d(p(b)), d(p(c)));
+        let cx = &b[1] * &c[2] - &b[2] * &c[1];
+        let cy = &b[2] * &c[0] - &b[0] * &c[2];
+        let cz = &b[0] * &c[1] - &b[1] * &c[0];
+        sum += &a[0] * cx + &a[1] * cy + &a[2] * cz;
+    }
+    sum
+}
+
+fn d2(a: Point3, b: Point3) -> Q {
+    (0..3).fold(q(0.0), |s, k| {
+        let d = q(a[k]) - q(b[k]);
+        s + &d * &d
+    })
+}
+
+#[test]
+fn measures_against_exact_volume_and_brute_force_pairs() {
+    use num_traits::ToPrimitive;
+    for seed in 0..300u64 {
+        let n = 4 + (seed % 60) as usize;
+        let pts = match seed % 4 {
+            0 => gen3::cube(n, seed),
+            1 => gen3::sphere(n, seed),
+            2 => gen3::small_grid(n, 3, seed),
+            _ => gen3::duplicates(n, seed),
+        };
+        let Ok(h) = convex_hull(&pts) else {
+            continue;
+        };
+        let exact = exact_volume6(&h, &pts).to_f64().unwrap() / 6.0;
+        let v = h.volume(&pts);
+        assert!(exact > 0.0, "seed {seed}");
+        assert!(
+            (v - exact).abs() <= 1e-14 * exact,
+            "seed {seed}: {v} vs {exact}"
+        );
+        let plain: f64 = h
+            .faces()
+            .iter()
+            .map(|f| {
+                let [a, b, c] = f.map(|i| pts[i as usize]);
+                let (u, w) = (
+                    [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+                    [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+                );
+                let n = [
+                    u[1] * w[2] - u[2] * w[1],
+                    u[2] * w[0] - u[0] * w[2],
+                    u[0] * w[1] - u[1] * w[0],
+                ];
+                0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+            })
+            .sum();
+        let a = h.area(&pts);
+        assert!(
+            (a - plain).abs() <= 1e-12 * plain,
+            "seed {seed}: {a} vs {plain}"
+        );
+        // The farthest pair: as far as the farthest of all pairs of points, exactly.
+        let (i, j, d) = h.farthest_pair(&pts);
+        assert!(i < j, "seed {seed}");
+        let best = (0..pts.len())
+            .flat_map(|s| (s + 1..pts.len()).map(move |t| (s, t)))
+            .map(|(s, t)| d2(pts[s], pts[t]))
+            .max()
+            .unwrap();
+        assert_eq!(d2(pts[i as usize], pts[j as usize]), best, "seed {seed}");
+        assert!(
+            (d * d - best.to_f64().unwrap()).abs() <= 1e-14 * d * d,
+            "seed {seed}"
+        );
+    }
+}
+
+/// Scaling by a power of two scales the volume, area and diameter exactly (the measures work
+/// at unit scale), down to 2^-300 and up to 2^300 where plain products under- or overflow.
+#[test]
+fn measures_scale_exactly_by_powers_of_two() {
+    let pts = gen3::sphere(200, 5);
+    let h = convex_hull(&pts).unwrap();
+    let (v, a, (i, j, d)) = (h.volume(&pts), h.area(&pts), h.farthest_pair(&pts));
+    for k in [-300, -100, -1, 1, 100, 300] {
+        let s = 2f64.powi(k);
+        let scaled: Vec<Point3> = pts.iter().map(|p| p.map(|x| x * s)).collect();
+        let hs = convex_hull(&scaled).unwrap();
+        assert_eq!(hs.vertices(), h.vertices());
+        let up = |x: f64, m: i32| (0..m).fold(x, |x, _| x * s);
+        assert_eq!(hs.volume(&scaled), up(v, 3), "2^{k}");
+        assert_eq!(hs.area(&scaled), up(a, 2), "2^{k}");
+        assert_eq!(hs.farthest_pair(&scaled), (i, j, up(d, 1)), "2^{k}");
+    }
+}
+
+/// qhull's volumes and areas (`qconvex s FA`, 8 digits) and the bunny's (scipy: volume
+/// 0.000830232, area 0.0523367), with the farthest pair checked against every pair of points.
+#[test]
+fn measures_on_real_data() {
+    let Ok(text) = std::fs::read_to_string(data_path("qhull-rbox/qhull_expected.json")) else {
+        println!("note: shared/data/qhull-rbox missing, test skipped");
+        return;
+    };
+    let expected: serde_json::Value = serde_json::from_str(&text).unwrap();
+    for name in [
+        "cube_corners_3d",
+        "diamond_3d",
+        "sphere_1000_3d",
+        "cube_random_1000_3d",
+        "cube_surface_1000_3d",
+        "grid_27_3d",
+        "spiral_100_3d",
+        "lens_100_3d",
+        "cone_3d",
+        "cube_near_surface_1000_3d",
+    ] {
+        let pts = read_rbox(name).unwrap();
+        let h = convex_hull(&pts).unwrap();
+        let s = &expected[name]["qconvex s FA"];
+        let (vol, area) = (s["volume"].as_f64().unwrap(), s["area"].as_f64().unwrap());
+        // 8 significant digits.
+        assert!((h.volume(&pts) - vol).abs() <= 6e-8 * vol, "{name} volume");
+        assert!((h.area(&pts) - area).abs() <= 6e-8 * area, "{name} area");
+        // Brute force over all pairs of points (not only hull vertices), exact comparisons.
+        let (i, j, _) = h.farthest_pair(&pts);
+        let (a, b) = (pts[i as usize], pts[j as usize]);
+        for s in 0..pts.len() {
+            for t in s + 1..pts.len() {
+                assert_ne!(
+                    cmp_dist3(pts[s], pts[t], a, b),
+                    std::cmp::Ordering::Greater,
+                    "{name}: {s} {t}"
+                );
+            }
+        }
+    }
+    let Ok(text) = std::fs::read_to_string(data_path("pcl/bunny.pcd")) else {
+        return;
+    };
+    let pts: Vec<Point3> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("DATA"))
+        .skip(1)
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|t| t.parse().ok())
+                .collect();
+            (v.len() == 3).then(|| [v[0], v[1], v[2]])
+        })
+        .collect();
+    let h = convex_hull(&pts).unwrap();
+    // scipy's six digits.
+    assert!((h.volume(&pts) - 0.000830232).abs() <= 6e-7 * 0.000830232);
+    assert!((h.area(&pts) - 0.0523367).abs() <= 6e-7 * 0.0523367);
+}
+
+/// The farthest pair's brute force over hull vertices, timed on spheres (every point a
+/// vertex). Run by hand:
+/// `cargo test --release -p tessera --test all hull3d::farthest_pair_timing -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn farthest_pair_timing() {
+    for n in [1_000, 10_000, 30_000] {
+        let pts = gen3::sphere(n, 3);
+        let h = convex_hull(&pts).unwrap();
+        let mut times = Vec::new();
+        for _ in 0..5 {
+            let t = std::time::Instant::now();
+            std::hint::black_box(h.farthest_pair(&pts));
+            times.push(t.elapsed().as_secs_f64());
+        }
+        times.sort_by(f64::total_cmp);
+        println!(
+            "sphere n={n}: {} hull vertices, farthest pair median {:.4} s (of 5)",
+            h.vertices().len(),
+            times[2]
+        );
     }
 }
