@@ -14,7 +14,7 @@ Examples:
   cat cloud.ply | tessera hull --3d --format off > hull.off
   tessera triangulate points.txt -o mesh.svg     the Delaunay triangulation, drawn
   tessera triangulate points.txt -m lawson --from greedy   flips from the greedy triangulation
-  tessera stats mesh.off                         validate a mesh exactly and print its quality
+  tessera stats mesh.off                         topology and quality of any triangle mesh
   tessera emst points.txt -o tree.svg            the Euclidean minimum spanning tree, drawn
   tessera proximity points.txt --graph rng       the relative neighbourhood graph (or gabriel, lune, ...)
   tessera polygon lake.geojson -o lake.svg       triangles of a polygon with holes
@@ -46,7 +46,7 @@ pub enum Command {
     /// Triangulate 2D points: Delaunay (default) or another construction, with quality stats.
     #[command(after_help = commands::triangulate::AFTER_HELP)]
     Triangulate(commands::triangulate::Args),
-    /// Quality statistics of a triangulation (mesh or tessera json), validated exactly first.
+    /// Topology and quality of any triangle mesh (3D or planar); planar ones validated exactly.
     #[command(after_help = commands::stats::AFTER_HELP)]
     Stats(commands::stats::Args),
     /// The Euclidean minimum spanning tree of 2D points (from the exact Delaunay triangulation).

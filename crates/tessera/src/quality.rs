@@ -1,6 +1,9 @@
 //! Angles and mesh quality of triangulations.
 //!
-//! Everything here is a *construction* (ordinary floating point, not exact): angles come
+//! [`surface`] gives the topology of any triangle mesh (Euler characteristic, boundary,
+//! manifoldness, orientation, genus): exact counts, no coordinates. The rest measures shapes.
+//!
+//! Everything measured here is a *construction* (ordinary floating point, not exact): angles come
 //! from `atan2(|cross|, dot)` of the edge vectors, which is accurate to a few ulps even for
 //! needle triangles, and each triangle is first translated to its first vertex and scaled by
 //! a power of two to unit size, so 1e-300 and 1e300 coordinates give the same values as
@@ -8,8 +11,12 @@
 
 use std::cmp::Ordering;
 
+use crate::predicates::{orient2d, Orientation};
 use crate::triangulation::Triangulation;
 use crate::{Point2, Point3};
+
+mod surface;
+pub use surface::{surface, Surface};
 
 /// The triangle's vertices translated to the first and scaled by a power of two (exact) so
 /// the largest coordinate difference is in [1, 2): no overflow or underflow in the products.
@@ -339,4 +346,129 @@ pub fn stats(points: &[Point2], tri: &Triangulation) -> Stats {
         mean_aspect: pick(sum / count.max(1) as f64),
         max_aspect: pick(worst),
     }
+}
+
+/// Angle and aspect statistics of the faces of any triangle mesh (see [`mesh`], [`mesh3`]),
+/// with the exact count of flat faces. Angles in degrees; the angle and aspect fields are
+/// `NaN` when no face is measured.
+///
+/// ```
+/// let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [2.0, 0.0]];
+/// let q = tessera::quality::mesh(&pts, &[[0, 1, 2], [0, 3, 1]]);
+/// assert_eq!((q.faces, q.flat, q.clockwise), (2, 1, Some(0)));
+/// assert!((q.max_angle_deg - 180.0).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct MeshQuality {
+    /// Faces measured (those naming points past the slice are skipped).
+    pub faces: usize,
+    /// Faces whose corners are collinear or repeated (zero area), decided exactly.
+    pub flat: usize,
+    /// 2D only: faces that are strictly clockwise (exact); `None` for 3D meshes.
+    pub clockwise: Option<usize>,
+    /// Smallest interior angle, degrees.
+    pub min_angle_deg: f64,
+    /// Largest interior angle, degrees.
+    pub max_angle_deg: f64,
+    /// Mean aspect ratio (circumradius / (2 × inradius)) over the faces that are not flat.
+    pub mean_aspect: f64,
+    /// Largest aspect ratio (infinite when a face is flat).
+    pub max_aspect: f64,
+}
+
+/// Folds per-face qualities into a [`MeshQuality`].
+#[derive(Default)]
+struct Fold {
+    faces: usize,
+    flat: usize,
+    lo: Option<f64>,
+    hi: Option<f64>,
+    sum: f64,
+    finite: usize,
+    worst: Option<f64>,
+}
+
+impl Fold {
+    fn add(&mut self, q: TriangleQuality, flat: bool) {
+        self.faces += 1;
+        self.flat += usize::from(flat);
+        self.lo = Some(self.lo.map_or(q.min_angle(), |m| m.min(q.min_angle())));
+        self.hi = Some(self.hi.map_or(q.max_angle(), |m| m.max(q.max_angle())));
+        if !flat {
+            self.sum += q.aspect;
+            self.finite += 1;
+        }
+        let worst = if flat { f64::INFINITY } else { q.aspect };
+        self.worst = Some(self.worst.map_or(worst, |m| m.max(worst)));
+    }
+
+    fn finish(self, clockwise: Option<usize>) -> MeshQuality {
+        MeshQuality {
+            faces: self.faces,
+            flat: self.flat,
+            clockwise,
+            min_angle_deg: self.lo.map_or(f64::NAN, f64::to_degrees),
+            max_angle_deg: self.hi.map_or(f64::NAN, f64::to_degrees),
+            mean_aspect: if self.finite > 0 {
+                self.sum / self.finite as f64
+            } else {
+                f64::NAN
+            },
+            max_aspect: self.worst.unwrap_or(f64::NAN),
+        }
+    }
+}
+
+/// Angle, aspect and orientation statistics of the faces of a planar triangle mesh (any
+/// mesh, not only a triangulation of its points): per face [`triangle`], flat and clockwise
+/// faces by exact `orient2d`. O(F).
+///
+/// ```
+/// let h = 3f64.sqrt() / 2.0;
+/// let q = tessera::quality::mesh(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]], &[[0, 2, 1]]);
+/// assert_eq!(q.clockwise, Some(1));
+/// assert!((q.min_angle_deg - 60.0).abs() < 1e-9 && (q.max_aspect - 1.0).abs() < 1e-12);
+/// ```
+pub fn mesh(points: &[Point2], faces: &[[u32; 3]]) -> MeshQuality {
+    let mut fold = Fold::default();
+    let mut clockwise = 0;
+    for f in faces {
+        let Some([a, b, c]) = corners(points, f) else {
+            continue;
+        };
+        let turn = orient2d(a, b, c);
+        clockwise += usize::from(turn == Orientation::Cw);
+        fold.add(triangle(a, b, c), turn == Orientation::Collinear);
+    }
+    fold.finish(Some(clockwise))
+}
+
+/// Angle and aspect statistics of the faces of a 3D triangle mesh: per face [`triangle3`]
+/// (a construction), flat faces exactly (corners collinear in every coordinate projection).
+/// O(F).
+///
+/// ```
+/// let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// let q = tessera::quality::mesh3(&pts, &[[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]]);
+/// assert_eq!((q.faces, q.flat, q.clockwise), (4, 0, None));
+/// assert!((q.max_angle_deg - 90.0).abs() < 1e-12 && (q.min_angle_deg - 45.0).abs() < 1e-12);
+/// ```
+pub fn mesh3(points: &[Point3], faces: &[[u32; 3]]) -> MeshQuality {
+    let mut fold = Fold::default();
+    for f in faces {
+        let Some([a, b, c]) = corners(points, f) else {
+            continue;
+        };
+        fold.add(triangle3(a, b, c), crate::hull3d::collinear3(a, b, c));
+    }
+    fold.finish(None)
+}
+
+fn corners<P: Copy>(points: &[P], f: &[u32; 3]) -> Option<[P; 3]> {
+    Some([
+        *points.get(f[0] as usize)?,
+        *points.get(f[1] as usize)?,
+        *points.get(f[2] as usize)?,
+    ])
 }

@@ -1,5 +1,6 @@
-//! `tessera stats`: quality statistics of a triangulation file (a triangle mesh, or the json
-//! of `tessera triangulate` with its points), after an exact validation.
+//! `tessera stats`: the topology and quality of any triangle mesh (a 3D surface, a planar
+//! mesh, a polygon triangulation, the json of `tessera triangulate` with its points), and for
+//! planar meshes the exact validation as a triangulation of their points.
 
 use crate::cli::{InputFormatArg, IoArgs};
 use crate::config::{self, Source};
@@ -16,19 +17,28 @@ use tessera::Triangulation;
 /// The `--help` epilogue.
 pub const AFTER_HELP: &str = "\
 Examples:
-  tessera stats mesh.off                               json statistics of a triangle mesh
-  tessera stats mesh.ply --format txt                  a readable table
+  tessera stats bunny.ply                              json: topology and quality of any triangle mesh
+  tessera stats mesh.off --format txt                  a readable table
+  tessera stats tri.off --strict                       exit 1 unless it is an exact triangulation of its points
   tessera triangulate points.txt -o tri.json && tessera stats tri.json --points points.txt
   tessera triangulate points.txt --method greedy | tessera stats --points points.txt
 
-Input: a mesh (.off .obj .ply) whose faces are triangles over its own vertices (x y; z is
-ignored), or the json output of `tessera triangulate` (it holds indices only, so --points
-gives the point file it was computed from). The triangulation is first checked exactly:
-counter-clockwise triangles, consistent edges, every vertex used, the boundary the convex hull;
-the first violation is reported as an error. \"delaunay\" says whether it is a Delaunay
-triangulation (checked exactly).
+Input: a triangle mesh (.off .obj .ply) in 2D or 3D, or the json output of `tessera
+triangulate` (it holds indices only, so --points gives the point file it was computed from).
 
-Exit codes: 0 success, 1 bad input or an invalid triangulation, 2 usage error.";
+Output: counts (points, distinct points, triangles, edges), the Euler characteristic V - E + F,
+components, boundary edges and loops (their lengths), non-manifold edges (more than 2 faces)
+and vertices (faces forming more than one fan), whether the faces are consistently oriented
+(every edge with 2 faces used once each way) or could be, the genus of a closed orientable
+manifold, duplicate, degenerate (a repeated vertex) and flat (zero-area, exact) triangles,
+unused vertices, and angle and aspect statistics (constructions). Meshes in the plane (2D, or
+z = 0 everywhere) also get the exact checks: clockwise triangles, whether the mesh is a
+triangulation of its points (triangles covering the convex hull exactly once, every point a
+vertex: \"triangulation\", else the first \"violation\"), its hull and whether it is Delaunay.
+--strict makes a failed check an error: for planar meshes the violation, for 3D ones a
+boundary, non-manifold or inconsistently oriented edge or vertex.
+
+Exit codes: 0 success, 1 bad input (or with --strict a failed check), 2 usage error.";
 
 /// The `--format` values of `tessera stats`.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -57,6 +67,11 @@ pub struct Args {
     /// The point file a tessera json triangulation indexes into.
     #[arg(long, value_name = "FILE")]
     points: Option<PathBuf>,
+    /// Fail (exit 1) with the first violation: a planar mesh that is not an exact
+    /// triangulation of its points, a 3D mesh that is not a closed, manifold, consistently
+    /// oriented surface.
+    #[arg(long)]
+    strict: bool,
     /// No notes on standard error (errors are still printed).
     #[arg(short, long)]
     quiet: bool,
@@ -69,6 +84,7 @@ pub struct Config {
     output: config::OutputSpec,
     format: StatsFormat,
     points: Option<config::InputSpec>,
+    strict: bool,
     quiet: bool,
 }
 
@@ -107,6 +123,7 @@ impl Config {
             output,
             format: args.format,
             points,
+            strict: args.strict,
             quiet: args.quiet,
         })
     }
@@ -182,7 +199,7 @@ fn index_array<const K: usize>(v: &Value, key: &str, name: &str) -> Result<Vec<[
 /// What was read: the points, the triangles, and for tessera json its hull and duplicates.
 struct Input {
     name: String,
-    points: Vec<[f64; 2]>,
+    points: io::Coords,
     triangles: Vec<[u32; 3]>,
     hull: Option<Vec<u32>>,
     duplicates: Option<Vec<[u32; 2]>>,
@@ -233,7 +250,7 @@ fn read_tessera_json(config: &Config, v: &Value) -> Result<Input> {
     };
     Ok(Input {
         name: name.clone(),
-        points,
+        points: io::Coords::D2(points),
         triangles,
         hull: Some(hull),
         duplicates: Some(duplicates),
@@ -275,13 +292,7 @@ fn read_mesh(config: &Config, bytes: &[u8]) -> Result<Input> {
             }
         }
     }
-    if matches!(&set.coords, io::Coords::D3(p) if p.iter().any(|q| q[2] != 0.0)) {
-        super::note(
-            config.quiet,
-            &format!("{}: the statistics use x y of the vertices", spec.name),
-        );
-    }
-    let points = set.take_coords().into_2d();
+    let points = set.take_coords();
     Ok(Input {
         name: spec.name.clone(),
         points,
@@ -294,8 +305,9 @@ fn read_mesh(config: &Config, bytes: &[u8]) -> Result<Input> {
 /// Runs `tessera stats`.
 ///
 /// # Errors
-/// Unreadable input, a json triangulation without `--points`, an invalid triangulation (its
-/// first violation), write errors.
+/// Unreadable input, a json triangulation without `--points`, indices past the points, a
+/// face that is not a triangle; with `--strict` a failed check (its first violation); write
+/// errors.
 pub fn run(config: Config) -> Result<()> {
     let bytes = read_all(&config.input)?;
     let input = match as_tessera_json(&bytes) {
@@ -339,45 +351,97 @@ pub fn run(config: Config) -> Result<()> {
             "give the point file the triangulation was computed from",
         ));
     }
-    let invalid = |what: String| {
-        CliError::input(
-            input.name.clone(),
-            format!("not a valid triangulation: {what}"),
-            "fix the file (triangles must be counter-clockwise and cover the convex hull)",
-        )
-    };
-    let tri =
-        Triangulation::from_triangles(&input.points, input.triangles).map_err(|e| match e {
-            tessera::Error::InvalidArgument { what } => invalid(what),
-            other => invalid(other.to_string()),
-        })?;
-    // A tessera json states its hull and duplicates: the validation checks those, as written.
-    let tri = match (input.hull, input.duplicates) {
-        (None, None) => tri,
-        (hull, dups) => Triangulation::from_parts(
-            n,
-            tri.triangles().to_vec(),
-            tri.halfedges().to_vec(),
-            hull.unwrap_or_else(|| tri.hull().to_vec()),
-            dups.unwrap_or_else(|| tri.duplicates().to_vec()),
+    let surface = tessera::quality::surface(&input.triangles, n);
+    // Planar: 2D, or z = 0 everywhere (exactly).
+    let dups2 = |p: &[[f64; 2]]| tessera::input::duplicates(p).len();
+    let (planar, quality, duplicates) = match &input.points {
+        io::Coords::D2(p) => (
+            Some(p.clone()),
+            tessera::quality::mesh(p, &input.triangles),
+            dups2(p),
+        ),
+        io::Coords::D3(p) if p.iter().all(|q| q[2] == 0.0) => {
+            let flat: Vec<[f64; 2]> = p.iter().map(|q| [q[0], q[1]]).collect();
+            let quality = tessera::quality::mesh(&flat, &input.triangles);
+            let d = dups2(&flat);
+            (Some(flat), quality, d)
+        }
+        io::Coords::D3(p) => (
+            None,
+            tessera::quality::mesh3(p, &input.triangles),
+            tessera::input::duplicates(p).len(),
         ),
     };
-    tessera::validate::validate(&input.points, &tri).map_err(|v| invalid(v.to_string()))?;
-    let delaunay = tessera::validate::validate_delaunay(&input.points, &tri).is_ok();
-    let stats = tessera::quality::stats(&input.points, &tri);
-    let mut v = stats_json(&stats, None);
-    v["delaunay"] = json!(delaunay);
-    match config.format {
-        StatsFormat::Json => {
-            let mut o = json!({"type": "stats", "input": input.name});
-            if let (Some(o), Some(fields)) = (o.as_object_mut(), v.as_object()) {
-                o.extend(fields.clone());
+    let num = |v: f64| if v.is_finite() { json!(v) } else { Value::Null };
+    let mut v = json!({
+        "type": "stats",
+        "input": input.name,
+        "dimension": input.points.dimension(),
+        "points": n,
+        "vertices": n - duplicates,
+        "duplicates": duplicates,
+        "triangles": surface.faces,
+        "edges": surface.edges,
+        "euler": surface.euler,
+        "components": surface.components,
+        "closed": surface.closed(),
+        "manifold": surface.manifold(),
+        "oriented": surface.oriented,
+        "orientable": surface.orientable,
+        "genus": surface.genus(),
+        "boundary_edges": surface.boundary_edges,
+        "boundary_loops": surface.boundary_loops,
+        "non_manifold_edges": surface.non_manifold_edges,
+        "non_manifold_vertices": surface.non_manifold_vertices,
+        "inconsistent_edges": surface.inconsistent_edges,
+        "duplicate_triangles": surface.duplicate_faces,
+        "duplicated_triangle_sets": surface.duplicated_sets,
+        "degenerate_triangles": surface.degenerate_faces,
+        "flat_triangles": quality.flat,
+        "unused_vertices": surface.unused_vertices,
+        "min_angle_deg": num(quality.min_angle_deg),
+        "max_angle_deg": num(quality.max_angle_deg),
+        "mean_aspect": num(quality.mean_aspect),
+        "max_aspect": num(quality.max_aspect),
+        "planar": planar.is_some(),
+    });
+    let mut failure: Option<String> = None;
+    if let Some(points) = &planar {
+        v["clockwise_triangles"] = json!(quality.clockwise.unwrap_or(0));
+        match planar_triangulation(points, &input) {
+            Ok((tri, delaunay)) => {
+                v["triangulation"] = json!(true);
+                v["hull"] = json!(tri.hull().len());
+                v["delaunay"] = json!(delaunay);
             }
-            config.output.write(|w| {
-                serde_json::to_writer(&mut *w, &o)?;
-                w.write_all(b"\n")
-            })
+            Err(violation) => {
+                v["triangulation"] = json!(false);
+                v["violation"] = json!(violation);
+                v["hull"] = Value::Null;
+                v["delaunay"] = Value::Null;
+                failure = Some(format!("not a valid triangulation: {violation}"));
+            }
         }
+    } else {
+        failure = surface_failure(&surface);
+    }
+    if let (true, Some(what)) = (config.strict, failure) {
+        return Err(CliError::input(
+            input.name.clone(),
+            what,
+            if planar.is_some() {
+                "fix the file (triangles must be counter-clockwise and cover the convex hull), \
+                 or drop --strict for the statistics"
+            } else {
+                "fix the mesh, or drop --strict for the statistics"
+            },
+        ));
+    }
+    match config.format {
+        StatsFormat::Json => config.output.write(|w| {
+            serde_json::to_writer(&mut *w, &v)?;
+            w.write_all(b"\n")
+        }),
         StatsFormat::Txt => {
             let table = txt_table(&input.name, &v);
             config.output.write(|w| w.write_all(table.as_bytes()))
@@ -385,25 +449,112 @@ pub fn run(config: Config) -> Result<()> {
     }
 }
 
+/// The planar mesh as a triangulation of its points, validated exactly (a tessera json
+/// states its hull and duplicates: those are checked as written), and whether it is Delaunay;
+/// or the first violation.
+fn planar_triangulation(
+    points: &[[f64; 2]],
+    input: &Input,
+) -> std::result::Result<(Triangulation, bool), String> {
+    let tri =
+        Triangulation::from_triangles(points, input.triangles.clone()).map_err(|e| match e {
+            tessera::Error::InvalidArgument { what } => what,
+            other => other.to_string(),
+        })?;
+    let tri = match (&input.hull, &input.duplicates) {
+        (None, None) => tri,
+        (hull, dups) => Triangulation::from_parts(
+            points.len(),
+            tri.triangles().to_vec(),
+            tri.halfedges().to_vec(),
+            hull.clone().unwrap_or_else(|| tri.hull().to_vec()),
+            dups.clone().unwrap_or_else(|| tri.duplicates().to_vec()),
+        ),
+    };
+    tessera::validate::validate(points, &tri).map_err(|v| v.to_string())?;
+    let delaunay = tessera::validate::validate_delaunay(points, &tri).is_ok();
+    Ok((tri, delaunay))
+}
+
+/// Why a 3D mesh is not a closed, manifold, consistently oriented surface, naming the first
+/// offending edge or vertex; `None` when it is one.
+fn surface_failure(s: &tessera::quality::Surface) -> Option<String> {
+    let count = |k: usize, what: &str| format!("{k} {what}{}", if k == 1 { "" } else { "s" });
+    if s.degenerate_faces > 0 {
+        return Some(format!(
+            "not a closed surface: {} (a repeated vertex)",
+            count(s.degenerate_faces, "degenerate triangle")
+        ));
+    }
+    if let Some([a, b]) = s.first_non_manifold_edge {
+        return Some(format!(
+            "not a manifold: {} with more than 2 triangles (first: {a}-{b})",
+            count(s.non_manifold_edges, "edge")
+        ));
+    }
+    if let Some(x) = s.first_non_manifold_vertex {
+        return Some(format!(
+            "not a manifold: {} whose triangles form more than one fan (first: {x})",
+            count(s.non_manifold_vertices, "vertex")
+        ));
+    }
+    if let Some([a, b]) = s.first_boundary_edge {
+        return Some(format!(
+            "not a closed surface: {} in {} (first: {a}-{b})",
+            count(s.boundary_edges, "boundary edge"),
+            count(s.boundary_loops.len(), "loop")
+        ));
+    }
+    if let Some([a, b]) = s.first_inconsistent_edge {
+        return Some(format!(
+            "not consistently oriented: {} used twice in the same direction (first: {a}-{b})",
+            count(s.inconsistent_edges, "edge")
+        ));
+    }
+    None
+}
+
 fn txt_table(name: &str, v: &Value) -> String {
     let rows = [
+        ("dimension", "dimension"),
         ("points", "points"),
         ("distinct points", "vertices"),
         ("duplicates", "duplicates"),
         ("triangles", "triangles"),
         ("edges", "edges"),
-        ("hull vertices", "hull"),
+        ("euler (V-E+F)", "euler"),
+        ("components", "components"),
+        ("closed", "closed"),
+        ("manifold", "manifold"),
+        ("oriented", "oriented"),
+        ("orientable", "orientable"),
+        ("genus", "genus"),
+        ("boundary edges", "boundary_edges"),
+        ("boundary loops", "boundary_loops"),
+        ("non-manifold edges", "non_manifold_edges"),
+        ("non-manifold vertices", "non_manifold_vertices"),
+        ("inconsistent edges", "inconsistent_edges"),
+        ("duplicate triangles", "duplicate_triangles"),
+        ("degenerate triangles", "degenerate_triangles"),
+        ("flat triangles", "flat_triangles"),
+        ("unused vertices", "unused_vertices"),
         ("min angle (deg)", "min_angle_deg"),
         ("max angle (deg)", "max_angle_deg"),
         ("mean aspect", "mean_aspect"),
         ("max aspect", "max_aspect"),
+        ("planar", "planar"),
+        ("clockwise triangles", "clockwise_triangles"),
+        ("triangulation", "triangulation"),
+        ("violation", "violation"),
+        ("hull vertices", "hull"),
         ("delaunay", "delaunay"),
     ];
-    let mut out = format!("triangulation {name}\n");
+    let mut out = format!("mesh {name}\n");
     for (label, key) in rows {
-        let value = match &v[key] {
-            Value::Null => "-".to_string(),
-            Value::Number(x) if x.is_f64() => {
+        let value = match v.get(key) {
+            None => continue,
+            Some(Value::Null) => "-".to_string(),
+            Some(Value::Number(x)) if x.is_f64() => {
                 let f = x.as_f64().unwrap_or(f64::NAN);
                 if f.abs() < 1e6 {
                     format!("{f:.6}")
@@ -411,10 +562,13 @@ fn txt_table(name: &str, v: &Value) -> String {
                     format!("{f:.6e}")
                 }
             }
-            Value::Bool(b) => if *b { "yes" } else { "no" }.to_string(),
-            other => other.to_string(),
+            Some(Value::Bool(b)) => if *b { "yes" } else { "no" }.to_string(),
+            Some(Value::String(t)) => t.clone(),
+            Some(Value::Array(a)) if a.is_empty() => "none".to_string(),
+            Some(Value::Array(a)) => a.iter().map(Value::to_string).collect::<Vec<_>>().join(" "),
+            Some(other) => other.to_string(),
         };
-        out += &format!("  {label:<16} {value}\n");
+        out += &format!("  {label:<22} {value}\n");
     }
     out
 }
