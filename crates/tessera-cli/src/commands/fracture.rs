@@ -22,7 +22,8 @@ The object is a GeoJSON polygon (outer ring and holes; simple) or --box X0,Y0,X1
 sampled --dense times in the disk of --radius around --impact (crowding towards the point) and
 --sparse times uniformly over the object (--seed fixes the pattern); the pieces are their
 Voronoi cells clipped exactly to the object, one piece per part of a cell, sharing their
-vertices exactly so that they tile it.
+vertices exactly so that they tile it. --radius must be more than 0; an impact point outside
+the object shatters only the part of its dense zone inside (a note says so).
 
 Output: json {\"type\": \"fracture\", \"sites\": [...], \"pieces\": [{\"site\": 3, \"polygon\": [[x, y], ...],
 \"holes\": [...], \"area\": a}, ...]}; geojson polygons; svg (the pieces, the impact); obj: every
@@ -119,10 +120,15 @@ impl Config {
             None => None,
         };
         let c = numbers("--impact", &args.impact, 2, "12,8")?;
-        if !(args.radius.is_finite() && args.radius >= 0.0) {
+        // Zero would put every dense site on the impact point itself: one site, no pattern.
+        if !(args.radius.is_finite() && args.radius > 0.0) {
             return Err(CliError::usage(
-                format!("--radius {}: must be a finite number >= 0", args.radius),
-                "for example --radius 5",
+                format!(
+                    "--radius {}: the dense zone around the impact needs a radius > 0 (finite)",
+                    args.radius
+                ),
+                "give the size of the shattered zone in the outline's units, for example \
+                 --radius 5",
             ));
         }
         if let Some(h) = args.height {
@@ -183,16 +189,31 @@ pub fn run(config: Config) -> Result<()> {
                 .iter()
                 .map(|r| r.iter().map(|&i| points[i as usize]).collect())
                 .collect();
-            let region = Region::polygon(&rings).map_err(|e| {
-                CliError::input(
-                    set.name.clone(),
-                    format!("outline: {e}"),
-                    "the outline must be simple: no ring may cross itself or another ring",
-                )
-            })?;
+            let ids: Vec<u32> = set.rings.iter().flatten().copied().collect();
+            let region = Region::polygon(&rings)
+                .map_err(|e| super::polygon::polygon_error(&set, "outline", &ids, e))?;
             (region, set.name.clone())
         }
     };
+    let i = config.impact;
+    let outside = !region.contains(i.point);
+    if outside {
+        note(
+            config.quiet,
+            &format!(
+                "the impact point ({}, {}) is outside the {}: only the part of its dense zone \
+                 (radius {}) inside is shattered",
+                i.point[0],
+                i.point[1],
+                if config.rect.is_some() {
+                    "box"
+                } else {
+                    "outline"
+                },
+                i.radius
+            ),
+        );
+    }
     let f = fracture(&region, &config.impact).map_err(|e| {
         CliError::input(
             name.clone(),

@@ -122,3 +122,69 @@ fn errors_are_one_line() {
     ])
     .fails(1, "one polygon");
 }
+
+/// Surprising parameters: a zero or negative radius is refused (every dense site would be
+/// the impact point), an impact outside the object is a warning and a result for the part
+/// inside, and a bad outline is named.
+#[test]
+fn radius_zero_is_refused_and_an_impact_outside_is_a_warning() {
+    let env = TestEnv::new();
+    for r in ["0", "-0", "-2", "inf"] {
+        env.run(&[
+            "fracture", "--box", "0,0,4,4", "--impact", "1,1", "--radius", r,
+        ])
+        .fails(
+            2,
+            &format!(
+                "--radius {}: the dense zone around the impact needs a radius > 0",
+                r.parse::<f64>().unwrap_or(f64::NAN)
+            ),
+        );
+    }
+    // Outside, near the box: pieces anyway, and a note saying why they are few and large.
+    let r = env.run(&[
+        "fracture", "--box", "0,0,4,4", "--impact", "5,2", "--radius", "2", "--dense", "50",
+        "--sparse", "10",
+    ]);
+    assert_eq!(r.code, 0, "{r:?}");
+    assert!(
+        r.stderr.contains(
+            "note: the impact point (5, 2) is outside the box: only the part of its dense zone \
+             (radius 2) inside is shattered"
+        ),
+        "{r:?}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).expect("json");
+    let sites = v["sites"].as_array().expect("sites");
+    assert!(sites.len() > 10, "{v}");
+    assert!(sites
+        .iter()
+        .all(|p| p[0].as_f64().is_some_and(|x| (0.0..=4.0).contains(&x))));
+    // Inside: no note; --quiet silences the one outside.
+    let r = env.run(&[
+        "fracture", "--box", "0,0,4,4", "--impact", "1,1", "--radius", "1",
+    ]);
+    assert_eq!(r.code, 0, "{r:?}");
+    assert!(!r.stderr.contains("outside"), "{r:?}");
+    let r = env.run(&[
+        "fracture", "--box", "0,0,4,4", "--impact", "5,2", "--radius", "2", "-q",
+    ]);
+    assert!(r.code == 0 && r.stderr.is_empty(), "{r:?}");
+    // A bow-tie outline: the polygon refusal names the crossing, with its hint.
+    let bow = env.write(
+        "bow.geojson",
+        r#"{"type": "Polygon", "coordinates": [[[0, 0], [2, 2], [2, 0], [0, 2], [0, 0]]]}"#,
+    );
+    env.run(&[
+        "fracture",
+        bow.to_str().expect("utf-8 path"),
+        "--impact",
+        "1,1",
+        "--radius",
+        "1",
+    ])
+    .fails(
+        1,
+        "outline: polygon not simple: ring 0 edge 0→1 crosses ring 0 edge 2→3 at about (1, 1) — fix the polygon where the edges cross",
+    );
+}
