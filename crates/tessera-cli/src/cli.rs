@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 const MAIN_AFTER_HELP: &str = "\
 Examples:
-  tessera demo                                   pictures of a real data set in this folder
+  tessera demo                                   pictures of a real data set in ./tessera-demo
   tessera hull points.txt                        hull as json on standard output
   tessera hull points.csv -o hull.svg            a picture of the points and their hull
   cat cloud.ply | tessera hull --3d --format off > hull.off
@@ -40,7 +40,7 @@ pub enum Command {
     /// The convex hull of 2D points (3D with --3d), exact on every input.
     #[command(after_help = commands::hull::AFTER_HELP)]
     Hull(commands::hull::Args),
-    /// Compute the hull of a small real data set and draw it (demo-hull.svg in this folder).
+    /// Draw a small real data set's hull, Delaunay, Voronoi and EMST into ./tessera-demo.
     #[command(after_help = commands::demo::AFTER_HELP)]
     Demo(commands::demo::Args),
     /// Triangulate 2D points: Delaunay (default) or another construction, with quality stats.

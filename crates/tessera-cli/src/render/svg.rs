@@ -548,7 +548,7 @@ fn render_triangles(scene: &TriangleScene<'_>, boundary: &Boundary<'_>) -> Strin
     );
     if scene.min_angles.is_some() && drawn {
         // A colour bar: smallest angle of the triangle, 0° to 60°.
-        let x0 = 40.0 + 7.0 * boundary.label.len() as f64;
+        let x0 = (40.0 + 7.0 * boundary.label.len() as f64).max(150.0);
         let (y0, w, h) = (y - 6.0, 180.0, 12.0);
         let _ = writeln!(
             out,
