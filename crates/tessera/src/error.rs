@@ -148,7 +148,8 @@ pub enum PolygonDefect {
         /// The point.
         at: Point2,
     },
-    /// The outer ring has no area: all its vertices lie on one line.
+    /// The outer ring has no area: once repeated vertices and zero-width spikes (`a → b → a`)
+    /// are skipped, all its vertices lie on one line.
     Collinear {
         /// The ring.
         ring: usize,
@@ -215,7 +216,7 @@ impl fmt::Display for PolygonDefect {
             ),
             PolygonDefect::Collinear { ring } => write!(
                 f,
-                "ring {ring} has no area: its vertices all lie on one line"
+                "ring {ring} has no area: it lies on one line (zero-width spikes aside)"
             ),
             PolygonDefect::HoleOutside { hole, vertex } => write!(
                 f,

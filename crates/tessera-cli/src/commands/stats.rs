@@ -276,6 +276,16 @@ fn read_mesh(config: &Config, bytes: &[u8]) -> Result<Input> {
     for n in &set.notes {
         super::note(config.quiet, n);
     }
+    if let Some(p) = &config.points {
+        super::note(
+            config.quiet,
+            &format!(
+                "{} is a mesh with its own vertices: --points {} is not used (it is for the \
+                 json of tessera triangulate)",
+                spec.name, p.name
+            ),
+        );
+    }
     let mut triangles = Vec::with_capacity(set.faces.len());
     for (k, f) in set.faces.iter().enumerate() {
         match f.as_slice() {

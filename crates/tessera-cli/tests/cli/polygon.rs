@@ -102,7 +102,7 @@ fn each_refusal_says_what_where_and_what_to_do() {
         ),
         (
             "[[[0, 0], [1, 1], [3, 3], [2, 2]]]".to_string(),
-            "polygon 0: ring 0 has no area: its vertices all lie on one line",
+            "polygon 0: ring 0 has no area: it lies on one line (zero-width spikes aside)",
             "drop the polygon: it covers nothing",
         ),
         (

@@ -38,6 +38,15 @@ fn mesh_statistics() {
     ] {
         assert!(run.stdout.contains(row), "{row:?} in {}", run.stdout);
     }
+    // --points with a mesh is not used, and a note says so.
+    env.write("p.txt", "0 0\n1 0\n0 1\n");
+    let run = env.run(&["stats", "sq.off", "--points", "p.txt"]);
+    assert_eq!(run.json()["triangles"], 4);
+    assert!(
+        run.stderr
+            .contains("note: sq.off is a mesh with its own vertices: --points p.txt is not used"),
+        "{run:?}"
+    );
     // Written to a file.
     let run = env.run(&["stats", "sq.off", "-o", "s.json"]);
     assert_eq!(run.code, 0, "{run:?}");

@@ -601,7 +601,7 @@ fn each_defect_names_rings_vertices_and_points() {
     assert_eq!(d, PolygonDefect::Collinear { ring: 0 });
     assert_eq!(
         d.to_string(),
-        "ring 0 has no area: its vertices all lie on one line"
+        "ring 0 has no area: it lies on one line (zero-width spikes aside)"
     );
     // Holes outside the outer ring and inside another hole, named by ring and position.
     let far = vec![[10.0, 10.0], [11.0, 10.0], [11.0, 11.0]];
