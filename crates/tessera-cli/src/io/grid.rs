@@ -422,7 +422,12 @@ mod tests {
             std::fs::read(dir.join("volcano_R_87x61.csv")),
             std::fs::read_to_string(dir.join("volcano.json")),
         ) else {
-            eprintln!("note: ../shared/data/terrain is missing; skipping");
+            // Under CI the data must be there (see .ci/run): a skip would pass untested.
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "../shared/data/terrain is missing under CI"
+            );
+            println!("note: ../shared/data/terrain is missing; skipping (under CI this fails)");
             return;
         };
         let v: serde_json::Value = serde_json::from_str(&json).unwrap();

@@ -425,7 +425,12 @@ mod tests {
             std::fs::read(dir.join("simple.las")),
             std::fs::read_to_string(dir.join("simple_las_points.csv")),
         ) else {
-            eprintln!("note: ../shared/data/lidar is missing; skipping");
+            // Under CI the data must be there (see .ci/run): a skip would pass untested.
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "../shared/data/lidar is missing under CI"
+            );
+            println!("note: ../shared/data/lidar is missing; skipping (under CI this fails)");
             return;
         };
         let s = read_bytes(las, &ReadOptions::default()).unwrap();
