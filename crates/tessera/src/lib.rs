@@ -12,6 +12,15 @@
 //!   ordinary floating point and say so in their docs.
 //! * Bad input (NaN, infinities, too few points) is an [`Error`], never a panic. Exact duplicate
 //!   points are allowed; each algorithm documents which copy it reports.
+//! * **`-0.0 == 0.0`.** The two zeros are one coordinate to every order, key and hash
+//!   ([`order`]), as they are to the predicates.
+//! * **Threads.** A function without `parallel` in its name runs on the calling thread, with
+//!   or without the `parallel` feature. The `*_parallel` functions (feature `parallel`) run on
+//!   the caller's rayon pool — the global one, a thread per core, unless the call is made
+//!   inside `ThreadPool::install` — and return the same output, in the same order, for every
+//!   thread count.
+//! * **Orders are documented and deterministic**: the same input gives the same output, bit
+//!   for bit, on every run.
 //!
 //! ```
 //! # fn main() -> Result<(), tessera::Error> {

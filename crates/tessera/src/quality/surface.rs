@@ -6,6 +6,7 @@
 //! counted and left out of everything else; all other faces count, duplicates included, so a
 //! face given twice makes its edges carry more faces.
 
+use crate::union_find::UnionFind;
 use std::cmp::Ordering;
 
 /// The topology of a triangle mesh, from [`surface`].
@@ -90,36 +91,6 @@ impl Surface {
     }
 }
 
-/// A union–find with path halving, over `0..n`.
-// The library has a few of these (emst, voronoi); this is the minimum this module needs.
-struct Sets {
-    parent: Vec<u32>,
-}
-
-impl Sets {
-    fn new(n: usize) -> Sets {
-        Sets {
-            parent: (0..n as u32).collect(),
-        }
-    }
-
-    fn find(&mut self, mut x: u32) -> u32 {
-        while self.parent[x as usize] != x {
-            let p = self.parent[self.parent[x as usize] as usize];
-            self.parent[x as usize] = p;
-            x = p;
-        }
-        x
-    }
-
-    fn union(&mut self, a: u32, b: u32) {
-        let (a, b) = (self.find(a), self.find(b));
-        if a != b {
-            self.parent[a.max(b) as usize] = a.min(b);
-        }
-    }
-}
-
 /// The topology of the triangle mesh `faces` over `vertices` vertices. O(F log F).
 ///
 /// ```
@@ -171,17 +142,17 @@ pub fn surface(faces: &[[u32; 3]], vertices: usize) -> Surface {
     }
     let used_count = used.iter().filter(|&&u| u).count();
 
-    let mut components = Sets::new(nf);
+    let mut components = UnionFind::new(nf);
     // Orientation parity: faces x, y in one set with flip[x] ^ flip[y] = parity.
     let mut parity = Parity::new(nf);
     let mut orientable = true;
     // Corners 3f + k joined across edges at their vertex: the fans.
-    let mut fans = Sets::new(3 * nf);
+    let mut fans = UnionFind::new(3 * nf);
     let corner = |f: u32, v: u32| {
         let k = good[f as usize].iter().position(|&w| w == v).unwrap_or(0);
         3 * f + k as u32
     };
-    let mut boundary = Sets::new(vertices);
+    let mut boundary = UnionFind::new(vertices);
     let mut boundary_ends: Vec<u32> = Vec::new();
     let (mut edges, mut boundary_edges, mut non_manifold_edges, mut inconsistent_edges) =
         (0, 0, 0, 0);

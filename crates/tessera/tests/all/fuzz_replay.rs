@@ -132,14 +132,18 @@ fn corpus_seeds_decode_as_generated() {
     assert!(nan[2][0].is_nan() && nan[2][1] == 1.0, "{nan:?}");
 }
 
-/// Every target's corpus directory is named in `CHECKS`, and every check has one.
+/// Every library target's corpus directory is named in `CHECKS`, and every check has one
+/// (the `read_*` corpora are the command line's readers', replayed by tessera-cli's tests).
 #[test]
 fn every_check_has_a_corpus() {
     let mut dirs: Vec<String> = std::fs::read_dir(corpus_dir())
         .unwrap_or_else(|e| panic!("{}: {e}", corpus_dir().display()))
         .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
-        .collect::<Result<_, _>>()
-        .unwrap_or_else(|e| panic!("{e}"));
+        .collect::<Result<Vec<_>, _>>()
+        .unwrap_or_else(|e| panic!("{e}"))
+        .into_iter()
+        .filter(|d| !d.starts_with("read_"))
+        .collect();
     dirs.sort();
     let mut names: Vec<String> = CHECKS.iter().map(|c| c.0.to_string()).collect();
     names.sort();
