@@ -143,6 +143,60 @@ fn histogram(h: &[u64], what: &str) -> String {
         .join(", ")
 }
 
+/// A LAZ file's chunk table that claims more chunks than its bytes can hold, described; `None`
+/// for anything else (plain LAS, a sane table, or a file the las crate will refuse itself).
+/// laz-rs reserves 16 bytes per claimed chunk before decoding any, so a corrupt count (up to
+/// 2³² − 1) would abort the process on the allocation before an error could be returned.
+/// The table is found as laz-rs finds it: the offset stored at the start of the point data,
+/// else the one in the file's last 8 bytes. Leaves the reader where it was.
+fn corrupt_chunk_table<R: Read + Seek>(r: &mut R) -> std::io::Result<Option<String>> {
+    use std::io::SeekFrom;
+    let start = r.stream_position()?;
+    let len = r.seek(SeekFrom::End(0))?.saturating_sub(start);
+    let at = |r: &mut R, pos: u64, buf: &mut [u8]| -> std::io::Result<bool> {
+        if pos.saturating_add(buf.len() as u64) > len {
+            return Ok(false);
+        }
+        r.seek(SeekFrom::Start(start + pos))?;
+        r.read_exact(buf)?;
+        Ok(true)
+    };
+    let found = (|| -> std::io::Result<Option<String>> {
+        let mut head = [0u8; 105];
+        // Too short or not LAS, or uncompressed (point format without bit 6 or 7): the las
+        // crate decides.
+        if !at(r, 0, &mut head)? || &head[..4] != b"LASF" || head[104] & 0xC0 == 0 {
+            return Ok(None);
+        }
+        let data = u64::from(u32::from_le_bytes([head[96], head[97], head[98], head[99]]));
+        let mut word = [0u8; 8];
+        let mut table = if at(r, data, &mut word)? {
+            i64::from_le_bytes(word)
+        } else {
+            -1
+        };
+        if table <= data as i64 {
+            table = if at(r, len.saturating_sub(8), &mut word)? {
+                i64::from_le_bytes(word)
+            } else {
+                -1
+            };
+        }
+        let mut entry = [0u8; 8];
+        if table <= data as i64 || !at(r, table as u64, &mut entry)? {
+            return Ok(None); // no chunk table: laz-rs says so
+        }
+        let chunks = u64::from(u32::from_le_bytes([entry[4], entry[5], entry[6], entry[7]]));
+        // Each entry takes at least one bit of the arithmetic-coded table.
+        let room = len - (table as u64 + 8);
+        Ok((chunks > room.saturating_mul(8) + 64).then(|| {
+            format!("the LAZ chunk table claims {chunks} chunks in the {room} bytes after it")
+        }))
+    })();
+    r.seek(SeekFrom::Start(start))?;
+    found
+}
+
 /// Reads a LAS or LAZ file (seekable, as the las crate needs); `options` gives the filters.
 ///
 /// # Errors
@@ -155,6 +209,16 @@ pub fn read<R: Read + Seek + Send + Sync + 'static>(
     options: &ReadOptions,
     progress: &Progress,
 ) -> Result<PointSet> {
+    let mut reader = reader;
+    if let Some(what) = corrupt_chunk_table(&mut reader)
+        .map_err(|e| CliError::io(name, "cannot read the LAS header", &e))?
+    {
+        return Err(CliError::input(
+            name,
+            what,
+            "the file is corrupt or truncated: compress it again (laszip) or use the .las",
+        ));
+    }
     let mut reader = las::Reader::new(reader).map_err(|e| las_error(name, e))?;
     let header = reader.header().clone();
     let t = *header.transforms();
@@ -476,5 +540,28 @@ mod tests {
         }
         let e = read_bytes(b"LASF".to_vec(), &ReadOptions::default()).unwrap_err();
         assert!(e.to_string().contains("cannot read the LAS file"), "{e}");
+    }
+
+    /// See: FUZZING.md, Readers (the LAS mutation run aborted on "memory allocation of
+    /// 36507222032 bytes failed"): a LAZ chunk table claiming 2³² − 1 chunks is an error,
+    /// not an allocation of 16 bytes per claimed chunk.
+    #[test]
+    fn a_chunk_count_beyond_the_file_is_an_error_not_an_abort() {
+        let mut laz = las_bytes(&PTS, 0.01, 0.0, true);
+        let word =
+            |b: &[u8], at: usize| i64::from_le_bytes(b[at..at + 8].try_into().expect("8 bytes"));
+        let data = u32::from_le_bytes(laz[96..100].try_into().expect("4 bytes")) as usize;
+        let mut table = word(&laz, data);
+        if table <= data as i64 {
+            table = word(&laz, laz.len() - 8);
+        }
+        let count = table as usize + 4;
+        assert_ne!(&laz[count..count + 4], &[0xff; 4]);
+        // The file reads before the edit ...
+        assert!(read_bytes(laz.clone(), &ReadOptions::default()).is_ok());
+        laz[count..count + 4].copy_from_slice(&[0xff; 4]);
+        // ... and is refused after it, naming the claim.
+        let e = read_bytes(laz, &ReadOptions::default()).unwrap_err();
+        assert!(e.to_string().contains("claims 4294967295 chunks"), "{e}");
     }
 }
