@@ -2,11 +2,14 @@
 //! every generator: nearest site, k nearest, batch queries with warm starts; queries on sites,
 //! on Voronoi edges and vertices (equidistant), far outside, and at awkward scales; the
 //! float-key fast path (small k: candidate list; large k: heap) and its exact fallbacks on
-//! degenerate sets (grid, cocircular, duplicates, collinear) and awkward coordinates.
+//! degenerate sets (grid, cocircular, duplicates, collinear) and awkward coordinates; single
+//! queries in random order from the start table (clustered, elongated, ±0.0, far away);
+//! radius queries (exact against r, with r exactly at a site's distance); distances; the
+//! `_parallel` batches equal to the sequential ones on pools of 1, 2, 3, 4 and 8 threads.
 
 use proptest::prelude::*;
 use std::cmp::Ordering;
-use tessera::predicates::cmp_dist2;
+use tessera::predicates::{cmp_dist2, exact};
 use tessera::testing::{gen2, rng::Rng};
 use tessera::voronoi::Sites;
 
@@ -186,6 +189,17 @@ fn k_nearest_at_awkward_scales() {
         let sites = gen2::scaled(&gen2::grid(150, 2), scale, offset);
         let qs = queries(&sites, &mut r, 40);
         check_all_k(&sites, &qs, &format!("scale {scale} offset {offset}"));
+        // Radii at these scales too (squares that overflow or underflow).
+        let index = Sites::new(&sites).expect("valid sites");
+        for (i, &q) in qs.iter().enumerate() {
+            let s = sites[i * 7 % sites.len()];
+            let rad = (q[0] - s[0]).hypot(q[1] - s[1]);
+            assert_eq!(
+                index.within(q, rad),
+                brute_within(&sites, q, rad),
+                "scale {scale}"
+            );
+        }
     }
 }
 
@@ -213,6 +227,26 @@ proptest! {
             prop_assert_eq!(&batch[i], &want);
             prop_assert_eq!(&flat[i * m..(i + 1) * m], &want[..]);
             prop_assert_eq!(one[i], want[0]);
+        }
+    }
+
+    /// Radii on the same tiny integer sets: integer and half-integer radii put sites exactly
+    /// on the circle everywhere.
+    #[test]
+    fn prop_small_integer_sets_radius(
+        raw in prop::collection::vec((-4i32..=4, -4i32..=4), 1..50),
+        rawq in prop::collection::vec((-10i32..=10, -10i32..=10), 1..12),
+        r2 in 0i32..=12,
+    ) {
+        let sites: Vec<P> = raw.iter().map(|&(x, y)| [f64::from(x), f64::from(y)]).collect();
+        let qs: Vec<P> = rawq.iter().map(|&(x, y)| [f64::from(x) * 0.5, f64::from(y) * 0.5]).collect();
+        let rad = f64::from(r2) * 0.5;
+        let index = Sites::new(&sites).expect("valid sites");
+        let batch = index.within_all(&qs, rad).expect("finite");
+        for (i, &q) in qs.iter().enumerate() {
+            let want = brute_within(&sites, q, rad);
+            prop_assert_eq!(&batch[i], &want);
+            prop_assert_eq!(index.within(q, rad), want);
         }
     }
 
@@ -246,5 +280,275 @@ proptest! {
         let want = brute(&sites, q, k);
         prop_assert_eq!(index.k_nearest(q, k), want.clone());
         prop_assert_eq!(index.k_nearest_all(&[q], k).expect("finite")[0].clone(), want);
+    }
+}
+
+/// `n` sites in a few tight gaussian clusters (σ = 1e-4 in a unit box: most start blocks of
+/// a grid over the box are empty, the others crowded), plus a few far outliers.
+fn clustered(n: usize, seed: u64) -> Vec<P> {
+    let mut r = Rng::new(seed);
+    let centres: Vec<P> = (0..5).map(|_| [r.f64(), r.f64()]).collect();
+    let mut out: Vec<P> = (0..n)
+        .map(|_| {
+            let c = centres[r.below(5) as usize];
+            [c[0] + 1e-4 * r.gaussian(), c[1] + 1e-4 * r.gaussian()]
+        })
+        .collect();
+    out.extend([[-3.0, 2.0], [5.0, 5.0]]);
+    out
+}
+
+/// Sites along a thin diagonal strip 10⁴ times longer than wide (the start table's square
+/// blocks, not stretched ones).
+fn elongated(n: usize, seed: u64) -> Vec<P> {
+    let mut r = Rng::new(seed);
+    (0..n)
+        .map(|_| {
+            let t = r.range(0.0, 1e4);
+            [t, 0.5 * t + r.f64()]
+        })
+        .collect()
+}
+
+/// Every site on ±0.0 and small integers: -0.0 and 0.0 are one point.
+fn signed_zeros(n: usize, seed: u64) -> Vec<P> {
+    let mut r = Rng::new(seed);
+    let c = |r: &mut Rng| match r.below(5) {
+        0 => 0.0,
+        1 => -0.0,
+        2 => 1.0,
+        3 => -1.0,
+        _ => 2.0,
+    };
+    (0..n).map(|_| [c(&mut r), c(&mut r)]).collect()
+}
+
+#[test]
+fn single_queries_in_random_order_match_brute_force() {
+    type Gen = fn(usize, u64) -> Vec<P>;
+    let gens: [(&str, Gen); 8] = [
+        ("uniform", gen2::uniform),
+        ("gaussian", gen2::gaussian),
+        ("clustered", clustered),
+        ("elongated", elongated),
+        ("signed zeros", signed_zeros),
+        ("grid", gen2::grid),
+        ("duplicates", gen2::duplicates),
+        ("cocircular", gen2::cocircular),
+    ];
+    let mut r = Rng::new(12);
+    for (name, gen) in gens {
+        for n in [1, 4, 50, 2000] {
+            let sites = gen(n, 3);
+            let index = Sites::new(&sites).expect("valid sites");
+            let mut qs = queries(&sites, &mut r, 300);
+            // Far away in every direction, and on ±0.0.
+            for (dx, dy) in [(1e6, 0.0), (-1e9, 3.0), (0.5, -1e12), (-1e15, -1e15)] {
+                qs.push([sites[0][0] + dx, sites[0][1] + dy]);
+            }
+            qs.extend([[0.0, -0.0], [-0.0, 0.0]]);
+            for &q in &qs {
+                let want = brute(&sites, q, 10);
+                assert_eq!(index.nearest(q), want[0], "{name} n={n} q={q:?}");
+                assert_eq!(index.k_nearest(q, 1), want[..1], "{name} k=1 q={q:?}");
+                assert_eq!(index.k_nearest(q, 10), want, "{name} k=10 q={q:?}");
+                // A warm start anywhere gives the same answers.
+                let start = r.below(n as u64 + 3) as u32;
+                assert_eq!(index.nearest_from(q, start), want[0], "{name} from {start}");
+            }
+        }
+    }
+}
+
+/// The sites within `r` of `q` by brute force: distinct sites (kept copies) with
+/// |q − s|² ≤ r² in big-number arithmetic, sorted by exact distance, then index.
+fn brute_within(sites: &[P], q: P, r: f64) -> Vec<u32> {
+    let mut ids = brute(sites, q, sites.len());
+    if r.is_nan() || r < 0.0 {
+        ids.clear();
+    } else if r.is_finite() {
+        ids.retain(|&i| {
+            exact::cmp_dist2(q, sites[i as usize], [0.0, 0.0], [r, 0.0]) != Ordering::Greater
+        });
+    }
+    ids
+}
+
+#[test]
+fn radius_queries_match_brute_force() {
+    type Gen = fn(usize, u64) -> Vec<P>;
+    let gens: [(&str, Gen); 7] = [
+        ("uniform", gen2::uniform),
+        ("grid", gen2::grid),
+        ("duplicates", gen2::duplicates),
+        ("cocircular", gen2::cocircular),
+        ("collinear", gen2::collinear),
+        ("clustered", clustered),
+        ("all_equal", gen2::all_equal),
+    ];
+    let mut r = Rng::new(31);
+    for (name, gen) in gens {
+        for n in [1, 6, 300] {
+            let sites = gen(n, 2);
+            let index = Sites::new(&sites).expect("valid sites");
+            let qs = queries(&sites, &mut r, 60);
+            // Radii exactly at a site's distance (rounded: the exact comparison decides),
+            // zero, and ones that take in a few, many or all sites.
+            let mut radii = vec![0.0, -1.0, f64::INFINITY];
+            for _ in 0..4 {
+                let (a, b) = (
+                    sites[r.below(n as u64) as usize],
+                    qs[r.below(qs.len() as u64) as usize],
+                );
+                radii.push((a[0] - b[0]).hypot(a[1] - b[1]));
+            }
+            let span = sites
+                .iter()
+                .fold(0.0f64, |m, p| m.max(p[0].abs()).max(p[1].abs()));
+            radii.extend([span * 0.01, span * 0.1, span * 3.0]);
+            for &rad in &radii {
+                let batch = index.within_all(&qs, rad).expect("finite queries");
+                for (i, &q) in qs.iter().enumerate() {
+                    let want = brute_within(&sites, q, rad);
+                    assert_eq!(index.within(q, rad), want, "{name} n={n} r={rad} q={q:?}");
+                    assert_eq!(batch[i], want, "{name} batch r={rad}");
+                    for &s in want.iter().take(3) {
+                        assert!(index.is_within(q, s, rad), "{name} is_within");
+                    }
+                    // The k nearest within r: k_nearest cut where is_within fails.
+                    let cut: Vec<u32> = index
+                        .k_nearest(q, 4)
+                        .into_iter()
+                        .take_while(|&s| index.is_within(q, s, rad))
+                        .collect();
+                    assert_eq!(cut, want[..want.len().min(4)], "{name} k within r={rad}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn radius_is_exact_against_r_not_a_rounded_square() {
+    let sites = [
+        [0.3, 0.4],
+        [0.6, 0.8],
+        [1.0, 1e-9],
+        [1.0, 0.0],
+        [-0.5, 0.0],
+        [9.0, 9.0],
+    ];
+    let index = Sites::new(&sites).expect("valid sites");
+    let o = [0.0, 0.0];
+    // 0.3² + 0.4² of the doubles is a little above 0.25 (and rounds to 0.25): outside the
+    // closed disk of radius 0.5; (-0.5, 0) is on its circle: inside.
+    assert_eq!(index.within(o, 0.5), vec![4]);
+    assert!(!index.is_within(o, 0, 0.5));
+    // (1, 1e-9): 1 + 1e-18 rounds to 1 = 1²; the exact test keeps it out, (1, 0) is in;
+    // so is (0.6, 0.8) of the doubles, whose squares sum to a little more than 1.
+    assert_eq!(index.within(o, 1.0), vec![4, 0, 3]);
+    assert!(!index.is_within(o, 1, 1.0));
+    assert!(index.is_within(o, 2, 1.0 + 1e-15));
+    // Degenerate radii and queries: nothing, or everything for an infinite radius.
+    assert!(index.within(o, -0.0).is_empty());
+    assert!(index.within(o, f64::NAN).is_empty());
+    assert!(index.within([f64::NAN, 0.0], 1.0).is_empty());
+    assert_eq!(index.within(o, f64::INFINITY).len(), 6);
+    assert!(index.within_all(&[o], f64::NAN).is_err());
+    assert!(index.within_all(&[[f64::INFINITY, 0.0]], 1.0).is_err());
+    assert!(!index.is_within(o, 99, 10.0));
+    // Huge radii whose squares overflow, at huge coordinates whose keys overflow.
+    let far = [[1e300, 0.0], [-1e300, 0.0], [0.0, 1e300]];
+    let index = Sites::new(&far).expect("valid sites");
+    assert_eq!(index.within(o, 1e300), vec![0, 1, 2]);
+    assert_eq!(index.within([1e300, 1e300], 1e300), vec![0, 2]);
+    assert_eq!(index.within([1e300, 1e300], 9.99e299), Vec::<u32>::new());
+}
+
+#[test]
+fn radius_queries_reaching_thousands_of_sites() {
+    // Beyond the search set's window (4096 sites) and the thread's kept lists.
+    let sites = gen2::uniform(20_000, 9);
+    let index = Sites::new(&sites).expect("valid sites");
+    for (q, rad) in [([0.5, 0.5], 0.3), ([0.0, 0.0], 2.0), ([0.9, 0.1], 0.05)] {
+        let got = index.within(q, rad);
+        assert_eq!(got, brute_within(&sites, q, rad), "r = {rad}");
+        // The thread's lists are fine afterwards.
+        assert_eq!(index.k_nearest(q, 3), brute(&sites, q, 3));
+    }
+    assert_eq!(index.within([0.5, 0.5], 2.0).len(), 20_000);
+}
+
+#[test]
+fn distances_are_the_rounded_euclidean_ones() {
+    let sites = gen2::duplicates(300, 4);
+    let index = Sites::new(&sites).expect("valid sites");
+    let mut r = Rng::new(2);
+    for q in queries(&sites, &mut r, 100) {
+        for (i, s) in sites.iter().enumerate() {
+            let d = index.distance(q, i as u32);
+            assert_eq!(d, (q[0] - s[0]).hypot(q[1] - s[1]), "site {i}");
+        }
+        let near = index.k_nearest(q, 5);
+        let d: Vec<f64> = near.iter().map(|&s| index.distance(q, s)).collect();
+        assert!(d.windows(2).all(|w| w[0] <= w[1]), "{d:?}");
+    }
+    assert!(index.distance([0.0, 0.0], 300).is_nan());
+}
+
+#[test]
+fn parallel_batches_equal_sequential_ones_for_every_thread_count() {
+    // Enough queries for many pieces of the curve (pieces of at least 4096 queries).
+    let mut sites = gen2::uniform(3000, 5);
+    sites.extend(gen2::grid(400, 1));
+    sites.extend_from_within(..200);
+    let mut r = Rng::new(17);
+    let mut qs = queries(&sites, &mut r, 40_000);
+    qs.extend(gen2::gaussian(10_000, 3));
+    let index = Sites::new(&sites).expect("valid sites");
+    let one = index.nearest_all(&qs).expect("finite");
+    let flat = index.k_nearest_flat(&qs, 7).expect("finite");
+    let lists = index.k_nearest_all(&qs, 40).expect("finite");
+    let within = index.within_all(&qs, 0.02).expect("finite");
+    for (i, &q) in qs.iter().enumerate().step_by(97) {
+        let want = brute(&sites, q, 40);
+        assert_eq!(one[i], want[0]);
+        assert_eq!(flat[i * 7..(i + 1) * 7], want[..7]);
+        assert_eq!(lists[i], want);
+        assert_eq!(within[i], brute_within(&sites, q, 0.02));
+    }
+    for threads in [1, 2, 3, 4, 8] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a thread pool");
+        pool.install(|| {
+            let built = Sites::new_parallel(&sites).expect("valid sites");
+            for ix in [&index, &built] {
+                assert_eq!(
+                    ix.nearest_all_parallel(&qs).expect("finite"),
+                    one,
+                    "{threads} threads"
+                );
+                assert_eq!(
+                    ix.k_nearest_flat_parallel(&qs, 7).expect("finite"),
+                    flat,
+                    "{threads}"
+                );
+                assert_eq!(
+                    ix.k_nearest_all_parallel(&qs, 40).expect("finite"),
+                    lists,
+                    "{threads}"
+                );
+                assert_eq!(
+                    ix.within_all_parallel(&qs, 0.02).expect("finite"),
+                    within,
+                    "{threads}"
+                );
+            }
+            assert_eq!(built.nearest_all(&qs).expect("finite"), one);
+            assert!(index.nearest_all_parallel(&[[f64::NAN, 0.0]]).is_err());
+            assert!(index.within_all_parallel(&qs, f64::NAN).is_err());
+        });
     }
 }
