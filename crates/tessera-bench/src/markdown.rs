@@ -944,7 +944,8 @@ fn voronoi_goal(report: &Report, out: &mut Vec<Goal>) {
 }
 
 /// Issue 4 item 7: EMST at 10^6 at least twice as fast as the faster Delaunay + Kruskal peer;
-/// 10 nearest sites for 10^6 queries among 10^6 sites at least as fast as kiddo.
+/// 10 nearest sites for 10^6 queries among 10^6 sites at least as fast as kiddo. Issue 12
+/// item 5: one query at a time (nearest, k = 1, k = 10) at least as fast as kiddo's loop.
 fn proximity_goals(report: &Report, out: &mut Vec<Goal>) {
     let n = 1_000_000;
     let goal =
@@ -1003,8 +1004,45 @@ fn proximity_goals(report: &Report, out: &mut Vec<Goal>) {
         _ => Goal {
             goal: goal.into(),
             measured: "not measured: this run did not include the nearest suite at n = 10⁶".into(),
-            met: s.sizes.contains(&n).then_some(false),
+            met: s.has("uniform", n).then_some(false),
         },
+    });
+    // Issue 12 item 5: one query at a time, in random order, as a user's loop.
+    let goal = "One query at a time (10⁶ uniform queries in random order among 10⁶ sites): `nearest`, `k_nearest(q, 1)` and `k_nearest(q, 10)` each at least as fast as kiddo's `nearest_one` / `nearest_n` loop (one thread each)";
+    let names = ["nearest", "k = 1", "k = 10"];
+    let pairs: Vec<Option<(Duration, Duration)>> = (0..3)
+        .map(|i| {
+            Some((
+                s.single_median("tessera-sites", n, i)?,
+                s.single_median("kiddo", n, i)?,
+            ))
+        })
+        .collect();
+    out.push(if pairs.iter().all(Option::is_some) {
+        let pairs: Vec<(Duration, Duration)> = pairs.into_iter().flatten().collect();
+        Goal {
+            goal: goal.into(),
+            measured: names
+                .iter()
+                .zip(&pairs)
+                .map(|(name, &(t, k))| {
+                    format!(
+                        "{name}: tessera {}, kiddo {}: {}",
+                        seconds(t),
+                        seconds(k),
+                        faster(t, k)
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("; "),
+            met: Some(pairs.iter().all(|&(t, k)| t <= k)),
+        }
+    } else {
+        Goal {
+            goal: goal.into(),
+            measured: "not measured: this run did not include the nearest suite at n = 10⁶".into(),
+            met: s.has("uniform", n).then_some(false),
+        }
     });
 }
 
@@ -1486,8 +1524,9 @@ mod tests {
     #[test]
     fn delaunay_goals_are_checked_against_the_numbers() {
         let g = goals(&delaunay_report());
-        // 4 hull goals, 5 Delaunay goals, 3 of issue 4 (Voronoi, EMST, nearest sites).
-        assert_eq!(g.len(), 12);
+        // 4 hull goals, 5 Delaunay goals, 3 of issue 4 (Voronoi, EMST, nearest sites), 1 of
+        // issue 12 (one nearest-site query at a time).
+        assert_eq!(g.len(), 13);
         // 200 ms against delaunator's 450 ms: 2.25×.
         assert_eq!(g[4].met, Some(true), "{}", g[4].measured);
         assert!(
@@ -1584,7 +1623,7 @@ mod tests {
     #[test]
     fn goals_are_checked_against_the_numbers() {
         let g = goals(&report());
-        assert_eq!(g.len(), 12);
+        assert_eq!(g.len(), 13);
         // No Delaunay suite in this report: nothing measured.
         assert!(g[4..].iter().all(|g| g.met.is_none()), "{g:?}");
         // 500 ms vs 100 ms: five times faster.

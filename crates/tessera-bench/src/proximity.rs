@@ -229,13 +229,25 @@ pub trait NearestIndex {
     /// `Vec<Vec<u32>>`, kiddo's `Vec<NearestNeighbour>` per query, all kept until the end),
     /// then dropped; returns the number of queries answered.
     fn k_nearest_native(&self, queries: &[[f64; 2]], k: usize) -> Result<usize, String>;
+    /// One query at a time in the order given, as a user's loop calls a single-query
+    /// method: `nearest` (k = None) or the `k` nearest, appended to one flat list. None when
+    /// the column has no single-query method of its own (a parallel batch).
+    fn one_by_one(&self, queries: &[[f64; 2]], k: Option<usize>) -> Option<Vec<u32>>;
 }
 
 /// Builds a [`NearestIndex`] of the sites, or says why not.
 pub type Build = fn(&[[f64; 2]]) -> Result<Box<dyn NearestIndex>, String>;
 
-/// The answers of one column: nearest site, then the k nearest flattened.
-pub type Answers = (Vec<u32>, Vec<u32>);
+/// The answers of one column, for the agreement check.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Answers {
+    /// The batch's nearest site of each query.
+    pub one: Vec<u32>,
+    /// The batch's [`K`] nearest of each query, flattened.
+    pub k: Vec<u32>,
+    /// One query at a time ([`SINGLE`] order), flattened; None without single queries.
+    pub single: [Option<Vec<u32>>; 3],
+}
 
 /// One row of a table: stable id, shown name, one cell per size.
 pub type Line<C> = (&'static str, &'static str, Vec<C>);
@@ -256,7 +268,7 @@ pub fn nearest_columns() -> Vec<NearestColumn> {
     vec![
         NearestColumn {
             id: "tessera-sites",
-            name: "tessera Sites (1 thread)",
+            name: "tessera Sites::new, sequential methods (1 thread)",
             build: |s| {
                 Ok(Box::new(TesseraSites(
                     Sites::new(s).map_err(|e| e.to_string())?,
@@ -265,12 +277,11 @@ pub fn nearest_columns() -> Vec<NearestColumn> {
         },
         NearestColumn {
             id: "tessera-sites-parallel",
-            name: "tessera Sites (parallel feature, every core)",
+            name: "tessera Sites::new_parallel, `_parallel` batches (every core)",
             build: |s| {
-                let tri = tessera::delaunay::triangulate_parallel(s).map_err(|e| e.to_string())?;
-                Ok(Box::new(TesseraParallel(Sites::from_triangulation(
-                    s, &tri,
-                ))))
+                Ok(Box::new(TesseraParallel(
+                    Sites::new_parallel(s).map_err(|e| e.to_string())?,
+                )))
             },
         },
         NearestColumn {
@@ -286,8 +297,8 @@ pub fn nearest_columns() -> Vec<NearestColumn> {
     ]
 }
 
-/// Runs `f` in a one-thread rayon pool: tessera's batches built with the `parallel` feature
-/// then run sequentially.
+/// Runs `f` in a one-thread rayon pool: work that is parallel silently with the `parallel`
+/// feature (the Voronoi cells) then runs on one thread.
 pub(crate) fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> Result<T, String> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
@@ -301,7 +312,11 @@ fn full(flat: Vec<u32>, queries: usize, k: usize) -> Result<Vec<u32>, String> {
     if flat.len() == queries * k {
         Ok(flat)
     } else {
-        Err(format!("{} neighbours instead of {}", flat.len(), queries * k))
+        Err(format!(
+            "{} neighbours instead of {}",
+            flat.len(),
+            queries * k
+        ))
     }
 }
 
@@ -321,20 +336,6 @@ struct TesseraParallel(Sites);
 
 impl NearestIndex for TesseraSites {
     fn nearest(&self, queries: &[[f64; 2]]) -> Result<Vec<u32>, String> {
-        one_thread(|| self.0.nearest_all(queries))?.map_err(|e| e.to_string())
-    }
-    fn k_nearest_native(&self, queries: &[[f64; 2]], k: usize) -> Result<usize, String> {
-        let lists = one_thread(|| self.0.k_nearest_all(queries, k))?;
-        lists.map(|l| l.len()).map_err(|e| e.to_string())
-    }
-    fn k_nearest(&self, queries: &[[f64; 2]], k: usize) -> Result<Vec<u32>, String> {
-        let flat = one_thread(|| self.0.k_nearest_flat(queries, k))?;
-        full(flat.map_err(|e| e.to_string())?, queries.len(), k)
-    }
-}
-
-impl NearestIndex for TesseraParallel {
-    fn nearest(&self, queries: &[[f64; 2]]) -> Result<Vec<u32>, String> {
         self.0.nearest_all(queries).map_err(|e| e.to_string())
     }
     fn k_nearest_native(&self, queries: &[[f64; 2]], k: usize) -> Result<usize, String> {
@@ -344,6 +345,37 @@ impl NearestIndex for TesseraParallel {
     fn k_nearest(&self, queries: &[[f64; 2]], k: usize) -> Result<Vec<u32>, String> {
         let flat = self.0.k_nearest_flat(queries, k);
         full(flat.map_err(|e| e.to_string())?, queries.len(), k)
+    }
+    fn one_by_one(&self, queries: &[[f64; 2]], k: Option<usize>) -> Option<Vec<u32>> {
+        Some(match k {
+            None => queries.iter().map(|&q| self.0.nearest(q)).collect(),
+            Some(k) => {
+                let mut out = Vec::with_capacity(queries.len() * k);
+                for &q in queries {
+                    out.extend(self.0.k_nearest(q, k));
+                }
+                out
+            }
+        })
+    }
+}
+
+impl NearestIndex for TesseraParallel {
+    fn nearest(&self, queries: &[[f64; 2]]) -> Result<Vec<u32>, String> {
+        self.0
+            .nearest_all_parallel(queries)
+            .map_err(|e| e.to_string())
+    }
+    fn k_nearest_native(&self, queries: &[[f64; 2]], k: usize) -> Result<usize, String> {
+        let lists = self.0.k_nearest_all_parallel(queries, k);
+        lists.map(|l| l.len()).map_err(|e| e.to_string())
+    }
+    fn k_nearest(&self, queries: &[[f64; 2]], k: usize) -> Result<Vec<u32>, String> {
+        let flat = self.0.k_nearest_flat_parallel(queries, k);
+        full(flat.map_err(|e| e.to_string())?, queries.len(), k)
+    }
+    fn one_by_one(&self, _: &[[f64; 2]], _: Option<usize>) -> Option<Vec<u32>> {
+        None
     }
 }
 
@@ -364,6 +396,12 @@ fn nonzero(k: usize) -> Result<NonZero<usize>, String> {
 }
 
 impl NearestIndex for Kiddo {
+    fn one_by_one(&self, queries: &[[f64; 2]], k: Option<usize>) -> Option<Vec<u32>> {
+        match k {
+            None => self.nearest(queries).ok(),
+            Some(k) => self.k_nearest(queries, k).ok(),
+        }
+    }
     fn nearest(&self, queries: &[[f64; 2]]) -> Result<Vec<u32>, String> {
         Ok(queries
             .iter()
@@ -389,6 +427,9 @@ impl NearestIndex for Kiddo {
 }
 
 impl NearestIndex for KiddoParallel {
+    fn one_by_one(&self, _: &[[f64; 2]], _: Option<usize>) -> Option<Vec<u32>> {
+        None
+    }
     fn nearest(&self, queries: &[[f64; 2]]) -> Result<Vec<u32>, String> {
         use rayon::prelude::*;
         Ok(queries
@@ -420,21 +461,32 @@ impl NearestIndex for KiddoParallel {
     }
 }
 
-/// The timings of one nearest-site column at one size.
+/// The timings of one nearest-site column on one block (distribution and size).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct NearestCell {
     /// Building the index.
     pub build: Option<Result<Sample, String>>,
-    /// `nearest` of every query.
+    /// The batch `nearest` of every query.
     pub one: Option<Result<Sample, String>>,
-    /// `k_nearest` (k = [`K`]) of every query.
+    /// The batch `k_nearest` (k = [`K`]) of every query.
     pub k: Option<Result<Sample, String>>,
-    /// Queries whose answers' distances differ from the first column's (k = 1, then k).
+    /// One query at a time in the queries' (random) order, as a user's loop: [`SINGLE`]
+    /// (None for the columns without single queries: the parallel batches).
+    pub single: [Option<Result<Sample, String>>; 3],
+    /// Queries whose batch answers' distances differ from the first column's (k = 1, then
+    /// k = [`K`]).
     pub disagree: (usize, usize),
+    /// Queries whose single answers' distances differ from the first column's batch
+    /// answers, summed over [`SINGLE`].
+    pub single_disagree: usize,
 }
 
 /// The k of the k-nearest measurement.
 pub const K: usize = 10;
+
+/// The single-query measurements: `nearest(q)` (None), then `k_nearest(q, 1)` and
+/// `k_nearest(q, K)` (kiddo: `nearest_one`, `nearest_n(1)`, `nearest_n(K)`).
+pub const SINGLE: [Option<usize>; 3] = [None, Some(1), Some(K)];
 
 /// Squared distance from `q` to `site`, as a comparable f64.
 fn d2(q: [f64; 2], site: [f64; 2]) -> f64 {
@@ -474,8 +526,8 @@ pub fn distance_mismatches(
         .count()
 }
 
-/// Builds and queries one column: build, `nearest` and `k_nearest` timed apart; the answers
-/// of the first run are returned for the agreement check.
+/// Builds and queries one column: build, the batches and the single queries timed apart;
+/// the answers of the first runs are returned for the agreement check.
 pub fn measure_nearest(
     policy: &Policy,
     col: &NearestColumn,
@@ -494,10 +546,10 @@ pub fn measure_nearest(
     cell.build = Some(timing::measure(policy, &mut || {
         (col.build)(sites).map(|_| sites.len())
     }));
-    let answers = index
+    let batch = index
         .nearest(queries)
         .and_then(|one| Ok((one, index.k_nearest(queries, K)?)));
-    let answers = match answers {
+    let (one, k) = match batch {
         Ok(a) => a,
         Err(e) => {
             cell.one = Some(Err(e));
@@ -510,7 +562,122 @@ pub fn measure_nearest(
     cell.k = Some(timing::measure(policy, &mut || {
         index.k_nearest(queries, K).map(|a| a.len() / K)
     }));
+    let mut answers = Answers {
+        one,
+        k,
+        single: Default::default(),
+    };
+    for (i, kk) in SINGLE.into_iter().enumerate() {
+        let Some(first) = index.one_by_one(queries, kk) else {
+            continue;
+        };
+        let per = kk.unwrap_or(1);
+        cell.single[i] = Some(timing::measure(
+            policy,
+            &mut || match index.one_by_one(queries, kk) {
+                Some(a) if a.len() == queries.len() * per => Ok(queries.len()),
+                Some(a) => Err(format!(
+                    "{} answers instead of {}",
+                    a.len(),
+                    queries.len() * per
+                )),
+                None => Err("no single queries".into()),
+            },
+        ));
+        answers.single[i] = Some(first);
+    }
     (cell, Some(answers))
+}
+
+/// The disagreements of `got` with the first column's `want` (batch k = 1 and k = [`K`];
+/// single queries against the batch answers of the same k).
+pub fn disagreements(
+    sites: &[[f64; 2]],
+    queries: &[[f64; 2]],
+    want: &Answers,
+    got: &Answers,
+) -> ((usize, usize), usize) {
+    let batch = (
+        distance_mismatches(sites, queries, &want.one, &got.one, 1),
+        distance_mismatches(sites, queries, &want.k, &got.k, K),
+    );
+    let single = SINGLE
+        .iter()
+        .zip(&got.single)
+        .filter_map(|(kk, a)| {
+            let a = a.as_ref()?;
+            Some(match kk {
+                Some(k) if *k == K => distance_mismatches(sites, queries, &want.k, a, K),
+                _ => distance_mismatches(sites, queries, &want.one, a, 1),
+            })
+        })
+        .sum();
+    (batch, single)
+}
+
+/// The sites and queries of a block: `n` uniform sites and `n` uniform queries (another
+/// seed); for the other distributions 2n points of one draw split in two, so that the
+/// queries fall where the sites are (the same clusters).
+pub fn nearest_block(dist: crate::Dist2, n: usize) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    use crate::{seed_for, Dist2};
+    if dist == Dist2::Uniform {
+        (
+            dist.points(n, seed_for("uniform", n)),
+            dist.points(n, seed_for("nearest-queries", n)),
+        )
+    } else {
+        let mut sites = dist.points(2 * n, seed_for(dist.name(), n));
+        let queries = sites.split_off(n);
+        (sites, queries)
+    }
+}
+
+/// Runs every nearest-site column on every block (distribution, n), each column's answers
+/// checked against the first column's; `log` gets one line per column and block.
+pub fn run_nearest(
+    policy: &Policy,
+    blocks: &[(crate::Dist2, usize)],
+    mut log: impl FnMut(&str),
+) -> NearestSuite {
+    let columns = nearest_columns();
+    let mut suite = NearestSuite {
+        blocks: blocks.iter().map(|&(d, n)| (d.name(), n)).collect(),
+        rows: columns.iter().map(|c| (c.id, c.name, Vec::new())).collect(),
+    };
+    for &(dist, n) in blocks {
+        let (sites, queries) = nearest_block(dist, n);
+        let mut reference: Option<Answers> = None;
+        for (r, col) in columns.iter().enumerate() {
+            let (mut cell, answers) = measure_nearest(policy, col, &sites, &queries);
+            if let (Some(want), Some(got)) = (&reference, &answers) {
+                (cell.disagree, cell.single_disagree) = disagreements(&sites, &queries, want, got);
+            }
+            let show = |s: &Option<Result<Sample, String>>| match s {
+                Some(Ok(s)) => format!("{} ms", crate::markdown::ms(s.median)),
+                Some(Err(e)) => format!("error: {e}"),
+                None => "-".into(),
+            };
+            log(&format!(
+                "nearest {} n={n:<9} {:<60} build {}, batch k=1 {}, k={K} {}, one by one {} / {} / {}, differ {}/{}/{}",
+                dist.name(),
+                col.name,
+                show(&cell.build),
+                show(&cell.one),
+                show(&cell.k),
+                show(&cell.single[0]),
+                show(&cell.single[1]),
+                show(&cell.single[2]),
+                cell.disagree.0,
+                cell.disagree.1,
+                cell.single_disagree
+            ));
+            if reference.is_none() {
+                reference = answers;
+            }
+            suite.rows[r].2.push(cell);
+        }
+    }
+    suite
 }
 
 /// One EMST table: every column on every size of one distribution.
@@ -533,24 +700,43 @@ impl EmstSuite {
     }
 }
 
-/// The nearest-site table: every column at every size (as many queries as sites).
+/// The nearest-site tables: every column on every block (as many queries as sites).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct NearestSuite {
-    /// Site counts (= query counts), one block of columns each.
-    pub sizes: Vec<usize>,
-    /// `(id, name, one cell per size)`, in [`nearest_columns`] order.
+    /// The distribution and site count (= query count) of each block of rows.
+    pub blocks: Vec<(&'static str, usize)>,
+    /// `(id, name, one cell per block)`, in [`nearest_columns`] order.
     pub rows: Vec<Line<NearestCell>>,
 }
 
 impl NearestSuite {
-    /// The median k-nearest query time of column `id` at `n`.
+    /// The cell of column `id` on the block `dist` at `n`.
+    pub fn cell(&self, id: &str, dist: &str, n: usize) -> Option<&NearestCell> {
+        let col = self.blocks.iter().position(|&b| b == (dist, n))?;
+        self.rows.iter().find(|r| r.0 == id)?.2.get(col)
+    }
+
+    /// Whether the block `dist` at `n` was measured.
+    pub fn has(&self, dist: &str, n: usize) -> bool {
+        self.blocks.contains(&(dist, n))
+    }
+
+    /// The median batch k-nearest time of column `id` on uniform points at `n`.
     pub fn k_median(&self, id: &str, n: usize) -> Option<std::time::Duration> {
-        let col = self.sizes.iter().position(|&m| m == n)?;
-        let row = self.rows.iter().find(|r| r.0 == id)?;
-        match row.2.get(col)?.k.as_ref()? {
-            Ok(s) => Some(s.median),
-            Err(_) => None,
-        }
+        median_of(&self.cell(id, "uniform", n)?.k)
+    }
+
+    /// The median single-query time of column `id` on uniform points at `n`, measurement
+    /// `which` of [`SINGLE`].
+    pub fn single_median(&self, id: &str, n: usize, which: usize) -> Option<std::time::Duration> {
+        median_of(self.cell(id, "uniform", n)?.single.get(which)?)
+    }
+}
+
+fn median_of(s: &Option<Result<Sample, String>>) -> Option<std::time::Duration> {
+    match s.as_ref()? {
+        Ok(s) => Some(s.median),
+        Err(_) => None,
     }
 }
 
@@ -642,25 +828,23 @@ pub fn render_emst(out: &mut String, info: &crate::markdown::RunInfo, suites: &[
     }
 }
 
-/// Renders the nearest-site table under `## Nearest sites`.
+/// Renders the nearest-site tables under `## Nearest sites`.
 pub fn render_nearest(out: &mut String, info: &crate::markdown::RunInfo, suite: &NearestSuite) {
     use std::fmt::Write as _;
-    if suite.sizes.is_empty() {
+    if suite.blocks.is_empty() {
         return;
     }
     let _ = writeln!(out, "## Nearest sites\n");
     let _ = writeln!(
         out,
-        "`voronoi::Sites` (Delaunay graph walks, exact distance order, ties to the smaller \
-         index) against kiddo's `ImmutableKdTree<f64, u32, 2, 32>` (`nearest_one`, \
-         `nearest_n` with `SquaredEuclidean`). n uniform sites and n uniform queries (another \
-         seed); build and query batches timed apart (median ms); every k = {K} batch ends in \
-         the same product, one flat `Vec<u32>` of site indices (tessera's `k_nearest_flat`, \
-         kiddo's results copied out query by query; `--bin nearest` also times \
-         each library's own output type). tessera's one-thread column \
-         runs its batches in a one-thread rayon pool. *differ*: queries whose answers lie at \
-         another distance than tessera's (k = 1 / k = {K}; kiddo names equidistant sites its \
-         own way, so distances are compared, not indices).\n"
+        "`voronoi::Sites` (Delaunay graph walks from a start table along a Hilbert curve, \
+         exact distance order, ties to the smaller index) against kiddo's \
+         `ImmutableKdTree<f64, u32, 2, 32>` (`nearest_one`, `nearest_n` with \
+         `SquaredEuclidean`). n sites and n queries: uniform ones of another seed; for the \
+         other distributions one draw of 2n points split in two, so the queries fall in the \
+         sites' clusters. Build and queries timed apart (median ms). *differ*: queries whose \
+         answers lie at another distance than tessera's (kiddo names equidistant sites its own \
+         way, so distances are compared, not indices).\n"
     );
     let _ = writeln!(
         out,
@@ -669,14 +853,58 @@ pub fn render_nearest(out: &mut String, info: &crate::markdown::RunInfo, suite: 
     );
     let _ = writeln!(
         out,
-        "| implementation | n | build | nearest (k = 1) | k = {K} | differ |\n|---|---:|---:|---:|---:|---|"
+        "### One query at a time (queries in random order, one thread)\n\n\
+         A user's loop over the queries in their given (random) order, one call each: \
+         tessera's `nearest(q)`, `k_nearest(q, 1)`, `k_nearest(q, {K})` (each answer a new \
+         `Vec<u32>`, appended to one list), kiddo's `nearest_one`, `nearest_n(q, 1)`, \
+         `nearest_n(q, {K})` (each a new `Vec<NearestNeighbour>`, its items appended). The \
+         build beside them: `Sites::new` (Delaunay triangulation, adjacency, start table) \
+         against `ImmutableKdTree::new_from_slice`. *differ* sums the three calls, against \
+         tessera's batch answers.\n"
     );
-    for (c, &n) in suite.sizes.iter().enumerate() {
+    let _ = writeln!(
+        out,
+        "| implementation | points | n | build | nearest | k = 1 | k = {K} | differ |\n|---|---|---:|---:|---:|---:|---:|---|"
+    );
+    for (c, &(dist, n)) in suite.blocks.iter().enumerate() {
+        for (_, name, cells) in &suite.rows {
+            let Some(cell) = cells.get(c) else { continue };
+            if cell.single.iter().all(Option::is_none) {
+                continue;
+            }
+            let _ = writeln!(
+                out,
+                "| {name} | {dist} | {} | {} | {} | {} | {} | {} |",
+                crate::markdown::size_label(n),
+                cell_ms(&cell.build),
+                cell_ms(&cell.single[0]),
+                cell_ms(&cell.single[1]),
+                cell_ms(&cell.single[2]),
+                cell.single_disagree
+            );
+        }
+    }
+    let _ = writeln!(
+        out,
+        "\n### Batches\n\n\
+         Every query at once: tessera's `nearest_all` and `k_nearest_flat` (queries sorted \
+         along a Hilbert curve, each walk starting at the previous answer; one thread) and \
+         their `_parallel` twins on the global rayon pool (every core, with \
+         `Sites::new_parallel`); kiddo's loop of `nearest_one` / `nearest_n` (one thread, as \
+         above) and the same spread over every core with rayon. Every k = {K} batch ends in \
+         the same product, one flat `Vec<u32>` of site indices (kiddo's results copied out \
+         query by query; `--bin nearest` also times each library's own output type).\n"
+    );
+    let _ = writeln!(
+        out,
+        "| implementation | points | n | build | nearest (k = 1) | k = {K} | differ |\n|---|---|---:|---:|---:|---:|---|"
+    );
+    for (c, &(dist, n)) in suite.blocks.iter().enumerate() {
         for (_, name, cells) in &suite.rows {
             let Some(cell) = cells.get(c) else { continue };
             let _ = writeln!(
                 out,
-                "| {name} | {} | {} | {} | {} | {} / {} |",
+                "| {name} | {dist} | {} | {} | {} | {} | {} / {} |",
                 crate::markdown::size_label(n),
                 cell_ms(&cell.build),
                 cell_ms(&cell.one),
@@ -741,19 +969,51 @@ mod tests {
             let (cell, answers) = measure_nearest(&policy, &col, &sites, &queries);
             assert!(matches!(cell.k, Some(Ok(_))), "{}: {cell:?}", col.name);
             let answers = answers.expect("answers");
-            assert_eq!(answers.1.len(), queries.len() * K);
+            assert_eq!(answers.k.len(), queries.len() * K);
+            // Single queries for the one-thread columns only.
+            let single = !col.id.ends_with("parallel");
+            assert_eq!(
+                cell.single.iter().all(Option::is_some),
+                single,
+                "{}",
+                col.id
+            );
             if let Some(want) = &reference {
-                assert_eq!(
-                    distance_mismatches(&sites, &queries, &want.0, &answers.0, 1),
-                    0
-                );
-                assert_eq!(
-                    distance_mismatches(&sites, &queries, &want.1, &answers.1, K),
-                    0
-                );
+                assert_eq!(disagreements(&sites, &queries, want, &answers), ((0, 0), 0));
             } else {
+                assert_eq!(
+                    disagreements(&sites, &queries, &answers, &answers),
+                    ((0, 0), 0)
+                );
                 reference = Some(answers);
             }
         }
+    }
+
+    #[test]
+    fn nearest_suite_runs_every_block_and_renders_both_tables() {
+        let policy = Policy {
+            min_runs: 1,
+            max_runs: 1,
+            budget: std::time::Duration::ZERO,
+        };
+        let blocks = [(Dist2::Uniform, 500), (Dist2::Clustered, 400)];
+        let suite = run_nearest(&policy, &blocks, |_| {});
+        assert!(suite.has("clustered", 400) && !suite.has("gaussian", 400));
+        assert!(suite.single_median("tessera-sites", 500, 2).is_some());
+        assert!(suite
+            .single_median("tessera-sites-parallel", 500, 2)
+            .is_none());
+        assert!(suite.k_median("kiddo", 500).is_some());
+        let c = suite.cell("kiddo", "clustered", 400).expect("a cell");
+        assert_eq!((c.disagree, c.single_disagree), ((0, 0), 0));
+        let mut out = String::new();
+        render_nearest(&mut out, &crate::markdown::RunInfo::default(), &suite);
+        assert!(out.contains("### One query at a time"), "{out}");
+        assert!(
+            out.contains("| kiddo ImmutableKdTree (1 thread) | clustered |"),
+            "{out}"
+        );
+        assert!(out.contains("### Batches"), "{out}");
     }
 }

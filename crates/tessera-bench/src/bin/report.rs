@@ -33,11 +33,13 @@ const USAGE: &str =
                  delaunay (tessera, triangulate_parallel, spade, delaunator side by side),
                  memory (peak heap of the Delaunay columns), seeds (triangulate::Method),
                  emst (tessera emst vs delaunator / spade + Kruskal), nearest (voronoi::Sites
-                 vs kiddo ImmutableKdTree: build, nearest, 10 nearest), voronoi (cells
+                 vs kiddo ImmutableKdTree: build, one query at a time and batches of nearest,
+                 1 and 10 nearest; uniform, gaussian, clustered), voronoi (cells
                  clipped to the box vs delaunator + circumcentres and spade's Voronoi edges)
   --dist LIST    only these distributions, comma-separated (uniform,gaussian,disk,circle,grid
                  for hull2; cube,sphere for hull3; uniform,gaussian,clustered,grid,circle for
-                 delaunay; uniform,gaussian,grid for emst; memory, seeds and nearest use uniform)
+                 delaunay; uniform,gaussian,grid for emst; memory and seeds use uniform, nearest
+                 uniform, gaussian and clustered)
   --max-n N      largest point count (default 10^7 for hull2 and uniform delaunay, 10^6 for
                  hull3, the other delaunay distributions, seeds, memory, emst and nearest;
                  10^5 with --quick)
@@ -466,53 +468,19 @@ fn emst_suites(cfg: &Config, policy: &Policy, max: usize) -> Vec<EmstSuite> {
     out
 }
 
-/// The nearest-site table: n uniform sites and n uniform queries (another seed) for n = 10^5
-/// and `max` (10^4 and 10^5 with `--quick`).
+/// The nearest-site tables: uniform sites and queries at n = 10^4, 10^5 and `max` (a
+/// hundredth, a tenth and `max` with `--quick`), gaussian and clustered ones at `max`.
 fn nearest_suite(policy: &Policy, max: usize) -> NearestSuite {
-    let columns = proximity::nearest_columns();
-    let sizes: Vec<usize> = if max > 100_000 {
-        vec![100_000, max]
+    let mut blocks: Vec<(Dist2, usize)> = if max > 100_000 {
+        vec![(Dist2::Uniform, 10_000), (Dist2::Uniform, 100_000)]
     } else {
-        vec![(max / 10).max(1), max]
+        vec![
+            (Dist2::Uniform, (max / 100).max(1)),
+            (Dist2::Uniform, (max / 10).max(1)),
+        ]
     };
-    let mut suite = NearestSuite {
-        sizes: sizes.clone(),
-        rows: columns.iter().map(|c| (c.id, c.name, Vec::new())).collect(),
-    };
-    for &n in &sizes {
-        let sites = Dist2::Uniform.points(n, seed_for("uniform", n));
-        let queries = Dist2::Uniform.points(n, seed_for("nearest-queries", n));
-        let mut reference: Option<(Vec<u32>, Vec<u32>)> = None;
-        for (k, col) in columns.iter().enumerate() {
-            let (mut cell, answers) = proximity::measure_nearest(policy, col, &sites, &queries);
-            if let (Some(want), Some(got)) = (&reference, &answers) {
-                cell.disagree = (
-                    proximity::distance_mismatches(&sites, &queries, &want.0, &got.0, 1),
-                    proximity::distance_mismatches(&sites, &queries, &want.1, &got.1, proximity::K),
-                );
-            }
-            let show = |s: &Option<Result<Sample, String>>| match s {
-                Some(Ok(s)) => format!("{} ms", markdown::ms(s.median)),
-                Some(Err(e)) => format!("error: {e}"),
-                None => "-".into(),
-            };
-            eprintln!(
-                "nearest n={n:<9} {:<52} build {}, k=1 {}, k={} {}, differ {}/{}",
-                col.name,
-                show(&cell.build),
-                show(&cell.one),
-                proximity::K,
-                show(&cell.k),
-                cell.disagree.0,
-                cell.disagree.1
-            );
-            if reference.is_none() {
-                reference = answers;
-            }
-            suite.rows[k].2.push(cell);
-        }
-    }
-    suite
+    blocks.extend([Dist2::Uniform, Dist2::Gaussian, Dist2::Clustered].map(|d| (d, max)));
+    proximity::run_nearest(policy, &blocks, |line| eprintln!("{line}"))
 }
 
 /// Runs one timing in a child process of this binary, killing it at the time limit (plus the
