@@ -1,10 +1,12 @@
 //! Nearest-site queries (the post-office problem): [`Sites`].
 
+mod approx;
 mod locate;
 
 use crate::predicates::cmp_dist2;
 use crate::triangulation::NONE;
 use crate::{Error, Point2, Triangulation};
+use approx::View;
 use locate::{curve_order, Curve, Locator};
 use std::cmp::{Ordering, Reverse};
 use std::collections::BinaryHeap;
@@ -58,6 +60,8 @@ pub struct Sites {
     records: Vec<Record>,
     /// The neighbours of sites with more than [`INLINE`] of them.
     extra: Vec<u32>,
+    /// Their offsets, as [`Record::off`].
+    extra_off: Vec<[i8; 2]>,
     /// The record of each of the caller's sites (a duplicate: its kept copy's).
     rank: Vec<u32>,
     /// Where a walk without a warm start begins.
@@ -65,24 +69,36 @@ pub struct Sites {
 }
 
 /// Neighbours stored in a site's record; a site with more keeps them all in `extra`.
-const INLINE: usize = 10;
+const INLINE: usize = 7;
 
-/// A site, its caller's index and its Delaunay neighbours, in one 64-byte cache line.
+/// [`Record::degree`] of a site whose neighbours are in `extra`.
+const IN_EXTRA: u8 = u8::MAX;
+
+/// A site, its caller's index and its Delaunay neighbours with their rounded offsets, in
+/// one 64-byte cache line.
 #[derive(Clone, Copy)]
 #[repr(C, align(64))]
 struct Record {
     at: Point2,
     orig: u32,
-    degree: u32,
     /// The neighbours when `degree ≤ INLINE`; otherwise `near[0]` is where they start in
-    /// `extra`.
+    /// `extra` and `near[1]` how many there are.
     near: [u32; INLINE],
+    /// Each neighbour's offset from the site in units of 2^`exp` ([`approx`]).
+    off: [[i8; 2]; INLINE],
+    /// The number of neighbours, or [`IN_EXTRA`].
+    degree: u8,
+    /// The offsets' exponent, or [`approx::NONE`].
+    exp: i8,
 }
 
 impl Sites {
     /// Triangulates the sites (O(n log n)) and builds the adjacency and the start table
-    /// (O(n)). Memory: 64 bytes per distinct site, 4 per site, 4 per start block (fewer
-    /// than 4 per distinct site); the triangulation is dropped.
+    /// (O(n)). Memory: 64 bytes per distinct site (its position, index, up to 7 neighbours
+    /// and their offsets rounded to bytes, which let the walk skip reading neighbours
+    /// certainly farther), 6 more per neighbour of a site with more than 7 (about one in
+    /// ten), 4 per site, 4 per start block (fewer than 4 per distinct site); the
+    /// triangulation is dropped.
     ///
     /// # Errors
     /// As [`crate::delaunay::triangulate`]: no sites, a NaN or infinite coordinate, too many.
@@ -139,8 +155,10 @@ impl Sites {
             .map(|&k| Record {
                 at: sites[k as u32 as usize],
                 orig: k as u32,
-                degree: 0,
                 near: [0; INLINE],
+                off: [[0; 2]; INLINE],
+                degree: 0,
+                exp: approx::NONE,
             })
             .collect();
         drop(keyed);
@@ -171,13 +189,18 @@ impl Sites {
                 }
             }
         };
-        each_edge(&mut |a, _| records[a as usize].degree += 1);
+        let mut degree = vec![0u32; records.len()];
+        each_edge(&mut |a, _| degree[a as usize] += 1);
         // Room in `extra` for every site with more than INLINE neighbours.
         let mut extra_len = 0u32;
-        for rec in &mut records {
-            if rec.degree as usize > INLINE {
+        for (rec, &d) in records.iter_mut().zip(&degree) {
+            if d as usize > INLINE {
+                rec.degree = IN_EXTRA;
                 rec.near[0] = extra_len;
-                extra_len += rec.degree;
+                rec.near[1] = d;
+                extra_len += d;
+            } else {
+                rec.degree = d as u8;
             }
         }
         let mut extra = vec![0u32; extra_len as usize];
@@ -185,16 +208,48 @@ impl Sites {
         each_edge(&mut |a, b| {
             let rec = &mut records[a as usize];
             let slot = &mut filled[a as usize];
-            if rec.degree as usize > INLINE {
+            if rec.degree == IN_EXTRA {
                 extra[(rec.near[0] + *slot) as usize] = b;
             } else {
                 rec.near[*slot as usize] = b;
             }
             *slot += 1;
         });
+        drop(filled);
+        drop(degree);
+        // The rounded offsets of every site's neighbours.
+        let mut extra_off = vec![[0i8; 2]; extra.len()];
+        for v in 0..records.len() {
+            let rec = records[v];
+            let ids: &[u32] = if rec.degree == IN_EXTRA {
+                let (from, len) = (rec.near[0] as usize, rec.near[1] as usize);
+                &extra[from..from + len]
+            } else {
+                &rec.near[..rec.degree as usize]
+            };
+            let offset = |u: u32| {
+                let p = records[u as usize].at;
+                [p[0] - rec.at[0], p[1] - rec.at[1]]
+            };
+            let exp = approx::exponent(ids.iter().map(|&u| offset(u)));
+            if rec.degree == IN_EXTRA {
+                let from = rec.near[0] as usize;
+                for (o, &u) in extra_off[from..from + ids.len()].iter_mut().zip(ids) {
+                    *o = approx::quantize(offset(u), exp);
+                }
+            } else {
+                let mut off = [[0i8; 2]; INLINE];
+                for (o, &u) in off.iter_mut().zip(ids) {
+                    *o = approx::quantize(offset(u), exp);
+                }
+                records[v].off = off;
+            }
+            records[v].exp = exp;
+        }
         Sites {
             records,
             extra,
+            extra_off,
             rank,
             locator,
         }
@@ -219,12 +274,29 @@ impl Sites {
     #[inline]
     fn neighbours(&self, v: u32) -> &[u32] {
         let rec = &self.records[v as usize];
-        let d = rec.degree as usize;
-        if d <= INLINE {
-            &rec.near[..d]
+        if rec.degree == IN_EXTRA {
+            let (from, len) = (rec.near[0] as usize, rec.near[1] as usize);
+            &self.extra[from..from + len]
         } else {
-            let at = rec.near[0] as usize;
-            &self.extra[at..at + d]
+            &rec.near[..rec.degree as usize]
+        }
+    }
+
+    /// The neighbours of site `v` with their rounded offsets, and the view of them from `q`.
+    #[inline]
+    fn neighbourhood(&self, v: u32, q: Point2) -> (&[u32], &[[i8; 2]], View) {
+        let rec = &self.records[v as usize];
+        let view = View::new(q, rec.at, rec.exp);
+        if rec.degree == IN_EXTRA {
+            let (from, len) = (rec.near[0] as usize, rec.near[1] as usize);
+            (
+                &self.extra[from..from + len],
+                &self.extra_off[from..from + len],
+                view,
+            )
+        } else {
+            let d = rec.degree as usize;
+            (&rec.near[..d], &rec.off[..d], view)
         }
     }
 
@@ -301,7 +373,7 @@ impl Sites {
 
     /// [`nearest_from`](Self::nearest_from) in the renumbered indices.
     fn nearest_internal(&self, q: Point2, start: u32) -> u32 {
-        let (v, tie) = self.walk(q, start);
+        let (v, tie) = self.walk(q, start, false);
         if !tie {
             return v;
         }
@@ -335,20 +407,29 @@ impl Sites {
     /// neighbour, hence no strictly nearer site at all; among equidistant neighbours it
     /// moves to smaller indices. Also says whether the site has a neighbour exactly as near
     /// (then a smaller index may lie further along their common polygon).
-    fn walk(&self, q: Point2, start: u32) -> (u32, bool) {
+    /// `read_all`: read every neighbour's record, not only those its offset does not rule out.
+    fn walk(&self, q: Point2, start: u32, read_all: bool) -> (u32, bool) {
         let mut v = start;
         let mut kv = self.key(q, v);
-        let mut keys = [0.0; INLINE];
         loop {
-            let near = self.neighbours(v);
-            // The keys first (independent reads the processor overlaps), then the choice.
-            for (k, &u) in keys.iter_mut().zip(near) {
-                *k = self.key(q, u);
+            // The neighbours that may be nearer than v, by their offsets alone: only those
+            // are read (a bit each, for up to 64 neighbours; more are all read).
+            let (near, off, view) = self.neighbourhood(v, q);
+            let limit = upper(kv);
+            let mut maybe = u64::MAX;
+            if near.len() <= 64 && !read_all {
+                maybe = 0;
+                for (i, &o) in off.iter().enumerate() {
+                    maybe |= u64::from(view.bounds(o).0 <= limit) << i;
+                }
             }
             let (mut best, mut kb) = (v, kv);
             let mut tie = false;
             for (i, &u) in near.iter().enumerate() {
-                let ku = keys.get(i).copied().unwrap_or_else(|| self.key(q, u));
+                if i < 64 && maybe >> i & 1 == 0 {
+                    continue;
+                }
+                let ku = self.key(q, u);
                 // The float keys decide when they are certainly apart; otherwise (near-ties,
                 // and NaN bounds from overflowed keys) the exact comparison.
                 let closer = if upper(ku) < lower(kb) {
@@ -454,7 +535,9 @@ impl Sites {
         if k == 0 {
             return None;
         }
-        let (first, _) = self.walk(q, start);
+        // Every neighbour read on the way: the search around the answer reads them next,
+        // and reading them now overlaps those reads with the walk's.
+        let (first, _) = self.walk(q, start, k > 1);
         let key = |v: u32| self.key(q, v);
         let k0 = key(first);
         let found = if !k0.is_finite() {
@@ -719,7 +802,7 @@ impl Sites {
         scratch: &mut Scratch,
         out: &mut Vec<u32>,
     ) -> u32 {
-        let (first, _) = self.walk(q, start);
+        let (first, _) = self.walk(q, start, false);
         if ball.empty {
             return first;
         }
@@ -735,8 +818,10 @@ impl Sites {
         let mut next = 0;
         while let Some(&(_, v)) = popped.get(next) {
             next += 1;
-            for &u in self.neighbours(v) {
-                if seen.insert(u) {
+            let (near, off, view) = self.neighbourhood(v, q);
+            for (&u, &o) in near.iter().zip(off) {
+                // Certainly outside by its offset: not read.
+                if seen.insert(u) && view.bounds(o).0 <= ball.hi {
                     let ku = self.key(q, u);
                     if self.inside(q, u, ku, ball) {
                         popped.push((ku, u));

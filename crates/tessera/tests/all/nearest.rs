@@ -552,3 +552,49 @@ fn parallel_batches_equal_sequential_ones_for_every_thread_count() {
         });
     }
 }
+
+/// The walk skips neighbours by their offsets rounded to bytes: sets whose neighbourhoods mix
+/// spacings of 1e-12 and 1e12 (exponents that do not fit, offsets rounded to 0 next to
+/// offsets of 127 units), near-ties on Voronoi edges and ±0.0, against brute force.
+#[test]
+fn rounded_offsets_never_drop_a_nearer_site() {
+    let mut r = Rng::new(12);
+    for round in 0..40 {
+        let mut sites: Vec<P> = Vec::new();
+        let spread = [1e-12, 1e-3, 1.0, 1e6, 1e12][round % 5];
+        for _ in 0..60 {
+            sites.push([r.range(-1.0, 1.0) * spread, r.range(-1.0, 1.0) * spread]);
+        }
+        // A tight cluster beside far sites, and points on the axes with both zeros.
+        for i in 0..30 {
+            let t = f64::from(i) * 1e-9 * spread;
+            sites.push([spread + t, spread - t]);
+        }
+        sites.extend([
+            [0.0, 0.0],
+            [-0.0, spread],
+            [spread, -0.0],
+            [1e12, 1e12],
+            [-1e-12, 0.0],
+        ]);
+        let index = Sites::new(&sites).expect("valid sites");
+        let mut qs = queries(&sites, &mut r, 150);
+        // Queries on the bisectors of close pairs: the rounded bounds cannot tell them.
+        for w in sites.windows(2).take(40) {
+            qs.push([(w[0][0] + w[1][0]) / 2.0, (w[0][1] + w[1][1]) / 2.0]);
+        }
+        for &q in &qs {
+            let want = brute(&sites, q, 10);
+            assert_eq!(index.nearest(q), want[0], "round {round} q {q:?}");
+            assert_eq!(index.k_nearest(q, 1), want[..1], "round {round} q {q:?}");
+            assert_eq!(index.k_nearest(q, 10), want, "round {round} q {q:?}");
+            let s = sites[want[3] as usize];
+            let rad = (q[0] - s[0]).hypot(q[1] - s[1]);
+            assert_eq!(
+                index.within(q, rad),
+                brute_within(&sites, q, rad),
+                "round {round}"
+            );
+        }
+    }
+}
