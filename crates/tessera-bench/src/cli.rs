@@ -250,9 +250,63 @@ fn measure(tessera: &Path, args: &[String], out: &Path, runs: usize) -> Result<M
     })
 }
 
-/// One child: its wall time and peak RSS in bytes, from `wait4` (reaping it ourselves, so
-/// its resource usage is its own and not its siblings').
+/// The first argument of the report binary run as [`child_rss`].
+pub const CHILD_RSS: &str = "--child-rss";
+
+/// One child: its wall time and peak RSS in bytes. Linux folds the peak RSS of the process
+/// that forks into the peak its child reports (the memory image that `exec` replaces), so a
+/// report process holding gigabytes of earlier suites' points would be every command's
+/// peak: the child is started by a fresh, small copy of this binary ([`child_rss`]), which
+/// measures it.
 fn run_child(tessera: &Path, args: &[String]) -> Result<(Duration, u64), String> {
+    let me = std::env::current_exe().map_err(|e| format!("cannot find the report binary: {e}"))?;
+    let out = Command::new(me)
+        .arg(CHILD_RSS)
+        .arg(tessera)
+        .args(args)
+        .stdin(Stdio::null())
+        .stderr(Stdio::null())
+        .output()
+        .map_err(|e| format!("cannot start the measuring process: {e}"))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text.trim();
+    let mut words = line.split(' ');
+    match words.next() {
+        Some("ok") => {
+            let wall = words.next().and_then(|w| w.parse::<u64>().ok());
+            let rss = words.next().and_then(|w| w.parse::<u64>().ok());
+            match (wall, rss) {
+                (Some(w), Some(r)) => Ok((Duration::from_nanos(w), r)),
+                _ => Err(format!("unreadable measurement {line:?}")),
+            }
+        }
+        Some("err") => Err(line[4..].to_string()),
+        _ => Err(format!("the measuring process said {line:?}")),
+    }
+}
+
+/// `report --child-rss TESSERA ARGS...`: runs tessera once and prints `ok WALL_NS RSS_BYTES`
+/// (or `err MESSAGE`) on one line.
+pub fn child_rss(args: &[String]) -> std::process::ExitCode {
+    let Some((tessera, rest)) = args.split_first() else {
+        println!("err {CHILD_RSS} needs the tessera binary");
+        return std::process::ExitCode::FAILURE;
+    };
+    match measure_child(Path::new(tessera), rest) {
+        Ok((wall, rss)) => {
+            println!("ok {} {rss}", wall.as_nanos());
+            std::process::ExitCode::SUCCESS
+        }
+        Err(e) => {
+            println!("err {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// Runs the child and reads its wall time and peak RSS from `wait4` (reaping it ourselves, so
+/// its resource usage is its own and not its siblings').
+fn measure_child(tessera: &Path, args: &[String]) -> Result<(Duration, u64), String> {
     let start = Instant::now();
     let child = Command::new(tessera)
         .args(args)

@@ -200,6 +200,7 @@ fn main() -> ExitCode {
     match args.first().map(String::as_str) {
         Some("--child") => return child(&args[1..]),
         Some("--child-mem") => return child_mem(&args[1..]),
+        Some(tessera_bench::cli::CHILD_RSS) => return tessera_bench::cli::child_rss(&args[1..]),
         _ => {}
     }
     let cfg = match parse(&args) {

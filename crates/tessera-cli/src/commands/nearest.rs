@@ -6,6 +6,7 @@ use crate::cli::{IoArgs, OutputFormat};
 use crate::config::{self, InputSpec, OutputSpec};
 use crate::error::{CliError, Result};
 use crate::io::{geojson, json};
+use crate::progress;
 use crate::render::svg;
 use std::path::PathBuf;
 use tessera::voronoi::Sites;
@@ -187,14 +188,18 @@ pub fn run(config: Config) -> Result<()> {
     }
     let sites = site_set.take_coords().into_2d();
     let queries = query_set.take_coords().into_2d();
-    let index = in_pool(config.threads, || Sites::new_parallel(&sites))
-        .map_err(|e| site_set.lib_error(e))?;
+    let index = progress::phase(config.quiet, "triangulating the sites", || {
+        in_pool(config.threads, || Sites::new_parallel(&sites))
+    })
+    .map_err(|e| site_set.lib_error(e))?;
     let ask = match config.radius {
         Some(r) => Ask::Within(r, config.k),
         None => Ask::Nearest(config.k.unwrap_or(1)),
     };
-    let answers =
-        answer(&index, &queries, ask, config.threads).map_err(|e| query_set.lib_error(e))?;
+    let answers = progress::phase(config.quiet, "answering the queries", || {
+        answer(&index, &queries, ask, config.threads)
+    })
+    .map_err(|e| query_set.lib_error(e))?;
     let distances: Vec<Vec<f64>> = answers
         .iter()
         .zip(&queries)

@@ -60,4 +60,18 @@ fn parallel_commands_write_the_same_bytes_for_every_thread_count() {
     same_for_every_thread_count(&env, &["emst", p], "json");
     same_for_every_thread_count(&env, &["voronoi", p], "json");
     same_for_every_thread_count(&env, &["voronoi", p, "--clip", "10,10,400,300"], "geojson");
+    same_for_every_thread_count(&env, &["voronoi", p, "--clip", "10,10,400,300"], "json");
+    // Queries half a unit right of points: lattice points' queries tie between two sites.
+    let shifted: String = points(50_000)
+        .lines()
+        .map(|l| {
+            let (x, y) = l.split_once(' ').expect("x y");
+            format!("{} {y}\n", x.parse::<f64>().expect("x") + 0.5)
+        })
+        .collect();
+    let q = env.write("q.txt", shifted);
+    let q = q.to_str().expect("utf-8 path");
+    same_for_every_thread_count(&env, &["nearest", p, q], "json");
+    same_for_every_thread_count(&env, &["nearest", p, q, "-k", "7"], "geojson");
+    same_for_every_thread_count(&env, &["nearest", p, q, "--radius", "1.5"], "json");
 }

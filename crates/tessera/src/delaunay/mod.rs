@@ -43,7 +43,7 @@ pub(crate) use insertion::hilbert;
 pub use parallel::{triangulate_parallel, MAX_LEAVES};
 #[cfg(feature = "parallel")]
 #[doc(hidden)]
-pub use parallel::{triangulate_parallel_from, Path};
+pub use parallel::{triangulate_parallel_from, Path, TEST_MAX_LEAVES};
 
 use builder::Builder;
 use insertion::hilbert_order;

@@ -34,7 +34,8 @@
 //! ## The same output for every thread count
 //!
 //! The number of leaves is a function of the number of points only — the largest power of two
-//! at most n / 2¹⁶, at most [`MAX_LEAVES`] — never of the pool's thread count: the threads
+//! at most n / 2¹⁶, at most [`MAX_LEAVES`] (two: the measured best on the 2 cores here, see
+//! its doc) — never of the pool's thread count: the threads
 //! only decide which pieces run at the same time (rayon's work stealing over the fixed tree of
 //! splits). Every other choice (the split lines, a split abandoned because the line left fewer
 //! than a quarter of the points on a side, a piece was collinear, or the seam would be large,
@@ -58,8 +59,17 @@ use std::cmp::Ordering;
 /// at least this many.
 const MIN_PARALLEL: usize = 1 << 16;
 
-/// The most leaves the recursive split makes: pieces for up to this many threads.
-pub const MAX_LEAVES: usize = 16;
+/// The most leaves the recursive split of [`triangulate_parallel`] makes. Two, because on the
+/// 2 cores this was measured on each further level cost more than it gained: at 10⁷ uniform
+/// points, against the sequential build, 2 leaves ran 1.74× faster, 4 leaves 1.55×, 16 leaves
+/// 1.26× (the leaves gather their points from all over the input, and ordering those scattered
+/// points along the curve took 4× the time). The recursion itself is general and tested with
+/// up to [`TEST_MAX_LEAVES`]; more leaves would need pieces that copy their points first.
+pub const MAX_LEAVES: usize = 2;
+
+/// The leaves [`triangulate_parallel_from`] (the test hook) splits into at most: deep trees.
+#[doc(hidden)]
+pub const TEST_MAX_LEAVES: usize = 16;
 
 /// The Delaunay triangulation of `points`, built on the threads of the current rayon pool
 /// (the global pool, one thread per core, unless the caller runs it inside
@@ -68,7 +78,7 @@ pub const MAX_LEAVES: usize = 16;
 /// one that depends on the points only, identical for every thread count.
 ///
 /// The points are split recursively at vertical lines into up to [`MAX_LEAVES`] pieces (the
-/// largest power of two at most n / 2¹⁶: 8 at 10⁶ points, 16 from 2²⁰), which are
+/// largest power of two at most n / 2¹⁶, at most two: from 2¹⁷ points on), which are
 /// triangulated at the same time; at each split the triangles whose circumcircles stay clear
 /// of the line are final, and the seam between them is re-triangulated from its few vertices
 /// (see the module source for the argument). Every decision is exact, and the cocircular tie
@@ -78,7 +88,8 @@ pub const MAX_LEAVES: usize = 16;
 ///
 /// Cost: on well-spread input each split's seam holds a fraction of a percent of its points;
 /// the work beyond the sequential build is a few percent, spread over the threads. Measured on
-/// 2 cores: see BENCHMARKS.md (the scaling beyond 2 cores is untested here). Memory: all pieces
+/// 2 cores: see BENCHMARKS.md. With two leaves it uses at most two threads: more cores do not
+/// make it faster (untested here beyond 2 cores). Memory: all pieces
 /// are built into one buffer, which becomes the output, so nothing is copied.
 ///
 /// # Errors
@@ -113,12 +124,12 @@ pub const MAX_LEAVES: usize = 16;
 /// ```
 pub fn triangulate_parallel(points: &[[f64; 2]]) -> Result<Triangulation, Error> {
     checked(points)?;
-    Ok(build(points, MIN_PARALLEL, 4).0)
+    Ok(build(points, MIN_PARALLEL, MAX_LEAVES, 4).0)
 }
 
-/// [`triangulate_parallel`] with leaves of at least `min_points` points (instead of 2¹⁶), so
-/// tests can exercise the splits and seams on small inputs, and with no limit on the seam's
-/// size; also says which way the top split went. A test hook: not part of the stable API.
+/// [`triangulate_parallel`] with leaves of at least `min_points` points (instead of 2¹⁶), up
+/// to [`TEST_MAX_LEAVES`] of them, so tests can exercise deep splits and seams on small
+/// inputs, and with no limit on the seam's size; also says which way the top split went. A test hook: not part of the stable API.
 ///
 /// # Errors
 /// As [`triangulate_parallel`].
@@ -141,7 +152,7 @@ pub fn triangulate_parallel_from(
     min_points: usize,
 ) -> Result<(Triangulation, Path), Error> {
     checked(points)?;
-    Ok(build(points, min_points.max(4), 1))
+    Ok(build(points, min_points.max(4), TEST_MAX_LEAVES, 1))
 }
 
 fn checked(points: &[Point2]) -> Result<(), Error> {
@@ -156,9 +167,9 @@ fn checked(points: &[Point2]) -> Result<(), Error> {
 }
 
 /// The number of leaves for `len` points, leaves of at least `min_points`: the largest power
-/// of two at most `len / min_points`, at most [`MAX_LEAVES`]. A function of `len` only.
-fn leaves(len: usize, min_points: usize) -> usize {
-    let most = (len / min_points.max(1)).clamp(1, MAX_LEAVES);
+/// of two at most `len / min_points`, at most `max_leaves`. A function of `len` only.
+fn leaves(len: usize, min_points: usize, max_leaves: usize) -> usize {
+    let most = (len / min_points.max(1)).clamp(1, max_leaves.max(1));
     1 << (usize::BITS - 1 - most.leading_zeros())
 }
 
@@ -168,11 +179,16 @@ fn room(len: usize, leaves: usize) -> usize {
     capacity(len) + 2 * (leaves - 1)
 }
 
-/// The recursive split with leaves of at least `min_points`, unless a seam holds more than
-/// `1 / seam_share` of its piece's points.
-fn build(points: &[Point2], min_points: usize, seam_share: usize) -> (Triangulation, Path) {
+/// The recursive split into at most `max_leaves` leaves of at least `min_points`, unless a
+/// seam holds more than `1 / seam_share` of its piece's points.
+fn build(
+    points: &[Point2],
+    min_points: usize,
+    max_leaves: usize,
+    seam_share: usize,
+) -> (Triangulation, Path) {
     let n = points.len();
-    let leaves = leaves(n, min_points);
+    let leaves = leaves(n, min_points, max_leaves);
     if leaves < 2 {
         return (triangulate_subset(points, None), Path::Small);
     }

@@ -369,7 +369,7 @@ fn output_is_identical_for_every_thread_count() {
     }
 }
 
-/// The number of leaves grows with the input and is capped: 16 leaves of at least 8 points
+/// The number of leaves grows with the input and is capped: TEST_MAX_LEAVES (16) leaves of at least 8 points
 /// from 128 points on (forced small leaves), each split stitched and checked.
 #[test]
 fn deep_splits_equal_the_sequential_build() {
