@@ -200,6 +200,47 @@ pub fn clustered(n: usize, seed: u64) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The positional arguments of the small side-by-side binaries (`--bin emst`, `--bin
+/// nearest`): counts and a distribution by position, with their defaults.
+///
+/// ```
+/// use tessera_bench::{Args, Dist2};
+/// let a = Args(vec!["1000".into(), "gaussian".into()]);
+/// assert_eq!(a.count(0, 5), Ok(1000));
+/// assert_eq!(a.count(3, 5), Ok(5));
+/// assert_eq!(a.dist2(1), Ok(Dist2::Gaussian));
+/// assert_eq!(a.dist2(2), Ok(Dist2::Uniform));
+/// assert!(a.dist2(0).is_err());
+/// ```
+pub struct Args(pub Vec<String>);
+
+impl Args {
+    /// The process's arguments after the program name.
+    pub fn from_env() -> Args {
+        Args(std::env::args().skip(1).collect())
+    }
+
+    /// Argument `i` as a count, `default` when absent.
+    ///
+    /// # Errors
+    /// An argument that is not a count.
+    pub fn count(&self, i: usize, default: usize) -> Result<usize, String> {
+        self.0.get(i).map_or(Ok(default), |a| {
+            a.parse().map_err(|_| format!("not a count: {a:?}"))
+        })
+    }
+
+    /// Argument `i` as a 2D distribution's name, uniform when absent.
+    ///
+    /// # Errors
+    /// A name that is not a distribution.
+    pub fn dist2(&self, i: usize) -> Result<Dist2, String> {
+        self.0.get(i).map_or(Ok(Dist2::Uniform), |d| {
+            Dist2::from_name(d).ok_or_else(|| format!("no distribution {d:?}"))
+        })
+    }
+}
+
 /// The 3D point distributions of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dist3 {

@@ -8,21 +8,13 @@
 
 use std::time::Instant;
 use tessera_bench::proximity::emst_columns;
-use tessera_bench::{seed_for, Dist2};
+use tessera_bench::{seed_for, Args};
 
 fn main() -> Result<(), String> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let count = |i: usize, default: usize| -> Result<usize, String> {
-        args.get(i).map_or(Ok(default), |a| {
-            a.parse().map_err(|_| format!("not a count: {a:?}"))
-        })
-    };
-    let n = count(0, 1_000_000)?;
-    let rounds = count(1, 3)?;
-    let dist = match args.get(2) {
-        Some(d) => Dist2::from_name(d).ok_or_else(|| format!("unknown distribution {d:?}"))?,
-        None => Dist2::Uniform,
-    };
+    let args = Args::from_env();
+    let n = args.count(0, 1_000_000)?;
+    let rounds = args.count(1, 3)?;
+    let dist = args.dist2(2)?;
     let points = dist.points(n, seed_for(dist.name(), n));
     let only = std::env::var("COLUMNS_ONLY").unwrap_or_default();
     let columns: Vec<_> = emst_columns()

@@ -17,7 +17,7 @@
 use std::collections::BTreeMap;
 use std::time::Instant;
 use tessera_bench::proximity::nearest_columns;
-use tessera_bench::{seed_for, Dist2};
+use tessera_bench::{seed_for, Args};
 
 /// The calling thread's time on a CPU so far, in ms (NaN where Linux's schedstat is not).
 fn cpu_ms() -> f64 {
@@ -40,19 +40,11 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn main() -> Result<(), String> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let count = |i: usize, default: usize| -> Result<usize, String> {
-        args.get(i).map_or(Ok(default), |a| {
-            a.parse().map_err(|_| format!("not a count: {a:?}"))
-        })
-    };
-    let n = count(0, 1_000_000)?;
-    let rounds = count(1, 3)?;
-    let k = count(2, 10)?;
-    let dist = match args.get(3) {
-        Some(d) => Dist2::from_name(d).ok_or_else(|| format!("no distribution {d:?}"))?,
-        None => Dist2::Uniform,
-    };
+    let args = Args::from_env();
+    let n = args.count(0, 1_000_000)?;
+    let rounds = args.count(1, 3)?;
+    let k = args.count(2, 10)?;
+    let dist = args.dist2(3)?;
     let sites = dist.points(n, seed_for(dist.name(), n));
     let mut queries = dist.points(n, seed_for("nearest-queries", n));
     if let Some(m) = std::env::var("QUERIES").ok().and_then(|m| m.parse().ok()) {
