@@ -342,6 +342,9 @@ pub fn medial_axis_polyline(polyline: &[Point2], options: &Options) -> Result<Me
 /// See the [module docs](self) for the algorithm, what is exact and what is rounded, and the
 /// filters. Complexity: O(n log n) for n samples when no boundary piece needs a split (dense
 /// spacing, right or obtuse corners); each recovery round triangulates the samples again.
+/// A polygon whose largest coordinate is below 2⁻²⁰⁰ or above 2²⁰⁰ (subnormal sizes, sizes
+/// whose squares overflow) is built scaled by a power of two and scaled back, so its axis is
+/// the unit-size one rounded once.
 ///
 /// # Errors
 /// [`Error::InvalidArgument`] for a spacing that is not finite and positive, a negative or
@@ -375,6 +378,79 @@ pub fn medial_axis(rings: &[Vec<Point2>], options: &Options) -> Result<MedialAxi
     check_options(options)?;
     // The polygon checks (finite, distinct vertices, simple, nested) are the triangulator's.
     crate::polygon::triangulate(rings)?;
+    // The predicates answer alike at every scale, the constructions (sample points, centres,
+    // radii) do not: on subnormal or near-overflow coordinates they lose their digits or
+    // overflow. Such a polygon is scaled by a power of two (exact both ways up to the
+    // result's own rounding), built near unit size and scaled back.
+    let e = scale_exponent(rings);
+    if e == 0 {
+        return medial_axis_at_scale(rings, options);
+    }
+    let up = |x: f64| scale2(x, e);
+    let scaled: Vec<Vec<Point2>> = rings
+        .iter()
+        .map(|r| r.iter().map(|p| p.map(up)).collect())
+        .collect();
+    let length = |x: f64| up(x).min(f64::MAX);
+    let opts = Options {
+        sampling: match options.sampling {
+            Sampling::Spacing(d) => Sampling::Spacing(length(d)),
+            Sampling::Vertices => Sampling::Vertices,
+        },
+        lambda: length(options.lambda),
+        min_branch: length(options.min_branch),
+        ..*options
+    };
+    let mut axis = medial_axis_at_scale(&scaled, &opts)?;
+    let down = |x: f64| scale2(x, -e);
+    for p in axis.samples.iter_mut().chain(axis.vertices.iter_mut()) {
+        *p = p.map(down);
+    }
+    for r in &mut axis.radii {
+        *r = down(*r);
+    }
+    Ok(axis)
+}
+
+/// The power of two that brings a polygon whose largest coordinate is below 2⁻²⁰⁰ or above
+/// 2²⁰⁰ to about 1; 0 for every other polygon (the constructions are accurate there) and
+/// where scaling down would round a small coordinate (a polygon mixing 1e268 with
+/// subnormals): the scaled polygon must be the same polygon.
+fn scale_exponent(rings: &[Vec<Point2>]) -> i32 {
+    let coords = || rings.iter().flatten().flatten().map(|c| c.abs());
+    let m = coords().fold(0.0f64, f64::max);
+    if m == 0.0 || (2f64.powi(-200)..=2f64.powi(200)).contains(&m) {
+        return 0;
+    }
+    // m = f · 2^b with f in [1, 2) (subnormals: from their leading bit).
+    let b = if m >= f64::MIN_POSITIVE {
+        ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023
+    } else {
+        -1023 - (m.to_bits().leading_zeros() as i32 - 12)
+    };
+    let e = -b;
+    if e < 0 {
+        // Down: exact while every nonzero coordinate stays normal.
+        let small = coords().filter(|&c| c > 0.0).fold(f64::INFINITY, f64::min);
+        if scale2(small, e) < f64::MIN_POSITIVE {
+            return 0;
+        }
+    }
+    e
+}
+
+/// `x · 2^e` for |e| ≤ 2100, in two exact steps and at most one rounding (where the result
+/// is subnormal): 2^e itself may not be a double.
+fn scale2(x: f64, e: i32) -> f64 {
+    let half = |k: i32| f64::from_bits(((k + 1023) as u64) << 52);
+    let (a, b) = (e / 2, e - e / 2);
+    // The step towards 1 first keeps the intermediate normal.
+    let (first, second) = if e > 0 { (b, a) } else { (a, b) };
+    x * half(first) * half(second)
+}
+
+/// [`medial_axis`] on rings already checked, at a scale where the constructions are accurate.
+fn medial_axis_at_scale(rings: &[Vec<Point2>], options: &Options) -> Result<MedialAxis, Error> {
     let rings = oriented_rings(rings);
     let mut rings = sample(&rings, options.sampling)?;
     let recovered = recover(&mut rings)?;

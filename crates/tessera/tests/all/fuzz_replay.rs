@@ -206,14 +206,14 @@ fn quality_angles_of_a_mixed_magnitude_needle() {
 
 // See: fuzz check `medial`, fuzz/corpus/medial/seed_star_tiny (a star polygon at scale
 // 2^-1074), minimised by hand to a square of subnormals: the axis vertex (the square's
-// centre, 2e-323 each way) and its radius come out NaN. medial.rs is not this branch's
-// file: ignored until it is fixed (run with `--ignored`).
+// centre, 2e-323 each way) and its radius came out NaN. Fixed: a polygon far from unit size
+// is built scaled by a power of two and scaled back.
 #[test]
-#[ignore = "medial_axis of a subnormal square has a NaN vertex; reported to the lead"]
-fn medial_subnormal_square_radius_is_nan() {
+fn medial_axis_of_a_subnormal_square_is_finite() {
     use tessera::medial::{medial_axis, Options};
     let square = vec![[0.0, 0.0], [4e-323, 0.0], [4e-323, 4e-323], [0.0, 4e-323]];
-    let axis = medial_axis(&[square], &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    let axis = medial_axis(std::slice::from_ref(&square), &Options::default())
+        .unwrap_or_else(|e| panic!("{e}"));
     assert!(
         axis.vertices().iter().flatten().all(|c| c.is_finite())
             && axis.radii().iter().all(|r| r.is_finite()),
@@ -221,6 +221,29 @@ fn medial_subnormal_square_radius_is_nan() {
         axis.vertices(),
         axis.radii()
     );
+    // The centre and its radius, rounded to the subnormal grid (units of 2^-1074 ≈ 4.9e-324).
+    assert!(
+        axis.vertices().contains(&[2e-323, 2e-323]),
+        "{:?}",
+        axis.vertices()
+    );
+    assert!(
+        axis.radii().iter().all(|&r| r > 0.0 && r <= 3e-323),
+        "{:?}",
+        axis.radii()
+    );
+    // The same square at unit size has the same axis, scaled.
+    let unit: Vec<[f64; 2]> = square.iter().map(|p| p.map(|c| c / 4e-323)).collect();
+    let big = medial_axis(&[unit], &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(big.vertices().len(), axis.vertices().len());
+    // And at 2^900, where squared lengths would overflow.
+    let huge: Vec<[f64; 2]> = square
+        .iter()
+        .map(|p| p.map(|c| c / 4e-323 * 2f64.powi(900)))
+        .collect();
+    let far = medial_axis(&[huge], &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(far.vertices().iter().flatten().all(|c| c.is_finite()));
+    assert_eq!(far.vertices().len(), axis.vertices().len());
 }
 
 // See: fuzz check `fracture`, seeded random input 45 of fuzz_replay::seeded_random_bytes
