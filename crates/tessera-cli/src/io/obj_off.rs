@@ -128,7 +128,7 @@ pub fn read_obj(reader: impl Read, name: &str) -> Result<PointSet> {
                     let first = corner.split('/').next().unwrap_or("");
                     let i = integer(name, line, first, "a vertex index")?;
                     let resolved = if i > 0 {
-                        if max_index.map_or(true, |(m, _)| i > m) {
+                        if max_index.is_none_or(|(m, _)| i > m) {
                             max_index = Some((i, line));
                         }
                         i - 1

@@ -141,7 +141,7 @@ fn selected_fails(line: &[u8], sel: &[usize]) -> bool {
     sel.iter().any(|&c| {
         ranges
             .get(c)
-            .map_or(true, |&(a, b)| parse_f64(&line[a..b]).is_none())
+            .is_none_or(|&(a, b)| parse_f64(&line[a..b]).is_none())
     })
 }
 
