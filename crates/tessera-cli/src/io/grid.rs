@@ -160,16 +160,13 @@ pub fn read_matrix(reader: impl Read, name: &str, grid: &GridSpec) -> Result<Poi
         ));
         notes.extend(skipped_note(name, skipped, row * w as u64, "nan"));
     }
-    Ok(PointSet {
-        name: name.to_string(),
-        coords: Coords::D3(points),
+    Ok(PointSet::read(
+        name,
+        Coords::D3(points),
         origin,
-        faces: Vec::new(),
-        rings: Vec::new(),
-        polygons: Vec::new(),
+        Vec::new(),
         notes,
-        features: Default::default(),
-    })
+    ))
 }
 
 /// The header of an ESRI ASCII grid.
@@ -328,16 +325,13 @@ pub fn read_esri(reader: impl Read, name: &str) -> Result<PointSet> {
     }
     let mut notes = Vec::new();
     notes.extend(skipped_note(name, skipped, total, "NODATA"));
-    Ok(PointSet {
-        name: name.to_string(),
-        coords: Coords::D3(points),
+    Ok(PointSet::read(
+        name,
+        Coords::D3(points),
         origin,
-        faces: Vec::new(),
-        rings: Vec::new(),
-        polygons: Vec::new(),
+        Vec::new(),
         notes,
-        features: Default::default(),
-    })
+    ))
 }
 
 #[cfg(test)]

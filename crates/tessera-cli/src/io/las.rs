@@ -322,16 +322,13 @@ pub fn read<R: Read + Seek + Send + Sync + 'static>(
             "{name}: the header says {total} points but {record} were read"
         ));
     }
-    Ok(PointSet {
-        name: name.to_string(),
-        coords: Coords::D3(points),
+    Ok(PointSet::read(
+        name,
+        Coords::D3(points),
         origin,
-        faces: Vec::new(),
-        rings: Vec::new(),
-        polygons: Vec::new(),
+        Vec::new(),
         notes,
-        features: Default::default(),
-    })
+    ))
 }
 
 #[cfg(test)]

@@ -172,6 +172,27 @@ pub struct PointSet {
 }
 
 impl PointSet {
+    /// A point set of `coords` (with `faces`, PLY, OBJ and OFF) read from `name`: no rings,
+    /// polygons or features, which only GeoJSON has.
+    pub fn read(
+        name: &str,
+        coords: Coords,
+        origin: Origin,
+        faces: Vec<Vec<u32>>,
+        notes: Vec<String>,
+    ) -> PointSet {
+        PointSet {
+            name: name.to_string(),
+            coords,
+            origin,
+            faces,
+            rings: Vec::new(),
+            polygons: Vec::new(),
+            notes,
+            features: Default::default(),
+        }
+    }
+
     /// Moves the coordinates out, leaving the name and origin for messages.
     pub fn take_coords(&mut self) -> Coords {
         std::mem::replace(&mut self.coords, Coords::D2(Vec::new()))

@@ -175,16 +175,13 @@ pub fn read_obj(reader: impl Read, name: &str) -> Result<PointSet> {
             ));
         }
     }
-    Ok(PointSet {
-        name: name.to_string(),
-        coords: Coords::D3(points),
+    Ok(PointSet::read(
+        name,
+        Coords::D3(points),
         origin,
         faces,
-        rings: Vec::new(),
-        polygons: Vec::new(),
-        notes: Vec::new(),
-        features: Default::default(),
-    })
+        Vec::new(),
+    ))
 }
 
 /// Reads an OFF file.
@@ -309,16 +306,13 @@ pub fn read_off(reader: impl Read, name: &str) -> Result<PointSet> {
         }
         faces.push(face);
     }
-    Ok(PointSet {
-        name: name.to_string(),
-        coords: Coords::D3(points),
+    Ok(PointSet::read(
+        name,
+        Coords::D3(points),
         origin,
         faces,
-        rings: Vec::new(),
-        polygons: Vec::new(),
-        notes: Vec::new(),
-        features: Default::default(),
-    })
+        Vec::new(),
+    ))
 }
 
 #[cfg(test)]

@@ -371,16 +371,13 @@ pub fn read(reader: impl Read, name: &str) -> Result<PointSet> {
     } else {
         Coords::D2(cloud.xyz.into_iter().map(|[x, y, _]| [x, y]).collect())
     };
-    Ok(PointSet {
-        name: name.to_string(),
+    Ok(PointSet::read(
+        name,
         coords,
-        origin: cloud.origin,
-        faces: Vec::new(),
-        rings: Vec::new(),
-        polygons: Vec::new(),
+        cloud.origin,
+        Vec::new(),
         notes,
-        features: Default::default(),
-    })
+    ))
 }
 
 /// The points being read.

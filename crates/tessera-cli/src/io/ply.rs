@@ -510,16 +510,7 @@ fn read_body(
             "{name}: has vertex normals (nx ny nz); this command does not use them"
         ));
     }
-    Ok(PointSet {
-        name: name.to_string(),
-        coords,
-        origin,
-        faces,
-        rings: Vec::new(),
-        polygons: Vec::new(),
-        notes,
-        features: Default::default(),
-    })
+    Ok(PointSet::read(name, coords, origin, faces, notes))
 }
 
 #[cfg(test)]

@@ -684,16 +684,13 @@ pub fn read_with(reader: impl Read, name: &str, columns: Option<&Columns>) -> Re
             ));
         }
     }
-    Ok(PointSet {
-        name: name.to_string(),
-        coords: coords.unwrap_or(Coords::D2(Vec::new())),
+    Ok(PointSet::read(
+        name,
+        coords.unwrap_or(Coords::D2(Vec::new())),
         origin,
-        faces: Vec::new(),
-        rings: Vec::new(),
-        polygons: Vec::new(),
+        Vec::new(),
         notes,
-        features: Default::default(),
-    })
+    ))
 }
 
 /// Parses the selected fields of one split line and appends the point.
