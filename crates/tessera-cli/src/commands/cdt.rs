@@ -874,11 +874,22 @@ fn write_output(
         }
         CdtFormat::Svg => {
             let constrained: Vec<[u32; 2]> = constraints.iter().map(|(e, _)| *e).collect();
+            // A quality mesh is judged by its angles: each triangle on the angle ramp.
+            let min_angles: Option<Vec<f64>> = quality.map(|_| {
+                triangles
+                    .iter()
+                    .map(|t| {
+                        let [a, b, c] = t.map(|i| points[i as usize]);
+                        tessera::quality::triangle(a, b, c).min_angle().to_degrees()
+                    })
+                    .collect()
+            });
             let scene = svg::CdtScene {
                 points,
                 triangles,
                 constrained: &constrained,
                 steiner: &steiner,
+                min_angles: min_angles.as_deref(),
                 caption: vec![config.command_line.clone()],
             };
             dest.write(quiet, &what, |w| svg::write_cdt(w, &scene))

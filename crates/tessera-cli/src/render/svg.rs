@@ -583,6 +583,9 @@ pub struct CdtScene<'a> {
     pub constrained: &'a [[u32; 2]],
     /// The Steiner points (where segments cross) as indices into `points`.
     pub steiner: &'a [u32],
+    /// The smallest angle of each triangle in degrees (a quality mesh): triangles filled on
+    /// the angle ramp, with its legend.
+    pub min_angles: Option<&'a [f64]>,
     /// Caption lines (the first one is the command).
     pub caption: Vec<String>,
 }
@@ -659,7 +662,7 @@ fn draw_cdt(out: &mut impl fmt::Write, scene: &CdtScene<'_>) {
         points: scene.points,
         triangles: scene.triangles,
         hull: &[],
-        min_angles: None,
+        min_angles: scene.min_angles,
         caption: scene.caption.clone(),
     };
     draw_triangles(out, &tri, &boundary)
@@ -1398,6 +1401,7 @@ mod tests {
             triangles: &tris,
             constrained: &constrained,
             steiner: &[4],
+            min_angles: None,
             caption: vec!["c".into()],
         });
         assert!(

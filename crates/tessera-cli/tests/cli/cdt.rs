@@ -420,3 +420,54 @@ fn mesh_meets_the_angle_and_area_bounds_of_its_region() {
     env.run(&["mesh", "A.poly", "--min-angle", "40"])
         .fails(2, "--min-angle 40 is outside");
 }
+
+#[test]
+fn mesh_picture_colours_triangles_by_their_smallest_angle() {
+    let env = TestEnv::new();
+    env.write("A.poly", SQUARE_WITH_HOLE);
+    let v = env
+        .run(&["mesh", "A.poly", "--min-angle", "30", "--max-area", "0.5"])
+        .json();
+    let p = points(&v);
+    // The fill each triangle should have: its smallest angle on the ramp.
+    let mut want: Vec<String> = rows::<[u32; 3]>(&v, "triangles")
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| p[i as usize]);
+            let deg = tessera::quality::triangle(a, b, c).min_angle().to_degrees();
+            assert!(deg >= 30.0, "{deg}");
+            tessera_cli::render::svg::angle_color(deg)
+        })
+        .collect();
+    env.run(&[
+        "mesh",
+        "A.poly",
+        "--min-angle",
+        "30",
+        "--max-area",
+        "0.5",
+        "-q",
+        "-o",
+        "m.svg",
+    ]);
+    let svg = env.read("m.svg");
+    assert!(
+        svg.contains("smallest angle of the triangle"),
+        "the ramp's legend"
+    );
+    let mut fills: Vec<String> = svg
+        .split("<g class=\"triangles\"")
+        .nth(1)
+        .and_then(|g| g.split("</g>").next())
+        .unwrap_or("")
+        .split("fill=\"")
+        .skip(1)
+        .filter_map(|f| f.split('"').next().map(String::from))
+        .collect();
+    want.sort();
+    fills.sort();
+    assert_eq!(fills, want, "one fill per triangle, by its smallest angle");
+    // The plain CDT picture has no ramp.
+    env.run(&["cdt", "A.poly", "-q", "-o", "c.svg"]);
+    assert!(!env.read("c.svg").contains("smallest angle"));
+}

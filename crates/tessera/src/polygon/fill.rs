@@ -73,6 +73,22 @@ pub(super) fn segments(rings: &[Vec<Point2>]) -> Result<Rings, Error> {
     Ok(out)
 }
 
+/// Sets the nesting signs from rings the checks oriented exactly (simple rings: the turn at
+/// the lowest vertex), in place of the rounded area signs of [`segments`].
+pub(super) fn orient_as(rings: &mut Rings, checked: &[super::Ring]) {
+    let mut sign = vec![None; rings.origin.last().map_or(0, |e| e.ring + 1)];
+    for ring in checked {
+        if let Some(s) = sign.get_mut(ring.index) {
+            *s = Some(if ring.reversed { -1 } else { 1 });
+        }
+    }
+    for (edge, s) in rings.origin.iter().zip(&mut rings.nesting_sign) {
+        if let Some(Some(exact)) = sign.get(edge.ring) {
+            *s = *exact;
+        }
+    }
+}
+
 /// The ring's orientation for the nesting rule: +1 counter-clockwise, −1 clockwise, 0 flat.
 /// The sign of its signed area (the shoelace sum about its first vertex, rounded: a ring that
 /// crosses itself has lobes of both turns, and the larger decides, as in earcut); where that

@@ -1,22 +1,23 @@
-//! Triangulation of simple polygons with holes: [`triangulate`].
+//! Triangulation of polygons with holes: [`triangulate`] (simple rings) and
+//! [`triangulate_with`] (any rings, by a fill rule, or by ear clipping).
 //!
 //! ## Algorithm
 //!
-//! 1. **Check**: every ring has three distinct vertices and an area, no two edges cross or
-//!    overlap (they may share end points: rings touching at vertices; an exact segment test on
-//!    a grid of edge buckets), the passes through a shared point only touch there (its edges
-//!    alternate outgoing and incoming around it, sorted exactly), every hole lies inside the
-//!    outer ring and outside the others.
-//! 2. **Holes become bridges**: holes are taken by their leftmost vertex `h`, left to right;
-//!    each is joined to the polygon built so far by the shortest segment from `h` to a vertex
-//!    that lies in that vertex's interior angle and crosses no edge (or, where the hole
-//!    touches it, at the shared point). The polygon is now one weakly simple ring whose bridge
-//!    vertices appear twice.
-//! 3. **Ear clipping**: a vertex whose corner is strictly convex and whose triangle holds no
-//!    other vertex of the ring (inside, or on the closing diagonal), and no copy of a corner
-//!    whose edges enter the triangle, is an ear; it is cut off and the walk goes on from its
-//!    neighbour; zero-width spikes left by a cut (a lobe of a pinched ring closed) are removed.
-//!    Candidates are found in a grid of the vertices.
+//! 1. **Check** (always for [`triangulate`], with [`Options::strict`] or ear clipping): every
+//!    ring has three distinct vertices and an area, no two edges cross or overlap (they may
+//!    share end points: rings touching at vertices; an exact segment test on a grid of edge
+//!    buckets), the passes through a shared point only touch there (its edges alternate
+//!    outgoing and incoming around it, sorted exactly), every hole lies inside the outer ring
+//!    and outside the others. The checks orient each ring exactly.
+//! 2. **The rings' constrained Delaunay triangulation** ([`crate::cdt`]): the ring edges are
+//!    the segments; crossings (without the checks) are split at rounded Steiner points.
+//! 3. **Winding numbers** by one walk over the triangles: crossing an edge changes the
+//!    number by the signed count of ring edges on it. The fill rule keeps the inside.
+//!
+//! Ear clipping ([`Method::EarClip`], earcut-compatible output): holes are joined to the outer
+//! ring by bridges (the shortest segment from a hole's leftmost vertex to a vertex in whose
+//! interior angle it lies, crossing no edge), then convex corners whose triangle holds no
+//! other vertex are cut off; candidates are found in a grid of the vertices.
 //!
 //! Every decision is an exact [`orient2d`], [`cmp_dist2`] or coordinate comparison, so
 //! collinear vertices, vertices a few ulps off an edge, and huge or tiny coordinates are
@@ -30,23 +31,23 @@ use crate::predicates::{cmp_dist2, orient2d, Orientation};
 use crate::{Error, Point2};
 
 /// Triangulates the polygon whose outer boundary is `rings[0]` and whose holes are the other
-/// rings, as counter-clockwise triangles of indices into the rings flattened in order (ring 0's
-/// vertices first).
+/// rings: the constrained Delaunay triangulation of the rings, inside only, as
+/// counter-clockwise triangles of indices into the rings flattened in order (ring 0's vertices
+/// first).
 ///
 /// Rings may be given in either orientation. A vertex equal to the previous one (such as a
-/// repeated closing vertex) is skipped, and so are zero-width spikes (`a → b → a`, common in map
-/// data); holes with no area are ignored. Rings may touch each other or themselves at
+/// repeated closing vertex) makes no edge, and zero-width spikes (`a → b → a`, common in map
+/// data) and holes with no area cover nothing. Rings may touch each other or themselves at
 /// vertices (OGC-valid polygons whose holes touch the shell, pinched rings whose lobes turn
 /// the same way), but edges must not cross or overlap, and the passes through a shared point
-/// must not cross there (a bow tie whose crossing is a vertex). With n used vertices and k holes there
-/// are n + 2k − 2 triangles (n − 2 without holes), two fewer for every point where a hole
-/// touches the rest, every one strictly counter-clockwise: vertices where the boundary goes
-/// straight on are corners of triangles too. Where rings touch, a triangle may use either
-/// ring's copy of the shared point.
+/// must not cross there (a bow tie whose crossing is a vertex): [`triangulate_with`] takes
+/// such rings by a fill rule. Every ring vertex is a corner of a triangle (vertices where the
+/// boundary goes straight on too), and so are a single-point ring inside (an isolated vertex)
+/// and the tip of a spike inside; where points coincide (rings touching), triangles use the
+/// first copy. Every unconstrained edge is locally Delaunay: of all triangulations of the
+/// polygon, this one has the largest smallest angle.
 ///
-/// Complexity: O(n log n) for the checks and typically O(n) more for the ear clipping on
-/// well-shaped input (a grid of vertices finds the candidates), O(n²) in the worst case;
-/// O(k · n) per hole for the bridges in the worst case.
+/// Complexity: O(n log n) expected, for the checks and the CDT alike.
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] for an outer ring of fewer than 3 distinct vertices or no ring,
@@ -55,7 +56,7 @@ use crate::{Error, Point2};
 /// that cross (with the crossing point, rounded), an edge ending on another, edges running
 /// along each other (with the shared piece), passes crossing at a shared vertex, an outer ring
 /// with no area (all vertices on one line), a hole outside the outer ring or inside another
-/// hole. [`Error::Degenerate`] if ear clipping finds no ear (not expected after the checks).
+/// hole.
 ///
 /// ```
 /// # fn main() -> Result<(), tessera::Error> {
@@ -75,19 +76,18 @@ use crate::{Error, Point2};
 /// # }
 /// ```
 pub fn triangulate(rings: &[Vec<Point2>]) -> Result<Vec<[u32; 3]>, Error> {
-    let flat: Vec<Point2> = rings.iter().flatten().copied().collect();
-    crate::input::check_points(&flat)?;
-    if rings.is_empty() {
-        return Err(Error::TooFewPoints {
-            needed: 3,
-            found: 0,
+    let options = Options {
+        strict: true,
+        ..Options::default()
+    };
+    let out = triangulate_with(rings, &options)?;
+    // The checks passed, so no edges cross and there are no Steiner points to name.
+    if !out.steiner.is_empty() {
+        return Err(Error::Degenerate {
+            what: "the polygon's rings cross after the checks passed".into(),
         });
     }
-    let rings = check::rings(rings, &flat)?;
-    check::simple(&rings, &flat)?;
-    check::passes(&rings, &flat)?;
-    check::nesting(&rings, &flat)?;
-    earclip::triangulate(&rings, &flat)
+    Ok(out.triangles)
 }
 
 /// How the rings bound the polygon.
@@ -194,6 +194,11 @@ pub fn triangulate_with(rings: &[Vec<Point2>], options: &Options) -> Result<Tria
                 cdt: None,
             });
         }
+        let mut prepared = fill::segments(rings)?;
+        // The checks oriented the simple rings exactly; the area sign of `fill::segments` is
+        // rounded (a thin ring far from the origin can come out with the wrong sign).
+        fill::orient_as(&mut prepared, &checked);
+        return fill::triangulate(&prepared, options.fill);
     }
     let prepared = fill::segments(rings)?;
     fill::triangulate(&prepared, options.fill)

@@ -290,15 +290,13 @@ fn fracture_piece_rounded_across_a_hole() {
     }
 }
 
-// See: fuzz/crashes/polygon/crash_spike_hole_dropped (cargo-fuzz, target `polygon`, the first
-// seconds of the recorded run in FUZZING.md; four more crashes of that run, in
-// fuzz/crashes/polygon/, are the same defect: a ring with a partial fold-back). The hole folds back on itself along the line
+// See: fuzz/corpus/polygon/crash_spike_hole_dropped (cargo-fuzz, target `polygon`, the first
+// seconds of the recorded run in FUZZING.md; the four crash_fold_* files beside it are the
+// same defect: a ring with a partial fold-back). The hole folds back on itself along the line
 // y = x - 6 ((8, 2) -> (2, -4) -> (14, 8) passes (8, 2) again) and is self-crossing; its
-// exact area is 151/2. polygon::triangulate neither refuses it nor cuts it out: it returns
-// the 3 triangles of the outer pentagon alone, which cover the hole. polygon/ is not this
-// branch's file: ignored until fixed (run with `--ignored`).
+// exact area is 151/2. Ear clipping returned the 3 triangles of the outer pentagon alone,
+// which cover the hole; the CDT (polygon::triangulate since issue 13) cuts it out or refuses it.
 #[test]
-#[ignore = "polygon::triangulate drops a folded hole and covers it; reported to the lead"]
 fn polygon_folded_hole_is_dropped() {
     let rings: &[Vec<[f64; 2]>] = &[
         vec![

@@ -2,7 +2,7 @@
 //! counter-clockwise, must form a 2-chain whose boundary is exactly the rings (each ring edge
 //! used once, in the direction that keeps the polygon on its left; every other edge used once
 //! in each direction). With positive triangles that means they cover the polygon exactly once:
-//! no overlap, no gap. Plus the count n + 2k − 2, on thousands of random star-shaped polygons
+//! no overlap, no gap. Plus every ring vertex a corner, on thousands of random star-shaped polygons
 //! with holes (integer grids: collinear vertices everywhere), degenerate families, awkward
 //! scales, the mapbox/earcut fixtures, and the error cases.
 
@@ -15,8 +15,9 @@ use tessera_testing::rng::Rng;
 type P = [f64; 2];
 
 /// The ring's vertex indices (flattened) with consecutive repeats dropped, oriented with the
-/// polygon's interior on the left (outer counter-clockwise, holes clockwise).
-fn oriented(rings: &[Vec<P>]) -> Vec<Vec<u32>> {
+/// polygon's interior on the left (outer counter-clockwise, holes clockwise; decided with
+/// zero-width spikes left out), with the spikes (their two edges cancel) and without.
+fn oriented(rings: &[Vec<P>]) -> Vec<(Vec<u32>, Vec<u32>)> {
     let flat: Vec<P> = rings.iter().flatten().copied().collect();
     let mut base = 0u32;
     let mut out = Vec::new();
@@ -33,6 +34,7 @@ fn oriented(rings: &[Vec<P>]) -> Vec<Vec<u32>> {
         while v.len() > 1 && flat[v[0] as usize] == flat[v[v.len() - 1] as usize] {
             v.pop();
         }
+        let mut raw = v.clone();
         // Zero-width spikes a → b → a are removed (map data has them).
         while v.len() >= 3 {
             let n = v.len();
@@ -70,9 +72,9 @@ fn oriented(rings: &[Vec<P>]) -> Vec<Vec<u32>> {
             continue; // a flat hole covers nothing
         }
         if (o == Orientation::Ccw) != (r == 0) {
-            v.reverse();
+            raw.reverse();
         }
-        out.push(v);
+        out.push((raw, v));
     }
     out
 }
@@ -81,12 +83,7 @@ fn oriented(rings: &[Vec<P>]) -> Vec<Vec<u32>> {
 fn check(rings: &[Vec<P>]) -> Vec<[u32; 3]> {
     let tris = triangulate(rings).unwrap_or_else(|e| panic!("{e}: {rings:?}"));
     let flat: Vec<P> = rings.iter().flatten().copied().collect();
-    let ring_ids = oriented(rings);
-    let n: usize = ring_ids.iter().map(Vec::len).sum();
-    let k = ring_ids.len() - 1;
-    // Each point where a hole touches the polygon built so far saves the two bridge ends.
-    assert!(tris.len() <= n + 2 * k - 2, "count n + 2k − 2: {rings:?}");
-    assert_eq!((n + 2 * k - 2 - tris.len()) % 2, 0, "count parity");
+    let (ring_ids, clean): (Vec<_>, Vec<_>) = oriented(rings).into_iter().unzip();
     // Where rings touch, either ring's copy of the shared point may be used: edges are
     // compared by position (the smallest index with the same coordinates).
     let mut first: HashMap<[u64; 2], u32> = HashMap::new();
@@ -99,7 +96,12 @@ fn check(rings: &[Vec<P>]) -> Vec<[u32; 3]> {
         })
         .collect();
     let c = |i: u32| canon[i as usize];
-    let mut count: HashMap<(u32, u32), i32> = HashMap::new();
+    // The 2-chain's boundary, as a net count per undirected edge (+1 for a → b with a < b).
+    let mut net: HashMap<(u32, u32), i32> = HashMap::new();
+    let mut add = |a: u32, b: u32, k: i32| {
+        let (key, k) = if a < b { ((a, b), k) } else { ((b, a), -k) };
+        *net.entry(key).or_default() += k;
+    };
     for t in &tris {
         let [a, b, cc] = t.map(|i| flat[i as usize]);
         assert_eq!(
@@ -108,27 +110,57 @@ fn check(rings: &[Vec<P>]) -> Vec<[u32; 3]> {
             "triangle {t:?} of {rings:?}"
         );
         for e in 0..3 {
-            *count.entry((c(t[e]), c(t[(e + 1) % 3]))).or_default() += 1;
+            add(c(t[e]), c(t[(e + 1) % 3]), 1);
         }
     }
-    // The chain's boundary: subtract the rings; what is left must cancel in pairs.
+    // Less the rings' chain, each edge split at the ring vertices on it (the triangulation
+    // uses them as corners): what is left must be zero everywhere. With every triangle
+    // counter-clockwise that is coverage exactly once, no overlap, no gap.
+    let mut by_x: Vec<u32> = ring_ids.iter().flatten().map(|&v| c(v)).collect();
+    by_x.sort_by(|&i, &j| flat[i as usize][0].total_cmp(&flat[j as usize][0]));
+    by_x.dedup();
     for v in &ring_ids {
         for i in 0..v.len() {
-            let e = (c(v[i]), c(v[(i + 1) % v.len()]));
-            let c = count.entry(e).or_default();
-            assert_eq!(*c, 1, "ring edge {e:?} used {c} times: {rings:?}");
-            *c = 0;
+            let (a, b) = (c(v[i]), c(v[(i + 1) % v.len()]));
+            let (pa, pb) = (flat[a as usize], flat[b as usize]);
+            let (x0, x1) = (pa[0].min(pb[0]), pa[0].max(pb[0]));
+            let (y0, y1) = (pa[1].min(pb[1]), pa[1].max(pb[1]));
+            let start = by_x.partition_point(|&k| flat[k as usize][0] < x0);
+            let mut on: Vec<u32> = by_x[start..]
+                .iter()
+                .take_while(|&&k| flat[k as usize][0] <= x1)
+                .copied()
+                .filter(|&k| {
+                    let p = flat[k as usize];
+                    k != a
+                        && k != b
+                        && (y0..=y1).contains(&p[1])
+                        && orient2d(pa, pb, p) == Orientation::Collinear
+                })
+                .collect();
+            let along = |k: &u32| {
+                let p = flat[*k as usize];
+                ((p[0] - pa[0]).abs(), (p[1] - pa[1]).abs())
+            };
+            on.sort_by(|p, q| along(p).partial_cmp(&along(q)).expect("finite"));
+            let mut from = a;
+            for k in on.into_iter().chain([b]) {
+                add(from, k, -1);
+                from = k;
+            }
         }
     }
-    for (&(a, b), &c) in &count {
-        if c != 0 {
-            assert_eq!(c, 1, "edge {a}–{b} used {c} times");
-            assert_eq!(
-                count.get(&(b, a)),
-                Some(&1),
-                "diagonal {a}–{b} unpaired: {rings:?}"
-            );
-        }
+    for (&(a, b), &k) in &net {
+        assert_eq!(
+            k, 0,
+            "edge {a}–{b}: the triangles' boundary and the rings differ by {k}: {rings:?}"
+        );
+    }
+    // Every ring vertex but the tips of spikes is a corner (the CDT also uses isolated points
+    // and the tips of spikes inside; ear clipping skipped them).
+    let used: std::collections::HashSet<u32> = tris.iter().flatten().map(|&i| c(i)).collect();
+    for v in clean.iter().flatten() {
+        assert!(used.contains(&c(*v)), "ring vertex {v} unused: {rings:?}");
     }
     tris
 }
