@@ -51,6 +51,22 @@
 //! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- \
 //!     --only cdt,polygon --out /tmp/issue13.md
 //! ```
+//!
+//! ## Quality meshing against Triangle (issue 13)
+//!
+//! `--only quality` ([`quality`]): `cdt::triangulate` + `Cdt::refine` at a 30° bound against
+//! Jonathan Shewchuk's Triangle (`triangle -pq30`) on the Natural Earth land and lake polygons
+//! and the earcut `water*` fixtures. Triangle is PyPI's `triangle` binding, run by
+//! `python/triangle_peer.py` in a child process with `$TESSERA_BENCH_PYTHON` or this crate's
+//! `.venv` (gitignored); nothing Python is needed to build or test the crate, and without the
+//! interpreter the Triangle columns say how to make it:
+//!
+//! ```text
+//! python3 -m venv crates/tessera-bench/.venv
+//! crates/tessera-bench/.venv/bin/pip install -r crates/tessera-bench/python/requirements.txt
+//! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- \
+//!     --only quality --out /tmp/quality.md
+//! ```
 
 use tessera_testing::rng::Rng;
 use tessera_testing::{gen2 as dist2, gen3 as dist3};
@@ -61,6 +77,7 @@ pub mod markdown;
 pub mod peers;
 pub mod polygons;
 pub mod proximity;
+pub mod quality;
 pub mod timing;
 pub mod voronoi;
 
