@@ -217,6 +217,8 @@ pub struct Report {
     pub cdt: crate::constrained::Suite,
     /// The polygon tables (empty when not measured).
     pub polygon: crate::polygons::Suite,
+    /// The quality-meshing table against Triangle (not measured when not run).
+    pub quality: crate::quality::Suite,
 }
 
 impl Report {
@@ -458,6 +460,7 @@ pub fn render(report: &Report) -> String {
     crate::voronoi::render(&mut out, info, &report.voronoi);
     crate::constrained::render(&mut out, info, &report.cdt);
     crate::polygons::render(&mut out, info, &report.polygon);
+    crate::quality::render(&mut out, info, &report.quality);
     crate::cli::render(&mut out, info, &report.cli);
     out
 }
@@ -760,12 +763,12 @@ pub struct Goal {
 }
 
 /// The goals of the benchmark issues (hulls, Delaunay, Voronoi, proximity, the CLI, the
-/// constrained Delaunay triangulation and polygons), checked against `report`.
+/// constrained Delaunay triangulation, polygons and quality meshes), checked against `report`.
 ///
 /// ```
 /// // An empty report measured nothing.
 /// let goals = tessera_bench::markdown::goals(&Default::default());
-/// assert_eq!(goals.len(), 20);
+/// assert_eq!(goals.len(), 23);
 /// assert!(goals.iter().all(|g| g.met.is_none()));
 /// ```
 pub fn goals(report: &Report) -> Vec<Goal> {
@@ -916,6 +919,7 @@ pub fn goals(report: &Report) -> Vec<Goal> {
     crate::cli::goals(&report.cli, &mut out);
     crate::constrained::goals(&report.cdt, &mut out);
     crate::polygons::goals(&report.polygon, &mut out);
+    crate::quality::goals(&report.quality, &mut out);
     out
 }
 
@@ -1538,8 +1542,9 @@ mod tests {
         let g = goals(&delaunay_report());
         // 4 hull goals, 5 Delaunay goals, 3 of issue 4 (Voronoi, EMST, nearest sites), 3 of
         // issue 12 (one nearest-site query at a time, the CLI writers), 5 of issue 13 (CDT
-        // with and without segments, earcut fixtures by either engine, star polygons).
-        assert_eq!(g.len(), 20);
+        // with and without segments, earcut fixtures by either engine, star polygons), 3 of
+        // its quality meshing (triangle count, speed and angles against Triangle).
+        assert_eq!(g.len(), 23);
         // 200 ms against delaunator's 450 ms: 2.25×.
         assert_eq!(g[4].met, Some(true), "{}", g[4].measured);
         assert!(
@@ -1636,7 +1641,7 @@ mod tests {
     #[test]
     fn goals_are_checked_against_the_numbers() {
         let g = goals(&report());
-        assert_eq!(g.len(), 20);
+        assert_eq!(g.len(), 23);
         // No Delaunay suite in this report: nothing measured.
         assert!(g[4..].iter().all(|g| g.met.is_none()), "{g:?}");
         // 500 ms vs 100 ms: five times faster.

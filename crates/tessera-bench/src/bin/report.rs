@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --bin report -- [--quick]
-//!     [--only hull2,hull3,delaunay,memory,seeds,emst,nearest,voronoi,cdt,polygon,cli] [--dist LIST]
+//!     [--only hull2,hull3,delaunay,memory,seeds,emst,nearest,voronoi,cdt,polygon,quality,cli]
+//!     [--dist LIST]
 //!     [--max-n N] [--limit SECONDS]
 //!     [--tessera PATH] [--out FILE]
 //! ```
@@ -43,6 +44,13 @@ const USAGE: &str =
                  delaunay::triangulate; peak heap at the largest size), polygon (both polygon
                  engines vs earcutr on every earcut fixture in ../shared/data; star-shaped
                  polygons of 10^4, 3*10^4, 10^5 vertices vs spade and the cdt crate),
+                 quality (cdt::triangulate + Cdt::refine at 30 degrees vs Shewchuk's Triangle
+                 `-pq30` on the Natural Earth land and lake polygons and the earcut water
+                 fixtures; Triangle through Python: $TESSERA_BENCH_PYTHON or
+                 crates/tessera-bench/.venv, made with `python3 -m venv
+                 crates/tessera-bench/.venv && crates/tessera-bench/.venv/bin/pip install -r
+                 crates/tessera-bench/python/requirements.txt`; without it the Triangle
+                 columns say so),
                  cli (the tessera binary: wall time and peak memory per command and output
                  format, 10^6 points, 3 runs each; needs the binary built, see --tessera)
   --dist LIST    only these distributions, comma-separated (uniform,gaussian,disk,circle,grid
@@ -61,9 +69,9 @@ example: cargo run --release --manifest-path crates/tessera-bench/Cargo.toml --b
            --quick --only delaunay --out /tmp/bench.md";
 
 /// The suites of `--only`, in report order.
-const SUITES: [&str; 11] = [
+const SUITES: [&str; 12] = [
     "hull2", "hull3", "delaunay", "memory", "seeds", "emst", "nearest", "voronoi", "cdt",
-    "polygon", "cli",
+    "polygon", "quality", "cli",
 ];
 
 /// The resolved command line.
@@ -362,6 +370,10 @@ fn main() -> ExitCode {
         report.polygon = tessera_bench::polygons::run(&policy, &dir, &stars, |id, input, n| {
             timed_in_child("polygon", id, input, n, &cfg, &policy)
         });
+    }
+    if cfg.runs("quality") {
+        let python = tessera_bench::quality::python();
+        report.quality = tessera_bench::quality::run(&policy, cfg.limit, Some(&python));
     }
     if cfg.runs("cli") {
         let n = default_max(1_000_000);
