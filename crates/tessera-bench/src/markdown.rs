@@ -1312,7 +1312,7 @@ fn render_peers(out: &mut String) {
     let _ = writeln!(
         out,
         "\nNot included: `qhull` (bindings to the C library) needs libclang for bindgen at \
-         build time. `spade` and `delaunator` are peers of the Delaunay and EMST suites (spade of the constrained and polygon suites too); `kiddo` of the nearest-site suite only; `cdt` of the constrained and polygon suites, `earcutr` of the polygon suite.\n"
+         build time. `spade` and `delaunator` are peers of the Delaunay and EMST suites (spade of the constrained and polygon suites too); `kiddo` of the nearest-site suite only; `cdt` of the constrained and polygon suites, `earcutr` of the polygon suite. The quality suite's peer is Jonathan Shewchuk's Triangle (`triangle -pq30`) through PyPI's `triangle` package in a Python child process, not a crate; its version is in that section.\n"
     );
 }
 

@@ -829,8 +829,11 @@ pub fn render(out: &mut String, info: &RunInfo, suite: &Suite) {
          the same hole points, so both mesh the same domain; *area Δ* is the relative \
          difference of the two meshed areas. Both eat the concavities of the convex hull and \
          the holes.\n\n\
-         *pslg*: vertices / segments given to Triangle. *below 30°*: triangles whose smallest \
-         angle is under the bound, and in brackets how many of them have it between two \
+         *rings (holes)*: rings and hole rings read; \"k seeded\" when only k hole rings got a \
+         point — the others have no inside (earcut's water-huge fixtures list holes of one or \
+         two points, read as they come: a zero-length segment, dropped, or a doubled one, which \
+         both tools keep as a segment). *pslg*: vertices / segments given to Triangle. \
+         *below 30°*: triangles whose smallest angle is under the bound, and in brackets how many of them have it between two \
          constrained edges (forced by a small input angle); both counted the same way on each \
          side (tessera in the bench, Triangle in the peer script). *CDT + refine*: what a user \
          calls; *refine*: the refinement alone in the same runs. *speed*: Triangle's time over \
@@ -1068,8 +1071,7 @@ pub fn goals(suite: &Suite, out: &mut Vec<Goal>) {
             met: Some(all && failed.is_empty() && peer_missing.is_empty()),
         }
     };
-    // The ratio is printed to three decimals: decide on the same rounded value a reader sees
-    // would be misleading, so decide on the exact counts.
+    // Decided on the unrounded ratio of the counts (the table prints three decimals).
     out.push(compared(&ratios, goal, &|r| r <= COUNT_FACTOR, &|r| {
         format!("×{r:.3}")
     }));
