@@ -317,6 +317,10 @@ pub struct TesseraRow {
     pub steiner: usize,
     /// Whether the Steiner budget stopped the refinement.
     pub budget_exhausted: bool,
+    /// Below the bound and forced by the input as the refinement counts them
+    /// (`Report::forced`): the corner between two constrained edges, and also the triangle
+    /// across a small input angle with its short edge on one shell around the apex.
+    pub forced: usize,
     /// `cdt::triangulate` + `Cdt::refine`, per run (`size`: triangles).
     pub full: Sample,
     /// `Cdt::refine` alone, in the same runs.
@@ -527,6 +531,7 @@ pub fn time_tessera(policy: &Policy, input: &Input) -> Result<TesseraRow, String
         mesh,
         steiner: report.steiner,
         budget_exhausted: report.budget_exhausted,
+        forced: report.forced,
         full: sample(&mut full),
         refine: sample(&mut refine),
     })
@@ -835,7 +840,10 @@ pub fn render(out: &mut String, info: &RunInfo, suite: &Suite) {
          both tools keep as a segment). *pslg*: vertices / segments given to Triangle. \
          *below 30°*: triangles whose smallest angle is under the bound, and in brackets how many of them have it between two \
          constrained edges (forced by a small input angle); both counted the same way on each \
-         side (tessera in the bench, Triangle in the peer script). *CDT + refine*: what a user \
+         side (tessera in the bench, Triangle in the peer script); for tessera, after the \
+         semicolon, the refinement's own count of forced triangles (`Report::forced`: also \
+         those across a small input angle whose short edge joins two points on one shell \
+         around the apex, which Triangle leaves by the same rule), which the angle goal uses. *CDT + refine*: what a user \
          calls; *refine*: the refinement alone in the same runs. *speed*: Triangle's time over \
          tessera's CDT + refine (above 1: tessera faster).\n"
     );
@@ -871,7 +879,7 @@ pub fn render(out: &mut String, info: &RunInfo, suite: &Suite) {
                     }
                 ),
                 format!("{:.2}°", t.mesh.min_angle),
-                format!("{} ({})", t.mesh.below_bound, t.mesh.forced),
+                format!("{} ({}; {})", t.mesh.below_bound, t.mesh.forced, t.forced),
                 ms(t.full.median),
                 ms(t.refine.median),
             ),
@@ -1090,8 +1098,8 @@ pub fn goals(suite: &Suite, out: &mut Vec<Goal>) {
     for row in &suite.rows {
         if let Ok(t) = &row.tessera {
             measured += 1;
-            forced += t.mesh.forced;
-            let k = t.mesh.below_bound - t.mesh.forced;
+            forced += t.forced;
+            let k = t.mesh.below_bound.saturating_sub(t.forced);
             if k > 0 {
                 unforced.push(format!(
                     "{} ({k}, smallest {:.2}°)",
@@ -1257,6 +1265,7 @@ mod tests {
                 },
                 steiner: 30,
                 budget_exhausted: false,
+                forced,
                 full: sample(ms, triangles),
                 refine: sample(ms / 2, triangles),
             }),
@@ -1333,7 +1342,7 @@ mod tests {
         );
         assert!(md.contains("PyPI's `triangle` 20250106 package"), "{md}");
         assert!(
-            md.contains("| a | 2 (1) | 100 / 100 | 100 / 100 | 105 | 100 | 1.050 | 30.20° | 0 (0) | 31.00° | 0 (0) | 0e0 | 4.00 | 2.00 | 8.00 | 2.00 |"),
+            md.contains("| a | 2 (1) | 100 / 100 | 100 / 100 | 105 | 100 | 1.050 | 30.20° | 0 (0; 0) | 31.00° | 0 (0) | 0e0 | 4.00 | 2.00 | 8.00 | 2.00 |"),
             "{md}"
         );
         assert!(

@@ -313,7 +313,7 @@ fn fill_rules_strictness_and_methods() {
 }
 
 /// `--method earclip` gives what `tessera polygon` gave before the CDT engine: the library's
-/// ear clipping (`tessera::polygon::triangulate`) polygon by polygon, in the file's indices,
+/// ear clipping (`triangulate_with`, `Method::EarClip`) polygon by polygon, in the file's indices,
 /// and no Steiner points.
 #[test]
 fn earclip_reproduces_the_ear_clipping_output() {
@@ -345,7 +345,13 @@ fn earclip_reproduces_the_ear_clipping_output() {
                 .map(|r| r.iter().map(|&i| points[i as usize]).collect())
                 .collect();
             let ids: Vec<u32> = rings.iter().flatten().copied().collect();
-            let tris = tessera::polygon::triangulate(&coords).expect("simple polygons");
+            let earclip = tessera::polygon::Options {
+                method: tessera::polygon::Method::EarClip,
+                ..Default::default()
+            };
+            let tris = tessera::polygon::triangulate_with(&coords, &earclip)
+                .expect("simple polygons")
+                .triangles;
             want.extend(tris.iter().map(|t| t.map(|i| ids[i as usize])));
         }
         assert_eq!(triangles(&v), want, "{p}");

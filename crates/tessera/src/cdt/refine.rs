@@ -6,17 +6,24 @@
 //!   concavities, as Triangle eats them; [`Quality::keep_convex_hull`] keeps them and makes
 //!   the hull a boundary) and less the faces of hole seeds. Each face takes the region of the
 //!   seed inside it (attribute and area bound).
-//! * **Encroached subsegments first**: a boundary piece with a vertex strictly inside its
-//!   diametral circle (an exact [`dot_sign`]) is split; a piece with an input vertex at one end
-//!   is split on a circle of power-of-two radius around that vertex (Ruppert's concentric
-//!   shells), so that pieces meeting at a small input angle are cut at the same distances and
-//!   do not encroach on each other for ever.
+//! * **Encroached subsegments first**: a boundary piece with a vertex inside its diametral
+//!   lens is split; a piece that meets another at one end is split on a circle of
+//!   power-of-two radius around that end (Ruppert's concentric shells), so that pieces meeting
+//!   at a small input angle are cut at the same distances and do not encroach on each other
+//!   for ever.
 //! * **Then the worst triangle** (the smallest angle below the bound, or an area above the
 //!   region's bound): its off-centre (the circumcentre, or closer to the shortest edge where
 //!   that already meets the bound) is inserted, unless it lies beyond a segment or would
 //!   encroach on one, which is split instead.
 //! * A triangle whose smallest angle lies between two constrained edges is forced by the input
-//!   (a small input angle): it is left and counted in the report.
+//!   (a small input angle), and so is one across such an angle whose shortest edge joins two
+//!   boundary points on one shell around the apex (Shewchuk's rule in Triangle: splitting it
+//!   would only move the wedge towards the apex for ever): they are left and counted in the
+//!   report.
+//! * Boundary pieces are cut on power-of-two shells around an end where they meet another
+//!   piece in a triangle, else in the middle; "encroached" means inside the diametral lens
+//!   (the angle subtended at least 180° − 2θ), Triangle's default; the bad triangles are taken
+//!   shortest edge first, and the off-centre is 95 % of the way that meets the bound.
 //!
 //! Termination is guaranteed for bounds up to 20.7° when input angles are at least 60°;
 //! larger bounds (to about 33°) terminate in practice, and the Steiner budget bounds the rest.
@@ -26,8 +33,7 @@ use super::{Cdt, Steiner};
 use crate::predicates::{dot_sign, incircle, orient2d, CircleSide, Orientation};
 use crate::triangulation::{next, prev, NONE};
 use crate::{Error, Point2};
-use std::cmp::{Ordering, Reverse};
-use std::collections::BinaryHeap;
+use std::cmp::Ordering;
 
 /// A region seed: the face that contains `point` gets `attribute` and the area bound.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,9 +89,13 @@ pub struct Report {
     pub max_angle: f64,
     /// Steiner points added by the refinement.
     pub steiner: usize,
-    /// Domain triangles below the angle bound because the input forces them (their smallest
-    /// angle is between two constrained edges), or left when the budget ran out.
+    /// Domain triangles below the angle bound: forced by the input, left when no split point
+    /// could be placed (rounding), or when the budget ran out.
     pub below_bound: usize,
+    /// Of those, the ones the input forces: the smallest angle between two constrained edges
+    /// (a small input angle), or the triangle across such an angle with its short edge's ends
+    /// on both sides at the same distance from the apex (the shells' wedge).
+    pub forced: usize,
     /// Whether the Steiner budget stopped the refinement.
     pub budget_exhausted: bool,
     /// Every angle of every domain triangle, counted in 10° bins: `histogram[k]` for angles in
@@ -102,30 +112,57 @@ fn ratio_bound(deg: f64) -> f64 {
 }
 
 fn dist2(a: Point2, b: Point2) -> f64 {
-    (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
+    let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+    dx * dx + dy * dy
 }
 
 fn area(a: Point2, b: Point2, c: Point2) -> f64 {
     0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])).abs()
 }
 
-/// Is `p` strictly inside the diametral circle of `a b`? Exact.
+/// Is `p` inside the diametral lens of `a b` for the angle bound: does `a b` subtend an angle
+/// of at least 180° − 2θ at `p` (`lens` = cos²(2θ))? Triangle's default (Shewchuk): a lens
+/// is thinner than the diametral circle (90°), so fewer boundary splits, with the same
+/// termination argument. The obtuse test is an exact [`dot_sign`]; the angle against the
+/// bound is a rounded comparison, a choice of where to refine (either answer leaves a valid
+/// triangulation).
 #[inline]
-fn encroaches(p: Point2, a: Point2, b: Point2) -> bool {
-    dot_sign(p, a, p, b) == Ordering::Less
+fn encroaches(p: Point2, a: Point2, b: Point2, lens: f64) -> bool {
+    if dot_sign(p, a, p, b) != Ordering::Less {
+        return false;
+    }
+    let (u, w) = ([a[0] - p[0], a[1] - p[1]], [b[0] - p[0], b[1] - p[1]]);
+    let dot = u[0] * w[0] + u[1] * w[1];
+    let (lu, lw) = (u[0] * u[0] + u[1] * u[1], w[0] * w[0] + w[1] * w[1]);
+    // dot < 0 exactly; where the rounded comparison fails (overflow to NaN) or ties, inside.
+    (dot * dot).partial_cmp(&(lens * lu * lw)) != Some(Ordering::Less)
 }
+
+/// Two vertices on one shell around a common apex: squared distances within this factor
+/// (Triangle's 0.1 %; the rounded shell points are far closer).
+const SAME_SHELL: f64 = 1.001;
 
 struct Refiner<'a> {
     m: &'a mut Mesh,
     /// Per region: its area bound.
     bound: Vec<Option<f64>>,
     global_area: Option<f64>,
-    min_angle: f64,
+    /// cos²θ: the angle test of [`Refiner::skinny`].
+    cos2: f64,
     ratio: f64,
-    /// Points that are input vertices (segment ends): shells are centred on them.
-    input: usize,
+    /// cos²(2θ): the diametral lens of [`encroaches`].
+    lens: f64,
+    /// The vertices before refinement (input points and crossings): shells are centred on
+    /// them; later vertices are the refinement's.
+    start: usize,
+    /// Per refinement vertex (`v - start`): the two pre-refinement vertices at the ends of the
+    /// boundary piece it was put on, or `[NONE, NONE]` for a free vertex.
+    ends: Vec<[u32; 2]>,
     segs: Vec<[u32; 2]>,
-    tris: BinaryHeap<(Reverse<u64>, [u32; 3])>,
+    /// Bad triangles by the length of their shortest edge.
+    tris: Queue,
+    /// The cavity of a candidate point (reused).
+    cavity: Vec<u32>,
     added: Vec<u32>,
     budget: usize,
     exhausted: bool,
@@ -180,15 +217,19 @@ impl Cdt {
         assign_regions(&mut mesh, quality);
         let mut bound: Vec<Option<f64>> = quality.regions.iter().map(|r| r.max_area).collect();
         bound.push(None);
+        let start = mesh.pts.len();
         let mut r = Refiner {
             m: &mut mesh,
             bound,
             global_area: quality.max_area,
-            min_angle: quality.min_angle,
             ratio: ratio_bound(quality.min_angle),
-            input: self.input_points,
+            lens: (2.0 * quality.min_angle).to_radians().cos().powi(2),
+            cos2: quality.min_angle.to_radians().cos().powi(2),
+            start,
+            ends: Vec::new(),
             segs: Vec::new(),
-            tris: BinaryHeap::new(),
+            tris: Queue::default(),
+            cavity: Vec::new(),
             added: Vec::new(),
             // Without a budget: far more than any terminating refinement of this input needs,
             // so that a loop near small input angles still ends.
@@ -198,6 +239,7 @@ impl Cdt {
             exhausted: false,
         };
         r.run();
+        let forced = r.count_forced();
         let added = std::mem::take(&mut r.added);
         let exhausted = r.exhausted;
         // New vertices: on the segments of the edges they split, or interior.
@@ -229,7 +271,9 @@ impl Cdt {
         }
         self.mesh = Some(mesh);
         self.region_attributes = quality.regions.iter().map(|r| r.attribute).collect();
-        Ok(self.report(quality.min_angle, added.len(), exhausted))
+        let mut report = self.report(quality.min_angle, added.len(), exhausted);
+        report.forced = forced;
+        Ok(report)
     }
 
     /// For each triangle of [`Cdt::triangles`]: its region after [`Cdt::refine`] (the index of
@@ -259,6 +303,7 @@ impl Cdt {
             max_angle: 0.0,
             steiner,
             below_bound: 0,
+            forced: 0,
             budget_exhausted: exhausted,
             histogram: [0; 18],
         };
@@ -403,8 +448,7 @@ impl Refiner<'_> {
         }
         let [a, b, c] = self.m.tri[t as usize];
         let (pa, pb, pc) = (self.p(a), self.p(b), self.p(c));
-        let q = crate::quality::triangle(pa, pb, pc);
-        let min = q.min_angle().to_degrees();
+        let skinny = self.skinny([pa, pb, pc]);
         let area_bound = {
             let r = self.m.region[t as usize] as usize;
             match (self.bound.get(r).copied().flatten(), self.global_area) {
@@ -413,32 +457,89 @@ impl Refiner<'_> {
             }
         };
         let too_big = area_bound.is_some_and(|ab| area(pa, pb, pc) > ab);
-        if min >= self.min_angle && !too_big {
-            return None;
+        match skinny {
+            None if !too_big => return None,
+            Some(k) if !too_big && self.forced(t, k) => return None,
+            _ => {}
         }
-        if !too_big {
-            // The corner of the smallest angle: forced when both its edges are constrained.
-            let k = (0..3)
-                .min_by(|&i, &j| q.angles[i].total_cmp(&q.angles[j]))
-                .unwrap_or(0) as u32;
-            let e_out = 3 * t + k;
-            let e_in = prev(e_out);
-            if self.m.cons[e_out as usize] != NONE && self.m.cons[e_in as usize] != NONE {
-                return None;
-            }
-        }
-        // Worst first: the smallest angle; oversized triangles come after the skinny ones.
-        let key = if min < self.min_angle {
-            min
+        // The shortest edge first (Triangle's order): small features are resolved before the
+        // large triangles around them (measured: up to a third fewer points than worst angle
+        // first).
+        let short = dist2(pa, pb).min(dist2(pb, pc)).min(dist2(pc, pa));
+        Some(short.max(0.0).to_bits())
+    }
+
+    /// The corner of the smallest angle of the triangle `p` when that angle is below the
+    /// bound (else `None`): opposite the shortest edge, its cosine by the law of cosines,
+    /// compared squared with cos²θ (no square roots or arc tangents on the hot path).
+    fn skinny(&self, p: [Point2; 3]) -> Option<usize> {
+        let l = [dist2(p[1], p[2]), dist2(p[2], p[0]), dist2(p[0], p[1])];
+        let k = if l[0] <= l[1] && l[0] <= l[2] {
+            0
+        } else if l[1] <= l[2] {
+            1
         } else {
-            90.0 + min
+            2
         };
-        Some(key.max(0.0).to_bits())
+        let (lb, lc) = (l[(k + 1) % 3], l[(k + 2) % 3]);
+        let num = lb + lc - l[k];
+        (num > 0.0 && num * num > 4.0 * self.cos2 * lb * lc).then_some(k)
+    }
+
+    /// Is the small angle of triangle `t` (at corner `k`) the input's? The corner between two
+    /// constrained edges, or the shortest edge (opposite that corner) across a small input
+    /// angle: ends on two pieces of boundary that meet at an apex, on one shell around it,
+    /// where splitting would only cut the wedge closer to the apex for ever (Shewchuk's rule
+    /// in Triangle).
+    fn forced(&self, t: u32, k: usize) -> bool {
+        let e_out = 3 * t + k as u32;
+        let e_in = prev(e_out);
+        if self.m.cons[e_out as usize] != NONE && self.m.cons[e_in as usize] != NONE {
+            return true;
+        }
+        self.across_a_wedge(self.m.v(next(e_out)), self.m.v(prev(e_out)))
+    }
+
+    /// Domain triangles below the angle bound that the input forces ([`Refiner::forced`]).
+    fn count_forced(&self) -> usize {
+        (0..self.m.tri.len() as u32)
+            .filter(|&t| self.in_domain(t))
+            .filter(|&t| {
+                let p = self.m.tri[t as usize].map(|v| self.p(v));
+                self.skinny(p).is_some_and(|k| self.forced(t, k))
+            })
+            .count()
+    }
+
+    /// The pre-refinement ends of the boundary piece refinement vertex `v` lies on.
+    fn ends_of(&self, v: u32) -> Option<[u32; 2]> {
+        let i = (v as usize).checked_sub(self.start)?;
+        self.ends.get(i).copied().filter(|e| e[0] != NONE)
+    }
+
+    /// Are `u` and `w` refinement vertices on two different boundary pieces with a common end
+    /// (the apex), at the same distance from it?
+    fn across_a_wedge(&self, u: u32, w: u32) -> bool {
+        let (Some(a), Some(b)) = (self.ends_of(u), self.ends_of(w)) else {
+            return false;
+        };
+        let same = |x: [u32; 2], y: [u32; 2]| {
+            (x[0] == y[0] && x[1] == y[1]) || (x[0] == y[1] && x[1] == y[0])
+        };
+        if same(a, b) {
+            return false;
+        }
+        let Some(&apex) = a.iter().find(|&&x| b.contains(&x)) else {
+            return false;
+        };
+        let o = self.p(apex);
+        let (du, dw) = (dist2(self.p(u), o), dist2(self.p(w), o));
+        du < SAME_SHELL * dw && dw < SAME_SHELL * du
     }
 
     fn push_triangle(&mut self, t: u32) {
         if let Some(k) = self.badness(t) {
-            self.tris.push((Reverse(k), self.m.tri[t as usize]));
+            self.tris.push(k, t, self.m.tri[t as usize]);
         }
     }
 
@@ -449,7 +550,7 @@ impl Refiner<'_> {
         [e, self.m.twin[e as usize]].iter().any(|&h| {
             let t = h / 3;
             let apex = self.m.v(prev(h));
-            self.in_domain(t) && apex != INF && encroaches(self.p(apex), pa, pb)
+            self.in_domain(t) && apex != INF && encroaches(self.p(apex), pa, pb, self.lens)
         })
     }
 
@@ -504,15 +605,14 @@ impl Refiner<'_> {
                 self.split_segment(e);
                 continue;
             }
-            let Some((_, [a, b, c])) = self.tris.pop() else {
+            let Some((t, [a, b, c])) = self.tris.pop() else {
                 self.m.log = None;
                 return;
             };
-            let Some(e) = self.edge(a, b) else { continue };
-            if self.m.v(prev(e)) != c {
+            let now = self.m.tri[t as usize];
+            if !self.m.is_live(t) || !(now == [a, b, c] || now == [b, c, a] || now == [c, a, b]) {
                 continue;
             }
-            let t = e / 3;
             if self.badness(t).is_none() {
                 continue;
             }
@@ -529,7 +629,7 @@ impl Refiner<'_> {
 
     /// Splits the constrained edges `[a, b]` the triangle `abc` defers to; re-queues the
     /// triangle when one was split.
-    fn defer(&mut self, hit: Vec<[u32; 2]>, tri: [u32; 3]) {
+    fn defer(&mut self, hit: Vec<[u32; 2]>, t: u32, tri: [u32; 3]) {
         let mut any = false;
         for [u, w] in hit {
             if let Some(e) = self.edge(u, w) {
@@ -539,20 +639,26 @@ impl Refiner<'_> {
             }
         }
         if any {
-            self.tris.push((Reverse(0), tri));
+            self.tris.retry(t, tri);
         }
     }
 
-    /// Splits the constrained edge `e`: at its midpoint, or on a power-of-two shell around an
-    /// input vertex at one end. False when it is too short to split.
+    /// Splits the constrained edge `e`: on a power-of-two shell around an end that meets
+    /// another constrained edge in a triangle beside it (two pieces at an angle below 180°,
+    /// which could otherwise encroach on each other for ever: Ruppert's concentric shells, as
+    /// Triangle places them), else at its midpoint. False when it is too short to split.
     fn split_segment(&mut self, e: u32) -> bool {
         let (a, b) = (self.m.v(e), self.m.v(next(e)));
         let (pa, pb) = (self.p(a), self.p(b));
-        let input = |v: u32| (v as usize) < self.input;
-        let t = match (input(a), input(b)) {
+        let f = self.m.twin[e as usize];
+        let cons = |h: u32| self.m.cons[h as usize] != NONE;
+        let ghost = self.m.is_ghost(f / 3);
+        let at_a = cons(prev(e)) || (!ghost && cons(next(f)));
+        let at_b = cons(next(e)) || (!ghost && cons(prev(f)));
+        let t = match (at_a, at_b) {
+            (_, true) => 1.0 - shell(pb, pa),
             (true, false) => shell(pa, pb),
-            (false, true) => 1.0 - shell(pb, pa),
-            _ => 0.5,
+            (false, false) => 0.5,
         };
         let x = [pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])];
         // The rounded point may be off the edge's line by a rounding error: the edge is split
@@ -562,10 +668,12 @@ impl Refiner<'_> {
         let mid = [pa[0] * 0.5 + pb[0] * 0.5, pa[1] * 0.5 + pb[1] * 0.5];
         // On a hull edge a point rounded inside would dent the hull: a few ulps outward too.
         let out = [pb[1] - pa[1], pa[0] - pb[0]];
-        let step = |x: Point2, k: u32| {
+        // `k` ulps outward (inward for negative `k`) in each coordinate.
+        let step = |x: Point2, k: i32| {
             let mv = |c: f64, d: f64| {
                 let mut c = c;
-                for _ in 0..k {
+                for _ in 0..k.unsigned_abs() {
+                    let d = if k < 0 { -d } else { d };
                     c = if d > 0.0 {
                         next_float(c, true)
                     } else if d < 0.0 {
@@ -578,17 +686,136 @@ impl Refiner<'_> {
             };
             [mv(x[0], out[0]), mv(x[1], out[1])]
         };
-        let candidates = [x, mid, step(x, 1), step(mid, 1), step(x, 2), step(mid, 2)];
-        let Some(x) = candidates.into_iter().find(|&x| {
-            !crate::order::same2(x, pa) && !crate::order::same2(x, pb) && self.splits(e, x)
-        }) else {
+        let fits = |r: &Self, x: Point2| {
+            !crate::order::same2(x, pa) && !crate::order::same2(x, pb) && r.splits(e, x)
+        };
+        let shell_point = [x, step(x, 1), step(x, 2)]
+            .into_iter()
+            .find(|&x| fits(self, x));
+        // On the hull (or beside a flat outside triangle) the shell point can fail the checks:
+        // it becomes a vertex beside the piece rather than giving way to the midpoint (often
+        // exact on the hull, but off the shells: two pieces at a small angle would then be cut
+        // at unequal distances from the apex and encroach on each other for ever).
+        let x = match shell_point {
+            Some(x) => x,
+            None if self.split_bent(
+                e,
+                &[
+                    x,
+                    step(x, -1),
+                    step(x, 1),
+                    step(x, -2),
+                    step(x, 2),
+                    mid,
+                    step(mid, -1),
+                    step(mid, 1),
+                ],
+            ) =>
+            {
+                return true
+            }
+            None => match [mid, step(mid, 1), step(mid, 2)]
+                .into_iter()
+                .find(|&x| fits(self, x))
+            {
+                Some(x) => x,
+                None => return false,
+            },
+        };
+        // The piece's pre-refinement ends: its own, or those of the refinement vertex at an
+        // end (every vertex along one boundary piece has the same).
+        let ends = self
+            .ends_of(a)
+            .or_else(|| self.ends_of(b))
+            .unwrap_or([a, b]);
+        let v = self.m.push_point(x);
+        self.m.insert_at(v, Location::Edge(e));
+        // The spokes to the apexes are Delaunay when the point is on the old edge's line;
+        // rounded off it beside a sliver (a bent piece, or the sliver of a hull split) one can
+        // fail: legalized too.
+        let spokes: Vec<u32> = self
+            .m
+            .star(v)
+            .filter(|&h| self.m.cons[h as usize] == NONE)
+            .collect();
+        self.m.legalize_edges(&spokes);
+        self.added.push(v);
+        self.mark(v, ends);
+        self.around();
+        true
+    }
+
+    /// Splits the boundary piece `e` where no candidate point passes [`Refiner::splits`]: on
+    /// the convex hull where no point on or outside it keeps the hull convex (a straight run
+    /// of hull vertices, a slope no float point lies on), or beside a flat triangle outside the
+    /// domain. A candidate strictly inside the domain triangle beside the piece becomes its
+    /// vertex; the piece bends through it (both new edges take `e`'s label) and the sliver left
+    /// between it and the old edge joins the outside (the old edge is legalized there). Not for
+    /// a piece with the domain on both sides, nor for the hull edges of `keep_convex_hull`,
+    /// which must stay edges.
+    fn split_bent(&mut self, e: u32, candidates: &[Point2]) -> bool {
+        let label = self.m.cons[e as usize];
+        if label == HULL {
+            return false;
+        }
+        let outside =
+            |r: &Self, h: u32| r.m.is_ghost(h / 3) || r.m.region[(h / 3) as usize] == NONE;
+        let f = self.m.twin[e as usize];
+        let e = match (outside(self, e), outside(self, f)) {
+            (false, true) => e,
+            (true, false) => f,
+            _ => return false,
+        };
+        let (a, b, c) = (self.m.v(e), self.m.v(next(e)), self.m.v(prev(e)));
+        let (pa, pb, pc) = (self.p(a), self.p(b), self.p(c));
+        let ccw = |p: Point2, q: Point2, r: Point2| orient2d(p, q, r) == Orientation::Ccw;
+        let Some(x) = candidates
+            .iter()
+            .copied()
+            .find(|&x| ccw(pa, pb, x) && ccw(pb, pc, x) && ccw(pc, pa, x))
+        else {
             return false;
         };
         let v = self.m.push_point(x);
-        self.m.insert_at(v, Location::Edge(e));
+        self.m.insert_at(v, Location::Face(e / 3));
+        // Lawson flips only the edges opposite `v`: a → b (constrained) stays, and so do the
+        // spokes v–a and v–b, now the piece.
+        let (Some(ab), Some(bv), Some(va)) = (self.edge(a, b), self.edge(b, v), self.edge(v, a))
+        else {
+            debug_assert!(false, "the sliver a b v after inserting v beside a b");
+            return false;
+        };
+        let ba = self.m.twin[ab as usize];
+        for h in [ab, ba] {
+            self.m.cons[h as usize] = NONE;
+        }
+        for h in [bv, va] {
+            self.m.cons[h as usize] = label;
+            let g = self.m.twin[h as usize];
+            self.m.cons[g as usize] = label;
+        }
+        self.m.region[(ab / 3) as usize] = NONE;
+        if !self.m.is_ghost(ba / 3) {
+            // Both sides of a → b are outside now: flips there keep the outside's region.
+            self.m.legalize_edges(&[ab]);
+        }
+        let ends = self
+            .ends_of(a)
+            .or_else(|| self.ends_of(b))
+            .unwrap_or([a, b]);
         self.added.push(v);
+        self.mark(v, ends);
         self.around();
         true
+    }
+
+    /// Records the piece ends of a new refinement vertex (`[NONE, NONE]`: free).
+    fn mark(&mut self, v: u32, ends: [u32; 2]) {
+        let i = v as usize - self.start;
+        if self.ends.len() <= i {
+            self.ends.resize(i + 1, [NONE, NONE]);
+        }
+        self.ends[i] = ends;
     }
 
     /// Can the edge of half-edge `e` (in a real triangle) be split at `x`, near its line?
@@ -659,7 +886,7 @@ impl Refiner<'_> {
                 Some(e) => {
                     if self.m.cons[e as usize] != NONE {
                         let s = [self.m.v(e), self.m.v(next(e))];
-                        self.defer(vec![s], [a, b, c]);
+                        self.defer(vec![s], t, [a, b, c]);
                         return;
                     }
                     let h = self.m.twin[e as usize];
@@ -690,7 +917,7 @@ impl Refiner<'_> {
         if let Location::Edge(e) = loc {
             if self.m.cons[e as usize] != NONE {
                 let s = [self.m.v(e), self.m.v(next(e))];
-                self.defer(vec![s], [a, b, c]);
+                self.defer(vec![s], t, [a, b, c]);
                 return;
             }
         }
@@ -700,12 +927,13 @@ impl Refiner<'_> {
             Location::Edge(e) => e / 3,
             _ => return,
         };
-        let mut cavity = vec![start];
-        let mut seen = crate::hash::FastSet::default();
-        seen.insert(start);
+        // A handful of triangles: a list searched in place beats a hash set.
+        let mut cavity = std::mem::take(&mut self.cavity);
+        cavity.clear();
+        cavity.push(start);
         if let Location::Edge(e) = loc {
             let u = self.m.twin[e as usize] / 3;
-            if seen.insert(u) {
+            if u != start {
                 cavity.push(u);
             }
         }
@@ -718,25 +946,25 @@ impl Refiner<'_> {
                 let e = 3 * t + k;
                 if self.m.cons[e as usize] != NONE {
                     let (u, w) = (self.m.v(e), self.m.v(next(e)));
-                    if encroaches(x, self.p(u), self.p(w)) {
+                    if encroaches(x, self.p(u), self.p(w), self.lens) {
                         hit.push([u, w]);
                     }
                     continue;
                 }
                 let h = self.m.twin[e as usize];
                 let u = h / 3;
-                if self.m.is_ghost(u) || seen.contains(&u) {
+                if self.m.is_ghost(u) || cavity.contains(&u) {
                     continue;
                 }
                 let [p0, p1, p2] = self.m.tri[u as usize].map(|v| self.p(v));
                 if incircle(p0, p1, p2, x) == CircleSide::Inside {
-                    seen.insert(u);
                     cavity.push(u);
                 }
             }
         }
+        self.cavity = cavity;
         if !hit.is_empty() {
-            self.defer(hit, [a, b, c]);
+            self.defer(hit, t, [a, b, c]);
             return;
         }
         let v = self.m.push_point(x);
@@ -756,7 +984,10 @@ impl Refiner<'_> {
         let m = [(u[0] + w[0]) * 0.5, (u[1] + w[1]) * 0.5];
         let l = lens[k].sqrt();
         let beta = self.ratio;
-        let h = l * (beta + (beta * beta - 0.25).max(0.0).sqrt());
+        // 95 % of the way (Triangle's 0.475): a new triangle exactly at the bound comes out a
+        // rounding error below it about half the time and is split again (measured: a third
+        // more points on polygons of a hundred vertices).
+        let h = 0.95 * l * (beta + (beta * beta - 0.25).max(0.0).sqrt());
         let dc = dist2(m, cc).sqrt();
         if dc.is_nan() || dc <= h || dc == 0.0 {
             return cc;
@@ -766,14 +997,68 @@ impl Refiner<'_> {
     }
 }
 
-/// Where to split the piece from input vertex `a` to `b`: the fraction of the way at which a
-/// circle of power-of-two radius around `a` meets it, nearest to the middle.
+/// The bad triangles, smallest first by a key's binary exponent (the key is a squared length:
+/// classes of lengths within a factor √2, as Triangle's queues), first in first out within
+/// a class: O(1) a step, where a heap's order costs a logarithm and buys nothing.
+#[derive(Default)]
+struct Queue {
+    /// Per exponent: slot and corners (the slot still holds them while the triangle exists).
+    buckets: Vec<std::collections::VecDeque<(u32, [u32; 3])>>,
+    /// No bucket below this one has entries.
+    low: usize,
+    /// Triangles to retry first (their encroached segments were just split).
+    urgent: Vec<(u32, [u32; 3])>,
+}
+
+impl Queue {
+    /// Queues triangle `t` (slot, corners) under `key`, the bits of a non-negative float.
+    fn push(&mut self, key: u64, t: u32, tri: [u32; 3]) {
+        let b = (key >> 52) as usize;
+        if self.buckets.len() <= b {
+            self.buckets.resize_with(b + 1, Default::default);
+        }
+        self.buckets[b].push_back((t, tri));
+        self.low = self.low.min(b);
+    }
+
+    /// Queues triangle `t` ahead of all others.
+    fn retry(&mut self, t: u32, tri: [u32; 3]) {
+        self.urgent.push((t, tri));
+    }
+
+    fn pop(&mut self) -> Option<(u32, [u32; 3])> {
+        if let Some(x) = self.urgent.pop() {
+            return Some(x);
+        }
+        while self.low < self.buckets.len() {
+            if let Some(x) = self.buckets[self.low].pop_front() {
+                return Some(x);
+            }
+            self.low += 1;
+        }
+        None
+    }
+
+    fn is_empty(&self) -> bool {
+        self.urgent.is_empty()
+            && self.buckets[self.low.min(self.buckets.len())..]
+                .iter()
+                .all(|b| b.is_empty())
+    }
+}
+
+/// Where to split the piece from `a` to `b` around `a`: the fraction of the way to a circle
+/// of power-of-two radius between a third and two thirds of its length (Triangle's choice).
 fn shell(a: Point2, b: Point2) -> f64 {
     let l = dist2(a, b).sqrt();
     if !(l > 0.0 && l.is_finite()) {
         return 0.5;
     }
-    let r = 2f64.powi((l * 0.5).log2().round() as i32);
+    // 2^k with l/3 <= 2^k <= 2l/3.
+    let mut r = 2f64.powi((l / 3.0).log2().ceil() as i32);
+    if r > l / 1.5 {
+        r *= 0.5;
+    }
     let t = r / l;
     if (0.25..=0.75).contains(&t) {
         t

@@ -84,7 +84,7 @@ pub fn triangulate(rings: &[Vec<Point2>]) -> Result<Vec<[u32; 3]>, Error> {
     // The checks passed, so no edges cross and there are no Steiner points to name.
     if !out.steiner.is_empty() {
         return Err(Error::Degenerate {
-            what: "the polygon's rings cross after the checks passed".into(),
+            what: "the polygon's rings cross after the checks passed",
         });
     }
     Ok(out.triangles)

@@ -336,6 +336,19 @@ fn polygon_folded_hole_is_dropped() {
     }
 }
 
+// See: long_random_bytes (TESSERA_FUZZ_SEED=1), random input 718: the square with a hole of
+// the voronoi check, clipped by the Voronoi cells of nine near-integer sites; cell 0 comes
+// out with an edge and its reverse (`an edge and its reverse in cell 0`). It fails the same
+// with the region ear-clipped (as before issue 13) as over its CDT, so it is the clip's glue,
+// not the region's triangles: likely a Voronoi vertex exactly on a region diagonal, keyed
+// apart in the two triangles' pieces. voronoi/clip is issue 4's: ignored until fixed.
+#[test]
+#[ignore = "Voronoi clip to a holed square leaves an edge and its reverse; reported in the issue-13 note"]
+fn voronoi_clip_region_diagonal_through_a_vertex() {
+    let data = b"\x48\xe3\x35\x96\x4d\x80\x49\xf3\xcc\xa6\xb7\x40\x22\x7c\x0f\x74\xa3\x12\x70\x2f\x15\xf1\x23\xe9\x7d\xf0\x68\xfb\x37\xbd\x01\xfd\x43\xd9\x33";
+    tessera_testing::fuzz::check_voronoi(data);
+}
+
 /// The crashes found by fuzzing whose fixes belong to other files: `fuzz/crashes/<target>/`,
 /// replayed on demand; once a fix lands, move the file to `fuzz/corpus/<target>/` (then
 /// `corpus_files` keeps it) and drop the `#[ignore]` of its named test above.

@@ -32,6 +32,50 @@ fn check_mesh(cdt: &Cdt, bound: f64, what: &str) -> (usize, usize, usize) {
     validate_cdt(cdt).unwrap_or_else(|v| panic!("{what}: {v}"));
     let pts = cdt.points();
     let regions = cdt.regions();
+    // The input segments each refinement point lies on (none for free points).
+    let mut on: std::collections::HashMap<u32, Vec<u32>> = Default::default();
+    for s in cdt.steiner() {
+        on.insert(s.vertex, s.segments.clone());
+    }
+    let segs = cdt.segments();
+    // Where two input segments meet: a common end, or the Steiner point where they cross.
+    let crossings: Vec<(u32, &[u32])> = cdt
+        .steiner()
+        .iter()
+        .filter(|s| s.segments.len() >= 2)
+        .map(|s| (s.vertex, s.segments.as_slice()))
+        .collect();
+    let apexes = |a: u32, b: u32| -> Vec<u32> {
+        let (x, y) = (segs[a as usize], segs[b as usize]);
+        let mut out: Vec<u32> = x.iter().copied().filter(|o| y.contains(o)).collect();
+        out.extend(
+            crossings
+                .iter()
+                .filter(|(_, s)| s.contains(&a) && s.contains(&b))
+                .map(|(v, _)| *v),
+        );
+        out
+    };
+    // The shells' wedge: the short edge's ends on two input segments from one apex, equally
+    // far from it (Triangle's 0.1 %).
+    let wedge = |u: u32, w: u32| -> bool {
+        let (Some(su), Some(sw)) = (on.get(&u), on.get(&w)) else {
+            return false;
+        };
+        su.iter().any(|&a| {
+            sw.iter().any(|&b| {
+                a != b
+                    && apexes(a, b).into_iter().any(|o| {
+                        let o = pts[o as usize];
+                        let d = |v: u32| {
+                            let p = pts[v as usize];
+                            (p[0] - o[0]).powi(2) + (p[1] - o[1]).powi(2)
+                        };
+                        d(u) < 1.002 * d(w) && d(w) < 1.002 * d(u)
+                    })
+            })
+        })
+    };
     let (mut inside, mut forced, mut left) = (0, 0, 0);
     for (i, (t, &r)) in cdt.triangles().iter().zip(&regions).enumerate() {
         if r == OUTSIDE {
@@ -45,17 +89,18 @@ fn check_mesh(cdt: &Cdt, bound: f64, what: &str) -> (usize, usize, usize) {
                 .min_by(|&a, &b| q.angles[a].total_cmp(&q.angles[b]))
                 .unwrap();
             let (out, inn) = (3 * i as u32 + k as u32, 3 * i as u32 + ((k as u32 + 2) % 3));
-            if cdt.is_constrained(out) && cdt.is_constrained(inn) {
+            let (u, w) = (t[(k + 1) % 3], t[(k + 2) % 3]);
+            if (cdt.is_constrained(out) && cdt.is_constrained(inn)) || wedge(u, w) {
                 forced += 1;
             } else {
                 left += 1;
             }
         }
     }
-    // Open (issue 13): a few triangles stay below the bound where no split point passes the
-    // exact checks or the off-centre walk leaves through the hull; at most 2 % of them.
+    // Open (issue 13): a triangle stays below the bound where no split point passes the exact
+    // checks; none in these tests but a handful in the real water fixtures.
     assert!(
-        left * 50 <= inside,
+        left * 200 <= inside,
         "{what}: {left} of {inside} triangles below {bound}"
     );
     (inside, forced, left)
@@ -178,6 +223,55 @@ fn small_input_angles_end_and_are_reported() {
     }
 }
 
+/// Small input angles that ran the refinement into its Steiner budget (millions of points)
+/// before the shells' wedge rule: a spur bending back by 3.4° beside a corner (A), and a
+/// self-crossing ring whose crossings are the apexes of small angles (B). Triangle (`-pq30`)
+/// makes 498 and 295 triangles on them.
+#[test]
+fn small_angles_at_a_spur_and_at_crossings_end() {
+    let a = [
+        [4222.0, 1658.0],
+        [3489.0, 2242.0],
+        [3495.0, 2251.0],
+        [3372.0, 2260.0],
+        [2821.0, 4035.0],
+        [3489.6481481481483, 2241.8703703703704],
+    ];
+    let a_segs = [[4, 0], [0, 5], [1, 2], [2, 5], [5, 3], [3, 4]];
+    let b = [
+        [2376.0, 4180.0],
+        [2432.0, 4011.0],
+        [2433.0, 4025.0],
+        [2427.0, 4012.0],
+        [2542.0, 3694.0],
+    ];
+    let b_segs: Vec<[u32; 2]> = (0..5).map(|i| [i, (i + 1) % 5]).collect();
+    for (name, pts, segs) in [("A", &a[..], &a_segs[..]), ("B", &b[..], &b_segs[..])] {
+        for bound in [20.7, 30.0] {
+            let mut cdt = triangulate(pts, segs).unwrap();
+            let rep = cdt
+                .refine(&Quality {
+                    min_angle: bound,
+                    ..Quality::default()
+                })
+                .unwrap();
+            let what = format!("{name} at {bound}°");
+            let (inside, forced, left) = check_mesh(&cdt, bound, &what);
+            assert!(
+                !rep.budget_exhausted && rep.steiner < 2_000,
+                "{what}: {rep:?}"
+            );
+            assert_eq!(
+                (rep.triangles, rep.below_bound),
+                (inside, forced + left),
+                "{what}"
+            );
+            assert_eq!(left, 0, "{what}: {rep:?}");
+            assert!(forced >= 1 && rep.forced >= forced, "{what}: {rep:?}");
+        }
+    }
+}
+
 #[test]
 fn the_budget_is_kept() {
     let pts = [[0.0, 0.0], [100.0, 0.0], [100.0, 1.0], [0.0, 1.0]];
@@ -230,6 +324,7 @@ fn earcut_water_at_thirty_degrees() {
         assert!(!rep.budget_exhausted, "{name}: {rep:?}");
         assert_eq!(rep.triangles, inside);
         assert_eq!(rep.below_bound, forced + left, "{name}");
+        assert!(rep.forced <= rep.below_bound, "{name}");
         println!("{name}: {rep:?}");
     }
 }
