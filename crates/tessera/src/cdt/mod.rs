@@ -644,6 +644,7 @@ impl Cdt {
                 list.push(s);
             }
         }
+        list.sort_unstable();
         let m = if list.len() == 1 {
             list[0]
         } else {
@@ -666,8 +667,21 @@ impl Cdt {
 
     /// Inserts the segments from index `from` on.
     fn insert_segments(&mut self, from: usize) -> Result<(), Error> {
-        let mut tasks = Vec::new();
-        for i in (from..self.segments.len()).rev() {
+        let Some(mesh) = self.mesh.take() else {
+            return Err(Error::Degenerate {
+                what: "no triangles to insert segments into",
+            });
+        };
+        // Each segment is cut at the vertices on it first, and pieces given more than once
+        // (copies of a segment in either direction: rings sharing an edge; collinear segments
+        // that overlap) are one piece with a merged label from the start. Inserted apart, a
+        // crossing would bend the first copy through its rounded crossing point, and the
+        // second, straight, would cross it again and again.
+        let mut pieces: Vec<(u32, u32, u32)> = Vec::new();
+        let mut first: crate::hash::FastMap<[u32; 2], usize> = Default::default();
+        let mut scratch = segments::Scratch::default();
+        let mut chain = Vec::new();
+        for i in from..self.segments.len() {
             let [a, b] = self.segments[i];
             let (a, b) = (self.rep[a as usize], self.rep[b as usize]);
             if a == b {
@@ -675,9 +689,25 @@ impl Cdt {
                     .push(Warning::ZeroLengthSegment { segment: i as u32 });
                 continue;
             }
-            tasks.push((a, b, i as u32));
+            mesh.chain(a, b, &mut scratch, &mut chain);
+            for w in chain.windows(2) {
+                let (u, v) = (w[0], w[1]);
+                match first.entry([u.min(v), u.max(v)]) {
+                    std::collections::hash_map::Entry::Occupied(k) => {
+                        let t = *k.get();
+                        pieces[t].2 = self.merge(pieces[t].2, i as u32);
+                    }
+                    std::collections::hash_map::Entry::Vacant(k) => {
+                        k.insert(pieces.len());
+                        pieces.push((u, v, i as u32));
+                    }
+                }
+            }
         }
-        self.run_tasks(tasks)
+        self.mesh = Some(mesh);
+        // Popped from the back: the first segment's pieces first.
+        pieces.reverse();
+        self.run_tasks(pieces)
     }
 
     /// Inserts segment pieces `(a, b, label)` from the back of `tasks`, splitting at vertices

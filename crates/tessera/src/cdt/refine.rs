@@ -61,7 +61,10 @@ pub struct Quality {
     /// Region seeds.
     pub regions: Vec<RegionSeed>,
     /// Mesh the whole convex hull (its edges become boundary), instead of only what the
-    /// segments enclose.
+    /// segments enclose. Known limit: a hull piece that no float point splits on its line
+    /// (a straight run of hull vertices at a slope no float lies on) is cut at an exact
+    /// midpoint or not at all, so on thin hulls some triangles stay below the bound unforced
+    /// (about 2 % in the random tests); segments on the hull bend inward instead.
     pub keep_convex_hull: bool,
 }
 

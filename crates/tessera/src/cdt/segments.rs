@@ -45,6 +45,8 @@ pub(crate) struct Scratch {
     boundary: FastMap<u64, (u32, u32)>,
     region: crate::hash::FastSet<u32>,
     made: FastMap<u64, u32>,
+    /// Labels of constrained edges inside a replaced region.
+    inside: FastMap<u64, u32>,
     slots: Vec<u32>,
 }
 
@@ -103,6 +105,27 @@ impl Mesh {
                     f = prev(g);
                 }
             }
+        }
+    }
+
+    /// The vertices on the segment from `a` to `b` in order, `a` and `b` included, as far as
+    /// the walk gets before a constrained edge across it (then `b` follows directly): the
+    /// pieces the segment is split into, found before anything is inserted.
+    pub(crate) fn chain(&self, a: u32, b: u32, s: &mut Scratch, out: &mut Vec<u32>) {
+        out.clear();
+        out.push(a);
+        let mut cur = a;
+        while cur != b {
+            let c = match self.leave(cur, b) {
+                Some(Leave::Along(e)) => self.v(next(e)),
+                Some(Leave::Through(f)) => match self.walk(cur, b, f, s) {
+                    Walk::Reached { c } => c,
+                    Walk::Blocked(_) => b,
+                },
+                None => b,
+            };
+            out.push(c);
+            cur = c;
         }
     }
 
@@ -182,13 +205,19 @@ impl Mesh {
         s.region.extend(slots.iter().copied());
         // The boundary half-edges, by their ends, with their outside twins and labels.
         s.boundary.clear();
+        s.inside.clear();
         for &t in slots {
             for k in 0..3 {
                 let h = 3 * t + k;
                 let g = self.twin[h as usize];
+                let (u, v) = (self.v(h), self.v(next(h)));
                 if !s.region.contains(&(g / 3)) {
-                    let (u, v) = (self.v(h), self.v(next(h)));
                     s.boundary.insert(key(u, v), (g, self.cons[h as usize]));
+                } else if self.cons[h as usize] != NONE {
+                    // A constrained edge with the region on both sides: a segment passing
+                    // around a vertex crosses every triangle of its star but this edge (a
+                    // slit in the cavity, walked on both sides, made again by the fill).
+                    s.inside.insert(key(u, v), self.cons[h as usize]);
                 }
             }
         }
@@ -213,7 +242,7 @@ impl Mesh {
                     self.twin[h as usize] = g;
                     let lab = match inner {
                         Some((a, c, label)) if (u, v) == (a, c) || (u, v) == (c, a) => label,
-                        _ => NONE,
+                        _ => s.inside.get(&key(u, v)).copied().unwrap_or(NONE),
                     };
                     self.cons[h as usize] = lab;
                 } else if let Some(&(g, lab)) = s.boundary.get(&key(u, v)) {

@@ -291,3 +291,134 @@ fn faces_are_split_by_closed_rings() {
     assert_eq!(faces.iter().filter(|&&f| f == inner).count(), 2);
     assert_eq!(faces.iter().filter(|&&f| f == outer).count(), 8);
 }
+
+/// Found by the random refinement test (issue 13): a segment that passes around a vertex
+/// crosses every triangle of its star but one constrained edge of it (a slit in the cavity);
+/// the edge lost its label when the cavity was filled again. And copies of a segment, or
+/// collinear segments that overlap, next to crossings: inserted apart, the first was bent
+/// through a rounded crossing and the second kept crossing it (a million Steiner points).
+#[test]
+fn a_slit_in_the_cavity_and_overlapping_copies_beside_crossings() {
+    let slit: Vec<[f64; 2]> = [
+        [27, 35],
+        [16, 37],
+        [36, 3],
+        [12, 1],
+        [11, 9],
+        [8, 38],
+        [38, 35],
+        [33, 3],
+        [16, 38],
+        [24, 37],
+        [34, 27],
+        [23, 34],
+        [23, 19],
+        [35, 25],
+        [34, 15],
+        [2, 11],
+        [23, 39],
+        [14, 8],
+        [37, 8],
+        [1, 20],
+        [9, 38],
+        [22, 32],
+        [1, 9],
+    ]
+    .iter()
+    .map(|p| [f64::from(p[0]), f64::from(p[1])])
+    .collect();
+    let slit_segs = [
+        [16, 9],
+        [18, 20],
+        [10, 21],
+        [20, 3],
+        [20, 1],
+        [20, 16],
+        [6, 1],
+        [8, 20],
+        [10, 14],
+        [6, 14],
+        [20, 17],
+        [20, 22],
+        [20, 5],
+        [9, 1],
+        [11, 21],
+        [5, 20],
+        [15, 20],
+        [16, 9],
+        [20, 4],
+        [18, 3],
+        [10, 0],
+        [20, 17],
+    ];
+    let overlap: Vec<[f64; 2]> = [
+        [0, 2],
+        [3, 4],
+        [0, 4],
+        [5, 1],
+        [4, 5],
+        [2, 4],
+        [3, 3],
+        [6, 1],
+        [3, 5],
+        [4, 2],
+        [1, 5],
+        [6, 3],
+        [6, 5],
+        [5, 0],
+        [4, 4],
+        [5, 5],
+        [2, 4],
+        [0, 2],
+        [1, 3],
+    ]
+    .iter()
+    .map(|p| [f64::from(p[0]), f64::from(p[1])])
+    .collect();
+    // 17 → 12 runs through 14 and contains 0 → 14 (0 and 17 are one point).
+    let overlap_segs = [
+        [13, 2],
+        [6, 9],
+        [16, 17],
+        [1, 15],
+        [0, 13],
+        [4, 0],
+        [6, 2],
+        [3, 9],
+        [14, 10],
+        [7, 18],
+        [15, 8],
+        [17, 7],
+        [17, 12],
+        [17, 1],
+        [13, 3],
+        [8, 1],
+        [2, 17],
+        [3, 1],
+        [6, 5],
+        [18, 0],
+        [0, 14],
+        [16, 2],
+        [0, 16],
+        [4, 16],
+    ];
+    for (pts, segs) in [(&slit, &slit_segs[..]), (&overlap, &overlap_segs[..])] {
+        let mut cdt = triangulate(pts, segs).unwrap();
+        validate_cdt(&cdt).unwrap_or_else(|v| panic!("{v}"));
+        // Every copy is on the edges of its first copy: 16 → 9 twice, 0 → 14 inside 17 → 12.
+        let on = |s: u32| {
+            cdt.constraints()
+                .iter()
+                .filter(|(_, l)| l.contains(&s))
+                .count()
+        };
+        for s in 0..segs.len() as u32 {
+            assert!(on(s) >= 1, "segment {s} is on no edge");
+        }
+        let rep = cdt
+            .refine(&tessera::cdt::refine::Quality::default())
+            .unwrap();
+        assert!(!rep.budget_exhausted && rep.steiner < 1000, "{rep:?}");
+        validate_cdt(&cdt).unwrap_or_else(|v| panic!("{v}"));
+    }
+}

@@ -45,8 +45,12 @@ fn check_mesh(cdt: &Cdt, bound: f64, what: &str) -> (usize, usize, usize) {
         .filter(|s| s.segments.len() >= 2)
         .map(|s| (s.vertex, s.segments.as_slice()))
         .collect();
+    // Segments name points as given: a dropped duplicate is its kept copy.
+    let kept: std::collections::HashMap<u32, u32> =
+        cdt.duplicates().iter().map(|&[d, k]| (d, k)).collect();
+    let canon = |v: u32| kept.get(&v).copied().unwrap_or(v);
     let apexes = |a: u32, b: u32| -> Vec<u32> {
-        let (x, y) = (segs[a as usize], segs[b as usize]);
+        let (x, y) = (segs[a as usize].map(canon), segs[b as usize].map(canon));
         let mut out: Vec<u32> = x.iter().copied().filter(|o| y.contains(o)).collect();
         out.extend(
             crossings
@@ -327,4 +331,89 @@ fn earcut_water_at_thirty_degrees() {
         assert!(rep.forced <= rep.below_bound, "{name}");
         println!("{name}: {rep:?}");
     }
+}
+
+/// Random planar graphs on small integer grids (collinear points, segments through points,
+/// touching segments: the degenerate cases) and random crossing segments, refined at three
+/// bounds, with and without the convex hull: an exact CDT afterwards, every triangle at the
+/// bound or forced by the input (the oracle of `check_mesh`), the report's counts right.
+#[test]
+fn random_graphs_at_every_bound() {
+    let mut r = tessera_testing::rng::Rng::new(0x9e5);
+    let mut meshed = 0;
+    let (mut hull_unforced, mut hull_triangles) = (0, 0);
+    for run in 0..240u64 {
+        let n = 4 + r.below(20) as usize;
+        let side = [6.0, 40.0, 1000.0][run as usize % 3];
+        let pts: Vec<P> = (0..n)
+            .map(|_| [r.range(0.0, side).round(), r.range(0.0, side).round()])
+            .collect();
+        let m = 1 + r.below(2 * n as u64) as usize;
+        let segs = if run % 4 == 3 {
+            tessera_testing::oracle_cdt::any_segments(n, m, run)
+        } else {
+            tessera_testing::oracle_cdt::planar_segments(&pts, m, run)
+        };
+        let Ok(mut cdt) = triangulate(&pts, &segs) else {
+            continue; // all points on one line
+        };
+        let bound = [20.7, 28.0, 33.0][(run / 3) as usize % 3];
+        let rep = match cdt.refine(&Quality {
+            min_angle: bound,
+            keep_convex_hull: false,
+            max_steiner: Some(200_000),
+            ..Quality::default()
+        }) {
+            Ok(rep) => rep,
+            Err(e) => panic!("run {run}: {e}: {pts:?} {segs:?}"),
+        };
+        let what = format!("run {run} at {bound}°: {pts:?} {segs:?}");
+        let (inside, forced, left) = check_mesh(&cdt, bound, &what);
+        assert!(!rep.budget_exhausted, "{what}: {rep:?}");
+        assert_eq!(rep.triangles, inside, "{what}");
+        assert_eq!(rep.below_bound, forced + left, "{what}");
+        assert!(rep.forced <= rep.below_bound, "{what}");
+        meshed += usize::from(inside > 0);
+        if run % 2 == 0 {
+            // The whole hull: its pieces are boundary for the refinement only (the oracle
+            // cannot tell their wedges afterwards), so the mesh is checked for exactness, the
+            // budget and the report's own count of forced angles.
+            let mut hull = triangulate(&pts, &segs).unwrap();
+            let rep = hull
+                .refine(&Quality {
+                    min_angle: bound,
+                    keep_convex_hull: true,
+                    max_steiner: Some(200_000),
+                    ..Quality::default()
+                })
+                .unwrap_or_else(|e| panic!("{what} (hull): {e}"));
+            validate_cdt(&hull).unwrap_or_else(|v| panic!("{what} (hull): {v}"));
+            assert!(!rep.budget_exhausted, "{what} (hull): {rep:?}");
+            // KNOWN DEFECT (issue 13, open): a hull piece that no float point splits on its
+            // line (a straight run of hull vertices) can only be cut at an exact midpoint, off
+            // the shells, or not at all; on thin hulls many triangles stay below the bound
+            // unforced. Counted, not asserted, until hull pieces can bend like segments.
+            hull_unforced += rep.below_bound - rep.forced;
+            hull_triangles += rep.triangles;
+            // The hull is the domain, but for the slivers a hull segment bent inward leaves.
+            let regions = hull.regions();
+            let (mut out, mut all) = (0.0, 0.0);
+            for (t, &r) in hull.triangles().iter().zip(&regions) {
+                let [a, b, c] = t.map(|v| hull.points()[v as usize]);
+                let ar = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+                all += ar;
+                if r == OUTSIDE {
+                    out += ar;
+                }
+            }
+            assert!(
+                out <= 1e-12 * all,
+                "{what}: {out} of {all} outside the domain"
+            );
+        }
+    }
+    assert!(meshed > 150, "{meshed}");
+    println!(
+        "keep_convex_hull: {hull_unforced} of {hull_triangles} triangles below the bound unforced"
+    );
 }
