@@ -37,7 +37,7 @@
 //!   against `delaunay::triangulate` too; then the peak heap of each column at the largest n
 //!   in a child process.
 //! * `--only polygon` ([`polygons`]): `polygon::triangulate_with` (the CDT engine, default
-//!   options) and `polygon::triangulate` (strict checks, ear clipping) against earcutr on
+//!   options) and ear clipping (`Method::EarClip`, strict checks) against earcutr on
 //!   every `../shared/data/earcut/fixtures/*.json`, one row per fixture, each sample a batch
 //!   of calls of at least 1 ms ([`timing::measure_batched`]); then [`polygons::star`] rings of
 //!   10⁴, 3·10⁴ and 10⁵ vertices against spade's `bulk_load_cdt` of the ring's edges and the

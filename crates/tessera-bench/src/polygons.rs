@@ -658,7 +658,7 @@ pub fn goals(suite: &Suite, out: &mut Vec<Goal>) {
     out.push(fixture_goal(
         suite,
         "tessera-polygon-earclip",
-        "Every earcut fixture that polygon::triangulate accepts (simple rings): at least as fast as earcutr",
+        "Every earcut fixture that ear clipping accepts (simple rings): at least as fast as earcutr",
         false,
     ));
     let goal = "Star-shaped polygon of 10⁴, 3·10⁴ and 10⁵ vertices: triangulate_with (CDT) faster than spade's bulk_load_cdt of the ring";

@@ -318,10 +318,10 @@ impl PolygonPeer for Polygon {
 }
 
 /// The polygon suite's tessera columns: `triangulate_with` with the default options (the
-/// CDT engine, nesting rule, not strict; the baseline), then `triangulate` (strict checks and
-/// ear clipping).
+/// CDT engine, nesting rule, not strict; the baseline), then ear clipping (`Method::EarClip`,
+/// strict checks; earcut-compatible output).
 pub(super) fn polygon_peers() -> Vec<Box<dyn PolygonPeer>> {
-    use tessera::polygon::{triangulate, triangulate_with, Options};
+    use tessera::polygon::{triangulate_with, Method, Options};
     vec![
         Box::new(Polygon {
             id: "tessera-polygon-cdt",
@@ -331,9 +331,15 @@ pub(super) fn polygon_peers() -> Vec<Box<dyn PolygonPeer>> {
         }),
         Box::new(Polygon {
             id: "tessera-polygon-earclip",
-            name: "tessera polygon::triangulate (strict checks, ear clipping)",
+            name: "tessera polygon::triangulate_with (ear clipping, strict checks)",
             slow_on_stars: true,
-            call: |r| triangulate(r).map(|t| t.len()),
+            call: |r| {
+                let earclip = Options {
+                    method: Method::EarClip,
+                    ..Options::default()
+                };
+                triangulate_with(r, &earclip).map(|t| t.triangles.len())
+            },
         }),
     ]
 }

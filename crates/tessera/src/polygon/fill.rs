@@ -123,6 +123,22 @@ fn orientation(v: &[u32], flat: &[Point2]) -> i32 {
 /// Triangulates the rings by the fill rule over their CDT (with `extra` isolated points).
 pub(super) fn triangulate(rings: &Rings, fill: Fill) -> Result<Triangulated, Error> {
     let cdt = crate::cdt::triangulate(&rings.flat, &rings.segments)?;
+    Ok(inside(cdt, rings, fill))
+}
+
+/// Is every ring edge a single edge of `cdt`, alone on it, with no crossing anywhere? Then no
+/// two ring edges cross, overlap or end on each other: what the exact simplicity check would
+/// find, known from the CDT in O(n).
+pub(super) fn clean(cdt: &Cdt, rings: &Rings) -> bool {
+    if !cdt.steiner().is_empty() || !cdt.snapped().is_empty() || !cdt.cut_segments().is_empty() {
+        return false;
+    }
+    let constraints = cdt.constraints();
+    constraints.len() == rings.segments.len() && constraints.iter().all(|(_, s)| s.len() == 1)
+}
+
+/// The triangles of `cdt` inside the rings by the fill rule.
+pub(super) fn inside(cdt: Cdt, rings: &Rings, fill: Fill) -> Triangulated {
     let wind = winding(&cdt, rings, fill);
     let inside = |w: i32| match fill {
         Fill::Nesting => w > 0,
@@ -137,12 +153,12 @@ pub(super) fn triangulate(rings: &Rings, fill: Fill) -> Result<Triangulated, Err
         .map(|(t, _)| *t)
         .collect();
     let steiner: Vec<u32> = cdt.steiner().iter().map(|s| s.vertex).collect();
-    Ok(Triangulated {
+    Triangulated {
         points: cdt.points().to_vec(),
         triangles,
         steiner,
         cdt: Some(cdt),
-    })
+    }
 }
 
 /// The winding number of every triangle: 0 outside the hull, and across an edge `x → y` (the

@@ -47,7 +47,9 @@ use crate::{Error, Point2};
 /// first copy. Every unconstrained edge is locally Delaunay: of all triangulations of the
 /// polygon, this one has the largest smallest angle.
 ///
-/// Complexity: O(n log n) expected, for the checks and the CDT alike.
+/// Complexity: O(n log n) expected: the CDT tells simple rings apart in O(n) (each ring edge
+/// an edge of its own, no crossing); the exact simplicity check, quadratic on stars, runs
+/// only on rings that are not, to name the defect.
 ///
 /// # Errors
 /// [`Error::TooFewPoints`] for an outer ring of fewer than 3 distinct vertices or no ring,
@@ -182,10 +184,10 @@ pub fn triangulate_with(rings: &[Vec<Point2>], options: &Options) -> Result<Tria
             });
         }
         let checked = check::rings(rings, &flat)?;
-        check::simple(&checked, &flat)?;
-        check::passes(&checked, &flat)?;
-        check::nesting(&checked, &flat)?;
         if options.method == Method::EarClip {
+            check::simple(&checked, &flat)?;
+            check::passes(&checked, &flat)?;
+            check::nesting(&checked, &flat)?;
             let triangles = earclip::triangulate(&checked, &flat)?;
             return Ok(Triangulated {
                 points: flat,
@@ -198,7 +200,23 @@ pub fn triangulate_with(rings: &[Vec<Point2>], options: &Options) -> Result<Tria
         // The checks oriented the simple rings exactly; the area sign of `fill::segments` is
         // rounded (a thin ring far from the origin can come out with the wrong sign).
         fill::orient_as(&mut prepared, &checked);
-        return fill::triangulate(&prepared, options.fill);
+        let cdt = match crate::cdt::triangulate(&prepared.flat, &prepared.segments) {
+            Ok(cdt) => cdt,
+            Err(e) => {
+                // Rings that defeat the CDT are not simple: name the defect where there is one.
+                check::simple(&checked, &flat)?;
+                return Err(e);
+            }
+        };
+        // Simple rings leave every ring edge an edge of its own in the CDT: the exact
+        // simplicity check (quadratic where many long edges share its buckets, as in a star)
+        // runs only otherwise, to name the defect (or to pass spikes and flat holes).
+        if !fill::clean(&cdt, &prepared) {
+            check::simple(&checked, &flat)?;
+        }
+        check::passes(&checked, &flat)?;
+        check::nesting(&checked, &flat)?;
+        return Ok(fill::inside(cdt, &prepared, options.fill));
     }
     let prepared = fill::segments(rings)?;
     fill::triangulate(&prepared, options.fill)
