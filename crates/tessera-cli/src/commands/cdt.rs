@@ -875,15 +875,7 @@ fn write_output(
         CdtFormat::Svg => {
             let constrained: Vec<[u32; 2]> = constraints.iter().map(|(e, _)| *e).collect();
             // A quality mesh is judged by its angles: each triangle on the angle ramp.
-            let min_angles: Option<Vec<f64>> = quality.map(|_| {
-                triangles
-                    .iter()
-                    .map(|t| {
-                        let [a, b, c] = t.map(|i| points[i as usize]);
-                        tessera::quality::triangle(a, b, c).min_angle().to_degrees()
-                    })
-                    .collect()
-            });
+            let min_angles = quality.map(|_| svg::min_angles(points, triangles));
             let scene = svg::CdtScene {
                 points,
                 triangles,

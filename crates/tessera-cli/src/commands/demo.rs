@@ -149,14 +149,7 @@ pub fn run(config: Config) -> Result<()> {
 
     // The Delaunay triangulation, each triangle coloured by its smallest angle.
     let tri = tessera::delaunay::triangulate(&points).map_err(lib)?;
-    let min_angles: Vec<f64> = tri
-        .triangles()
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| points[i as usize]);
-            tessera::quality::triangle(a, b, c).min_angle().to_degrees()
-        })
-        .collect();
+    let min_angles = svg::min_angles(&points, tri.triangles());
     let path = config.dir.join("delaunay.svg");
     let scene = svg::TriangleScene {
         points: &points,

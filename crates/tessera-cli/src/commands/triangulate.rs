@@ -367,7 +367,7 @@ fn write_output(
         OutputFormat::Svg => {
             let min_angles = config
                 .color_by_angle
-                .then(|| triangle_min_angles(points, tri));
+                .then(|| svg::min_angles(points, tri.triangles()));
             let s = &stats["min_angle_deg"];
             let min_text = s
                 .as_f64()
@@ -434,18 +434,6 @@ fn write_output(
             out.write(config.quiet, &what, |w| mesh::write(w, format, &m))
         }
     }
-}
-
-/// The smallest angle (degrees) of each triangle, in triangle order, from the library's
-/// per-triangle quality.
-fn triangle_min_angles(points: &[[f64; 2]], tri: &Triangulation) -> Vec<f64> {
-    tri.triangles()
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| points[i as usize]);
-            tessera::quality::triangle(a, b, c).min_angle().to_degrees()
-        })
-        .collect()
 }
 
 /// A FeatureCollection: one Polygon feature per triangle (its index and vertex indices as

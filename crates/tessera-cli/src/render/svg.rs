@@ -535,6 +535,18 @@ pub struct TriangleScene<'a> {
     pub caption: Vec<String>,
 }
 
+/// The smallest angle (degrees) of each triangle, in triangle order, from the library's
+/// per-triangle quality: what [`angle_color`] colours.
+pub fn min_angles(points: &[[f64; 2]], triangles: &[[u32; 3]]) -> Vec<f64> {
+    triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| points[i as usize]);
+            tessera::quality::triangle(a, b, c).min_angle().to_degrees()
+        })
+        .collect()
+}
+
 /// The fill for a smallest angle: red (0°) through yellow (30°) to green (60°, equilateral).
 pub fn angle_color(deg: f64) -> String {
     let t = (deg / 60.0).clamp(0.0, 1.0);

@@ -725,12 +725,7 @@ impl Refiner<'_> {
                 None => return false,
             },
         };
-        // The piece's pre-refinement ends: its own, or those of the refinement vertex at an
-        // end (every vertex along one boundary piece has the same).
-        let ends = self
-            .ends_of(a)
-            .or_else(|| self.ends_of(b))
-            .unwrap_or([a, b]);
+        let ends = self.piece_ends(a, b);
         let v = self.m.push_point(x);
         self.m.insert_at(v, Location::Edge(e));
         // The spokes to the apexes are Delaunay when the point is on the old edge's line;
@@ -802,14 +797,19 @@ impl Refiner<'_> {
             // Both sides of a → b are outside now: flips there keep the outside's region.
             self.m.legalize_edges(&[ab]);
         }
-        let ends = self
-            .ends_of(a)
-            .or_else(|| self.ends_of(b))
-            .unwrap_or([a, b]);
+        let ends = self.piece_ends(a, b);
         self.added.push(v);
         self.mark(v, ends);
         self.around();
         true
+    }
+
+    /// The pre-refinement ends of the boundary piece `a b`: its own, or those of a refinement
+    /// vertex at an end (every vertex along one piece has the same).
+    fn piece_ends(&self, a: u32, b: u32) -> [u32; 2] {
+        self.ends_of(a)
+            .or_else(|| self.ends_of(b))
+            .unwrap_or([a, b])
     }
 
     /// Records the piece ends of a new refinement vertex (`[NONE, NONE]`: free).
