@@ -191,7 +191,7 @@ def write(target, seeds):
 if __name__ == "__main__":
     two, three = seeds2(), seeds3()
     for target in ["hull", "delaunay", "triangulate", "voronoi", "emst", "nearest", "proximity",
-                   "flip", "measures", "validate"]:
+                   "flip", "measures", "validate", "cdt"]:
         write(target, two)
     for target in ["polygon", "medial", "fracture"]:
         write(target, ring_seeds())

@@ -387,7 +387,7 @@ pub fn render(report: &Report) -> String {
     let _ = writeln!(out, "| compiler | {} |", info.rustc);
     let _ = writeln!(
         out,
-        "| profile | release (workspace profile: codegen-units = 4, no target-cpu flags) |"
+        "| profile | release (the bench crate's own profile: codegen-units = 1, no target-cpu flags) |"
     );
     let _ = writeln!(out, "| date (UTC) | {} |", info.date);
     let _ = writeln!(

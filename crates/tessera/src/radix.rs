@@ -33,6 +33,8 @@ impl<T: Copy> Scratch<T> for [T] {
 
 const DIGIT: u32 = 11;
 const RADIX: usize = 1 << DIGIT;
+/// Below this many items [`sort_by_bits`] sorts by comparison.
+const SMALL: usize = 256;
 
 /// Sorts `items` stably by the bits `lo..hi` of `key` (bits at and above `hi` are ignored;
 /// items whose keys agree on `lo..hi` keep their order). `scratch` must have room for
@@ -49,6 +51,18 @@ pub(crate) fn sort_by_bits<T: Copy, S: Scratch<T> + ?Sized>(
 ) {
     assert!(scratch.room() >= items.len(), "radix scratch too small");
     if hi <= lo {
+        return;
+    }
+    if items.len() < SMALL {
+        // Each pass clears and sums 2048 counters: on a few hundred items a comparison sort
+        // is faster (measured: 15 points spent half their Delaunay build here).
+        let width = hi - lo;
+        let mask = if width >= 64 {
+            u64::MAX
+        } else {
+            (1u64 << width) - 1
+        };
+        items.sort_by_key(|e| (key(e) >> lo) & mask); // stable
         return;
     }
     // One body per pass count, so that the passes unroll (measured: a loop over a variable
@@ -136,22 +150,25 @@ mod tests {
     #[test]
     fn sorts_stably_on_the_chosen_bits() {
         let mut s = 7u64;
-        for (lo, hi) in [(0, 64), (32, 64), (5, 17), (60, 64), (0, 11), (10, 10)] {
-            let mut keys: Vec<u64> = (0..3000)
-                .map(|i| (lcg(&mut s) & 0xFFFF_FFFF_0000_0000) | i)
-                .collect();
-            let field = |k: &u64| {
-                if hi == lo {
-                    0
-                } else {
-                    (k >> lo) & (u64::MAX >> (64 - (hi - lo)))
-                }
-            };
-            let mut expected = keys.clone();
-            expected.sort_by_key(field); // stable
-            let mut buf = vec![0u64; keys.len()];
-            sort_by_bits(&mut keys, &mut buf[..], |k| *k, lo, hi);
-            assert_eq!(keys, expected, "bits {lo}..{hi}");
+        // Below and above the comparison sort's threshold.
+        for len in [3000, SMALL - 1, 40] {
+            for (lo, hi) in [(0, 64), (32, 64), (5, 17), (60, 64), (0, 11), (10, 10)] {
+                let mut keys: Vec<u64> = (0..len as u64)
+                    .map(|i| (lcg(&mut s) & 0xFFFF_FFFF_0000_0000) | i)
+                    .collect();
+                let field = |k: &u64| {
+                    if hi == lo {
+                        0
+                    } else {
+                        (k >> lo) & (u64::MAX >> (64 - (hi - lo)))
+                    }
+                };
+                let mut expected = keys.clone();
+                expected.sort_by_key(field); // stable
+                let mut buf = vec![0u64; keys.len()];
+                sort_by_bits(&mut keys, &mut buf[..], |k| *k, lo, hi);
+                assert_eq!(keys, expected, "{len} keys, bits {lo}..{hi}");
+            }
         }
     }
 

@@ -359,19 +359,24 @@ pub fn run(config: Config) -> Result<()> {
     let (carved, quality) = match &config.mesh {
         None => (carve(&set, &cdt, quiet)?, None),
         Some(m) => {
-            // GeoJSON polygon holes: a point inside each hole ring (in its first triangle).
+            // GeoJSON polygon holes: a point inside each piece of each hole ring.
             let mut holes = set.holes.clone();
             for (r, ring) in set.rings.iter().enumerate() {
                 if set.polygons.contains(&r) {
                     continue;
                 }
                 let pts: Vec<[f64; 2]> = ring.iter().map(|&v| points[v as usize]).collect();
-                if let Ok(tris) = tessera::polygon::triangulate(std::slice::from_ref(&pts)) {
-                    if let Some(t) = tris.first() {
-                        let [a, b, c] = t.map(|v| pts[v as usize]);
-                        holes.push([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
-                    }
+                let seeds = hole_seeds(&pts);
+                if seeds.is_empty() {
+                    note(
+                        quiet,
+                        &format!(
+                            "{}: hole ring {r} encloses no area, so nothing is cut out for it",
+                            set.name
+                        ),
+                    );
                 }
+                holes.extend(seeds);
             }
             let q = tessera::cdt::refine::Quality {
                 min_angle: m.min_angle,
@@ -594,6 +599,52 @@ struct Carved {
     triangles: Vec<[u32; 3]>,
     /// With regions: the attribute of each kept triangle (`None` outside every region).
     regions: Option<Vec<Option<f64>>>,
+}
+
+/// One point inside each piece of the region a hole ring encloses (by the even-odd rule, so
+/// that a ring crossing or touching itself, a bow tie, has a point in each lobe): the
+/// centroid of one triangle of each group of its triangles joined across unconstrained
+/// edges. Empty for a ring that encloses no area.
+fn hole_seeds(ring: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let even_odd = tessera::polygon::Options {
+        fill: tessera::polygon::Fill::EvenOdd,
+        ..Default::default()
+    };
+    let Ok(out) =
+        tessera::polygon::triangulate_with(std::slice::from_ref(&ring.to_vec()), &even_odd)
+    else {
+        return Vec::new();
+    };
+    let Some(cdt) = out.cdt.as_ref() else {
+        return Vec::new();
+    };
+    let kept: std::collections::HashSet<[u32; 3]> = out.triangles.iter().copied().collect();
+    let (tris, he) = (cdt.triangles(), cdt.halfedges());
+    let mut seen = vec![false; tris.len()];
+    let mut seeds = Vec::new();
+    let mut stack = Vec::new();
+    for t in 0..tris.len() {
+        if seen[t] || !kept.contains(&tris[t]) {
+            continue;
+        }
+        let [a, b, c] = tris[t].map(|v| out.points[v as usize]);
+        seeds.push([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
+        seen[t] = true;
+        stack.push(t);
+        while let Some(u) = stack.pop() {
+            for (e, &h) in he.iter().enumerate().skip(3 * u).take(3) {
+                if h == tessera::triangulation::NONE || cdt.is_constrained(e as u32) {
+                    continue;
+                }
+                let w = h as usize / 3;
+                if !seen[w] && kept.contains(&tris[w]) {
+                    seen[w] = true;
+                    stack.push(w);
+                }
+            }
+        }
+    }
+    seeds
 }
 
 /// Removes the faces of the hole points and gives the faces of the region points their

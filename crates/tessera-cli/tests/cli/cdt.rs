@@ -422,6 +422,30 @@ fn mesh_meets_the_angle_and_area_bounds_of_its_region() {
 }
 
 #[test]
+fn mesh_cuts_out_both_lobes_of_a_bow_tie_hole() {
+    let env = TestEnv::new();
+    // A square with a hole whose ring crosses itself at (5, 5): two triangular lobes of area 9.
+    env.write(
+        "b.geojson",
+        r#"{"type": "Polygon", "coordinates": [
+            [[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]],
+            [[2, 2], [8, 8], [8, 2], [2, 8], [2, 2]]]}"#,
+    );
+    let v = env.run(&["mesh", "b.geojson", "--min-angle", "25"]).json();
+    let p = points(&v);
+    let mut area = 0.0;
+    for t in rows::<[u32; 3]>(&v, "triangles") {
+        let [a, b, c] = t.map(|i| p[i as usize]);
+        area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+        let g = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
+        let left = g[0] > 2.0 && g[1] > g[0] && g[1] < 10.0 - g[0];
+        let right = g[0] < 8.0 && g[1] < g[0] && g[1] > 10.0 - g[0];
+        assert!(!left && !right, "a triangle in the hole at {g:?}");
+    }
+    assert!((area - 82.0).abs() < 1e-9, "{area}");
+}
+
+#[test]
 fn mesh_picture_colours_triangles_by_their_smallest_angle() {
     let env = TestEnv::new();
     env.write("A.poly", SQUARE_WITH_HOLE);

@@ -1,6 +1,6 @@
 //! The Delaunay triangulation: validator, brute-force triangles, input order, parallel build.
 
-use super::{canonical, check_counts, expect_input_error, points2, points_literal};
+use super::{byte_seed, canonical, check_counts, expect_input_error, points2, points_literal};
 use crate::oracle_tri;
 use crate::rng::Rng;
 use std::collections::BTreeSet;
@@ -11,10 +11,7 @@ use tessera::Point2;
 
 /// A seeded shuffle driven by the input bytes.
 fn permutation(data: &[u8], n: usize) -> Vec<usize> {
-    let seed = data.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
-    });
-    let mut rng = Rng::new(seed);
+    let mut rng = Rng::new(byte_seed(data));
     let mut perm: Vec<usize> = (0..n).collect();
     for i in (1..n).rev() {
         let j = rng.below(i as u64 + 1) as usize;

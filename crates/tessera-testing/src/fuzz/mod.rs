@@ -34,6 +34,7 @@
 //! fuzz::check_hull(&bytes);
 //! ```
 
+mod cdt;
 mod decode;
 mod delaunay;
 mod emst;
@@ -52,6 +53,7 @@ mod triangulate;
 mod validate;
 mod voronoi;
 
+pub use cdt::check_cdt;
 pub use decode::{points2, points3, rings};
 pub use delaunay::check_delaunay;
 pub use emst::check_emst;
@@ -87,7 +89,7 @@ pub type Check = fn(&[u8]);
 /// let names: Vec<&str> = tessera_testing::fuzz::CHECKS.iter().map(|c| c.0).collect();
 /// assert!(names.contains(&"delaunay"));
 /// ```
-pub const CHECKS: [(&str, Check); 15] = [
+pub const CHECKS: [(&str, Check); 16] = [
     ("predicates", check_predicates),
     ("hull", check_hull),
     ("hull3d", check_hull3d),
@@ -103,6 +105,8 @@ pub const CHECKS: [(&str, Check); 15] = [
     ("flip", check_flip),
     ("measures", check_measures),
     ("validate", check_validate),
+    // Last, so that the seeded random inputs of the others stay what they were.
+    ("cdt", check_cdt),
 ];
 
 fn first_non_finite<const D: usize>(points: &[[f64; D]]) -> Option<usize> {
@@ -151,6 +155,13 @@ fn expect_input_error<T, const D: usize>(
 }
 
 /// Rotates each triangle to start at its smallest vertex (keeping the orientation) and sorts.
+/// A seed from the input bytes (FNV-1a), for checks that draw more input from a generator.
+fn byte_seed(data: &[u8]) -> u64 {
+    data.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
 fn canonical(triangles: impl IntoIterator<Item = [u32; 3]>) -> Vec<[u32; 3]> {
     let mut out: Vec<[u32; 3]> = triangles
         .into_iter()

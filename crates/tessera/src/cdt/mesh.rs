@@ -55,7 +55,13 @@ pub(crate) struct Mesh {
 impl Mesh {
     /// The mesh of a Delaunay triangulation of `pts` (which has triangles), ghosts added.
     pub(crate) fn from_triangulation(pts: Vec<Point2>, dt: &Triangulation) -> Mesh {
-        Mesh::from_arrays(pts, dt.triangles().to_vec(), dt.halfedges().to_vec())
+        // Room for the ghosts from the start: one allocation each, no copy on growth.
+        let hull = dt.hull().len();
+        let mut tri = Vec::with_capacity(dt.triangles().len() + hull);
+        tri.extend_from_slice(dt.triangles());
+        let mut twin = Vec::with_capacity(dt.halfedges().len() + 3 * hull);
+        twin.extend_from_slice(dt.halfedges());
+        Mesh::from_arrays(pts, tri, twin)
     }
 
     /// The mesh of triangles and their twins ([`NONE`] on the hull), ghosts added.
@@ -65,6 +71,9 @@ impl Mesh {
         mut twin: Vec<u32>,
     ) -> Mesh {
         let real = tri.len();
+        let hull = twin.iter().filter(|&&t| t == NONE).count();
+        tri.reserve_exact(hull);
+        twin.reserve_exact(3 * hull);
         // Ghost of hull half-edge e (u → v): (v, u, INF). Its slot 1 (u → INF) meets the slot 2
         // (INF → u) of the ghost of the hull edge ending at u.
         let mut ghost_from = vec![NONE; pts.len()];

@@ -322,8 +322,10 @@ impl Cdt {
         &self.removed
     }
 
-    /// Existing vertices that the rounded crossing of two segments fell on: both segments
-    /// bend through them (rare: the crossing is within rounding of a point).
+    /// Existing vertices where segments bend off their line without a Steiner point of
+    /// their own: the rounded crossing of two segments fell on them (rare: the crossing is
+    /// within rounding of a point), or [`Cdt::remove_point`] removed a bend and joined the
+    /// pieces on both sides, which then bend at the pieces' far ends.
     pub fn snapped(&self) -> &[u32] {
         &self.snapped
     }
@@ -566,6 +568,7 @@ impl Cdt {
         self.view = OnceLock::new();
         self.removed.push(v);
         self.note_cut(v);
+        self.note_bends(v);
         let hull_vertex = match &self.mesh {
             None => true,
             Some(m) => m.star(v).any(|e| m.v(next(e)) == INF),
@@ -598,6 +601,15 @@ impl Cdt {
     /// Records the segments whose pieces at `v` will not be joined again.
     fn note_cut(&mut self, v: u32) {
         let Some(m) = &self.mesh else {
+            // All points on one line: the segments ending at `v` are cut (those through it
+            // still join their ends along the line).
+            for s in 0..self.segments.len() as u32 {
+                let [a, b] = self.segments[s as usize];
+                let ends = [self.rep[a as usize], self.rep[b as usize]];
+                if ends[0] != ends[1] && ends.contains(&v) && !self.cut.contains(&s) {
+                    self.cut.push(s);
+                }
+            }
             return;
         };
         let joined: Vec<u32> = remove::rejoin_pieces(m, v).iter().map(|p| p.2).collect();
@@ -610,6 +622,24 @@ impl Cdt {
             for s in self.segments_of(l) {
                 if !self.cut.contains(&s) {
                     self.cut.push(s);
+                }
+            }
+        }
+    }
+
+    /// Where `v` is a bend of the segments through it (a crossing or a snapped vertex), the
+    /// pieces joined again over it bend at their far ends instead: those become bends.
+    fn note_bends(&mut self, v: u32) {
+        let Some(m) = &self.mesh else {
+            return;
+        };
+        if !self.snapped.contains(&v) && self.crossing_of(v).is_none() {
+            return;
+        }
+        for (a, b, _) in remove::rejoin_pieces(m, v) {
+            for w in [a, b] {
+                if !self.snapped.contains(&w) {
+                    self.snapped.push(w);
                 }
             }
         }
@@ -678,7 +708,11 @@ impl Cdt {
         // crossing would bend the first copy through its rounded crossing point, and the
         // second, straight, would cross it again and again.
         let mut pieces: Vec<(u32, u32, u32)> = Vec::new();
-        let mut first: crate::hash::FastMap<[u32; 2], usize> = Default::default();
+        let mut first: crate::hash::FastMap<[u32; 2], usize> =
+            crate::hash::FastMap::with_capacity_and_hasher(
+                self.segments.len() - from,
+                Default::default(),
+            );
         let mut scratch = segments::Scratch::default();
         let mut chain = Vec::new();
         for i in from..self.segments.len() {

@@ -57,6 +57,10 @@ fn key(u: u32, v: u32) -> u64 {
 
 impl Mesh {
     fn leave(&self, a: u32, b: u32) -> Option<Leave> {
+        // Most segments are edges already (polygon rings): found without a predicate.
+        if let Some(e) = self.star(a).find(|&e| self.v(next(e)) == b) {
+            return Some(Leave::Along(e));
+        }
         let (pa, pb) = (self.p(a), self.p(b));
         for e in self.star(a) {
             let (p, q) = (self.v(next(e)), self.v(prev(e)));

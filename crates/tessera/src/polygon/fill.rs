@@ -33,23 +33,21 @@ pub(super) fn segments(rings: &[Vec<Point2>]) -> Result<Rings, Error> {
             found: 0,
         });
     }
+    // At most one segment a point.
     let mut out = Rings {
         flat: Vec::new(),
-        segments: Vec::new(),
-        origin: Vec::new(),
-        nesting_sign: Vec::new(),
+        segments: Vec::with_capacity(flat.len()),
+        origin: Vec::with_capacity(flat.len()),
+        nesting_sign: Vec::with_capacity(flat.len()),
     };
     let mut base = 0u32;
     for (r, ring) in rings.iter().enumerate() {
         let v = super::check::ring_vertices(base, ring.len(), flat.as_slice());
-        let mut distinct: Vec<Point2> = v.iter().map(|&i| flat[i as usize]).collect();
-        distinct.sort_unstable_by(|a, b| cmp_yx(*a, *b));
-        distinct.dedup_by(|a, b| same2(*a, *b));
-        if r == 0 && distinct.len() < 3 {
-            return Err(Error::TooFewPoints {
-                needed: 3,
-                found: distinct.len(),
-            });
+        if r == 0 {
+            let found = distinct_up_to_3(v.iter().map(|&i| flat[i as usize]));
+            if found < 3 {
+                return Err(Error::TooFewPoints { needed: 3, found });
+            }
         }
         if v.len() >= 3 {
             let sign = orientation(&v, &flat);
@@ -71,6 +69,22 @@ pub(super) fn segments(rings: &[Vec<Point2>]) -> Result<Rings, Error> {
     }
     out.flat = flat;
     Ok(out)
+}
+
+/// How many distinct points `points` has, counting no further than 3.
+fn distinct_up_to_3(points: impl Iterator<Item = Point2>) -> usize {
+    let mut seen: [Point2; 2] = [[0.0; 2]; 2];
+    let mut found = 0;
+    for p in points {
+        if seen[..found].iter().all(|&q| !same2(p, q)) {
+            if found == 2 {
+                return 3;
+            }
+            seen[found] = p;
+            found += 1;
+        }
+    }
+    found
 }
 
 /// Sets the nesting signs from rings the checks oriented exactly (simple rings: the turn at
@@ -173,14 +187,22 @@ fn winding(cdt: &Cdt, rings: &Rings, fill: Fill) -> Vec<i32> {
             return 0;
         }
         let t = tris[e / 3];
-        let (x, y) = (pts[t[e % 3] as usize], pts[t[(e + 1) % 3] as usize]);
+        let (i, j) = (t[e % 3], t[(e + 1) % 3]);
+        let (x, y) = (pts[i as usize], pts[j as usize]);
         cdt.edge_segments(e as u32)
             .iter()
             .map(|&s| {
                 let [a, b] = rings.segments[s as usize];
-                let dir = match dot_sign(x, y, pts[a as usize], pts[b as usize]) {
-                    Ordering::Less => -1,
-                    _ => 1,
+                // The segment itself (the common case) needs no predicate.
+                let dir = if [a, b] == [i, j] {
+                    1
+                } else if [a, b] == [j, i] {
+                    -1
+                } else {
+                    match dot_sign(x, y, pts[a as usize], pts[b as usize]) {
+                        Ordering::Less => -1,
+                        _ => 1,
+                    }
                 };
                 let sign = match fill {
                     Fill::Nesting => rings.nesting_sign[s as usize],

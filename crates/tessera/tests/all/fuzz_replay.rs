@@ -349,6 +349,22 @@ fn voronoi_clip_region_diagonal_through_a_vertex() {
     tessera_testing::fuzz::check_voronoi(data);
 }
 
+// See: fuzz/crashes/cdt/crash_pencil_budget (the seeded fuzzer of the new `cdt` check, seed
+// 99, random input 5928): 40 points scaled to 1e-299 whose decimal rounding leaves most of them
+// a hair off two lines, with 22 segments among them. The segments form pencils of nearly
+// parallel lines; each rounded crossing lies off both segments and makes new crossings with
+// their neighbours, and `cdt::triangulate` stops at its split budget with
+// `Error::Degenerate("segment crossings keep splitting each other")` (an error, not a
+// panic). The same points rounded to integers (exactly on the lines) triangulate with no
+// Steiner point. A fix is snap rounding of the crossings (hot pixels) instead of re-routing
+// one pair at a time: issue 13, left open.
+#[test]
+#[ignore = "near-parallel pencils of segments exhaust the CDT's crossing budget; issue 13"]
+fn cdt_pencil_of_near_parallel_segments() {
+    let data = std::fs::read(corpus_dir().join("../crashes/cdt/crash_pencil_budget")).unwrap();
+    tessera_testing::fuzz::check_cdt(&data);
+}
+
 /// The crashes found by fuzzing whose fixes belong to other files: `fuzz/crashes/<target>/`,
 /// replayed on demand; once a fix lands, move the file to `fuzz/corpus/<target>/` (then
 /// `corpus_files` keeps it) and drop the `#[ignore]` of its named test above.

@@ -284,22 +284,22 @@ fn self_crossing_rings_by_each_rule() {
 #[test]
 fn random_self_crossing_rings_by_each_rule() {
     let mut r = tessera_testing::rng::Rng::new(13);
-    for run in 0..300 {
+    let mut snapped = 0;
+    for run in 0..1000 {
         let rings = random_rings(&mut r);
         let distinct: std::collections::HashSet<[u64; 2]> =
             rings[0].iter().map(|p| p.map(f64::to_bits)).collect();
         if distinct.len() < 3 {
             continue;
         }
-        if snaps(&rings) {
-            // Known defect, see `crossings_snapped_far_from_their_place` (run 69).
-            continue;
-        }
+        snapped += usize::from(snaps(&rings));
         // (Nesting asks for a ring's orientation, which a self-crossing ring lacks.)
         for fill in [Fill::EvenOdd, Fill::NonZero] {
             check(&rings, fill, &format!("run {run} {fill:?}"));
         }
     }
+    // Counted, not asserted: how often the re-crossing rule was taken.
+    eprintln!("{snapped} of the random rings routed a re-crossing through an earlier crossing");
 }
 
 /// One to three rings of the same 3 to 27 random grid points (crossing, touching, repeating).
@@ -321,13 +321,11 @@ fn snaps(rings: &[Vec<P>]) -> bool {
     !out.cdt.unwrap().snapped().is_empty()
 }
 
-/// KNOWN DEFECT (issue 13, open): when the pieces of two segments cross again after their
-/// first crossing was rounded, the CDT routes them through that earlier crossing vertex; on
-/// run 69 of the random rings above this changes which side of the rings a large triangle is
-/// on (non-zero rule, triangle at (-10.3, 13.3)). Run with `cargo test --release -- --ignored
-/// crossings_snapped`.
+/// Run 69 of the random rings above: once, routing a re-crossing through the earlier crossing
+/// vertex put a large triangle at (-10.3, 13.3) on the wrong side (non-zero rule). Kept as a
+/// regression test: since segments are cut at the vertices on them before insertion (repeated
+/// pieces merged), this input needs no re-crossing route and the test passes.
 #[test]
-#[ignore]
 fn crossings_snapped_far_from_their_place() {
     let mut r = tessera_testing::rng::Rng::new(13);
     for run in 0..70 {
