@@ -356,8 +356,10 @@ fn voronoi_clip_region_diagonal_through_a_vertex() {
 // their neighbours, and `cdt::triangulate` stops at its split budget with
 // `Error::Degenerate("segment crossings keep splitting each other")` (an error, not a
 // panic). The same points rounded to integers (exactly on the lines) triangulate with no
-// Steiner point. A fix is snap rounding of the crossings (hot pixels) instead of re-routing
-// one pair at a time: issue 13, left open.
+// Steiner point. cargo-fuzz then found seven more of this class in ten minutes (the other
+// `fuzz/crashes/cdt/crash-*`: ulp-wide clusters joined to far points, and once a bent piece
+// crossing its own segment, a Steiner point of one segment). A fix is snap rounding of the
+// crossings (hot pixels) instead of re-routing one pair at a time: issue 13, left open.
 #[test]
 #[ignore = "near-parallel pencils of segments exhaust the CDT's crossing budget; issue 13"]
 fn cdt_pencil_of_near_parallel_segments() {
