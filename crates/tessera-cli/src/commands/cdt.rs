@@ -365,8 +365,7 @@ pub fn run(config: Config) -> Result<()> {
                 if set.polygons.contains(&r) {
                     continue;
                 }
-                let pts: Vec<[f64; 2]> = ring.iter().map(|&v| points[v as usize]).collect();
-                let seeds = hole_seeds(&pts);
+                let seeds = hole_seeds(ring.iter().map(|&v| points[v as usize]).collect());
                 if seeds.is_empty() {
                     note(
                         quiet,
@@ -603,48 +602,31 @@ struct Carved {
 
 /// One point inside each piece of the region a hole ring encloses (by the even-odd rule, so
 /// that a ring crossing or touching itself, a bow tie, has a point in each lobe): the
-/// centroid of one triangle of each group of its triangles joined across unconstrained
-/// edges. Empty for a ring that encloses no area.
-fn hole_seeds(ring: &[[f64; 2]]) -> Vec<[f64; 2]> {
+/// centroid of the first inside triangle of each face of the ring's CDT. Empty for a ring
+/// that encloses no area.
+fn hole_seeds(ring: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
     let even_odd = tessera::polygon::Options {
         fill: tessera::polygon::Fill::EvenOdd,
         ..Default::default()
     };
-    let Ok(out) =
-        tessera::polygon::triangulate_with(std::slice::from_ref(&ring.to_vec()), &even_odd)
-    else {
+    let Ok(out) = tessera::polygon::triangulate_with(&[ring], &even_odd) else {
         return Vec::new();
     };
     let Some(cdt) = out.cdt.as_ref() else {
         return Vec::new();
     };
+    // Faces are bounded by the ring's edges: each is inside or outside as a whole.
     let kept: std::collections::HashSet<[u32; 3]> = out.triangles.iter().copied().collect();
-    let (tris, he) = (cdt.triangles(), cdt.halfedges());
-    let mut seen = vec![false; tris.len()];
-    let mut seeds = Vec::new();
-    let mut stack = Vec::new();
-    for t in 0..tris.len() {
-        if seen[t] || !kept.contains(&tris[t]) {
-            continue;
-        }
-        let [a, b, c] = tris[t].map(|v| out.points[v as usize]);
-        seeds.push([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
-        seen[t] = true;
-        stack.push(t);
-        while let Some(u) = stack.pop() {
-            for (e, &h) in he.iter().enumerate().skip(3 * u).take(3) {
-                if h == tessera::triangulation::NONE || cdt.is_constrained(e as u32) {
-                    continue;
-                }
-                let w = h as usize / 3;
-                if !seen[w] && kept.contains(&tris[w]) {
-                    seen[w] = true;
-                    stack.push(w);
-                }
-            }
-        }
-    }
-    seeds
+    let mut seeded = std::collections::HashSet::new();
+    cdt.triangles()
+        .iter()
+        .zip(cdt.faces())
+        .filter(|(t, face)| kept.contains(*t) && seeded.insert(*face))
+        .map(|(t, _)| {
+            let [a, b, c] = t.map(|v| out.points[v as usize]);
+            [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]
+        })
+        .collect()
 }
 
 /// Removes the faces of the hole points and gives the faces of the region points their

@@ -154,7 +154,6 @@ fn expect_input_error<T, const D: usize>(
     false
 }
 
-/// Rotates each triangle to start at its smallest vertex (keeping the orientation) and sorts.
 /// A seed from the input bytes (FNV-1a), for checks that draw more input from a generator.
 fn byte_seed(data: &[u8]) -> u64 {
     data.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
@@ -162,6 +161,7 @@ fn byte_seed(data: &[u8]) -> u64 {
     })
 }
 
+/// Rotates each triangle to start at its smallest vertex (keeping the orientation) and sorts.
 fn canonical(triangles: impl IntoIterator<Item = [u32; 3]>) -> Vec<[u32; 3]> {
     let mut out: Vec<[u32; 3]> = triangles
         .into_iter()

@@ -567,8 +567,7 @@ impl Cdt {
         self.materialize();
         self.view = OnceLock::new();
         self.removed.push(v);
-        self.note_cut(v);
-        self.note_bends(v);
+        self.note_removal(v);
         let hull_vertex = match &self.mesh {
             None => true,
             Some(m) => m.star(v).any(|e| m.v(next(e)) == INF),
@@ -598,8 +597,10 @@ impl Cdt {
         }
     }
 
-    /// Records the segments whose pieces at `v` will not be joined again.
-    fn note_cut(&mut self, v: u32) {
+    /// Records the segments whose pieces at `v` will not be joined again and, where `v` is a
+    /// bend of the segments through it (a crossing or a snapped vertex), the far ends of the
+    /// pieces joined over it: the segments bend there instead.
+    fn note_removal(&mut self, v: u32) {
         let Some(m) = &self.mesh else {
             // All points on one line: the segments ending at `v` are cut (those through it
             // still join their ends along the line).
@@ -612,11 +613,11 @@ impl Cdt {
             }
             return;
         };
-        let joined: Vec<u32> = remove::rejoin_pieces(m, v).iter().map(|p| p.2).collect();
+        let rejoin = remove::rejoin_pieces(m, v);
         let labels: Vec<u32> = m
             .star(v)
             .map(|e| m.cons[e as usize])
-            .filter(|&l| l != NONE && !joined.contains(&l))
+            .filter(|&l| l != NONE && !rejoin.iter().any(|p| p.2 == l))
             .collect();
         for l in labels {
             for s in self.segments_of(l) {
@@ -625,19 +626,8 @@ impl Cdt {
                 }
             }
         }
-    }
-
-    /// Where `v` is a bend of the segments through it (a crossing or a snapped vertex), the
-    /// pieces joined again over it bend at their far ends instead: those become bends.
-    fn note_bends(&mut self, v: u32) {
-        let Some(m) = &self.mesh else {
-            return;
-        };
-        if !self.snapped.contains(&v) && self.crossing_of(v).is_none() {
-            return;
-        }
-        for (a, b, _) in remove::rejoin_pieces(m, v) {
-            for w in [a, b] {
+        if self.snapped.contains(&v) || self.crossing_of(v).is_some() {
+            for w in rejoin.iter().flat_map(|p| [p.0, p.1]) {
                 if !self.snapped.contains(&w) {
                     self.snapped.push(w);
                 }
